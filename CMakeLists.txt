@@ -1,0 +1,47 @@
+# pbgi: point-based global illumination (Bunnell 2010) on a deterministic CPU tile rasterizer.
+#
+# Targets and their one-way dependencies (see README "Modules"):
+#   pbgi_core    <- everything (math aliases, deterministic math, thread pool, images, errors)
+#   pbgi_scenes  <- core            (glTF loading, the embedded Cornell box)
+#   pbgi_raster  <- core            (tile rasterizer: coverage, depth, barycentrics)
+#   pbgi_gi      <- core, scenes    (sample placement, PBGI solver)
+#   pbgi_shading <- core, raster, gi, scenes (the talk's shader, the frame renderer)
+#   pbgi         <- shading         (command-line program, cli/)
+cmake_minimum_required(VERSION 3.25)
+project(pbgi LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Determinism: every image must be bit-identical on any machine and compiler. Fused multiply-add
+# contraction changes rounding between instruction sets, and fast-math lets the compiler reorder
+# arithmetic, so both are off for every target. The check below refuses a build that sneaks them in.
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+foreach(flags_var CMAKE_CXX_FLAGS CMAKE_C_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_DEBUG
+                  CMAKE_CXX_FLAGS_RELWITHDEBINFO)
+  if("${${flags_var}}" MATCHES "fast-math|-Ofast|ffp-contract=(fast|on)")
+    message(FATAL_ERROR "${flags_var}='${${flags_var}}' breaks bit-identical images")
+  endif()
+endforeach()
+
+find_package(Threads REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's OpenImageIOConfig.cmake lists /usr/include/opencv4 and fails without OpenCV: use pkg-config.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(scenes)
+add_subdirectory(raster)
+add_subdirectory(gi)
+add_subdirectory(shading)
+add_subdirectory(cli)
+add_subdirectory(bench)
+add_subdirectory(tests)

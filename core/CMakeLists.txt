@@ -1,0 +1,8 @@
+add_library(pbgi_core
+  detmath.cpp
+  image.cpp
+  thread_pool.cpp)
+target_include_directories(pbgi_core PUBLIC ${PROJECT_SOURCE_DIR})
+# GLM_FORCE_PURE: no SIMD intrinsics inside GLM, so vector arithmetic is plain scalar IEEE code.
+target_compile_definitions(pbgi_core PUBLIC GLM_FORCE_PURE GLM_FORCE_CTOR_INIT)
+target_link_libraries(pbgi_core PUBLIC glm::glm Threads::Threads PRIVATE PkgConfig::OIIO)

@@ -1,0 +1,40 @@
+// Deterministic elementary functions.
+//
+// System libm implementations of pow, exp, sin, ... differ between libm versions, compilers and
+// architectures in their last bits. Anything that reaches a pixel uses these instead: they are
+// built only from + - * / and sqrt (which IEEE 754 rounds identically everywhere) plus exact
+// exponent manipulation (frexp/ldexp), evaluated in double and rounded once to the result type.
+// Accuracy (measured by tests/core/detmath_test.cpp against the system functions, which are
+// correctly rounded or nearly so): within 1 ulp in float over the tested ranges, a few ulps in
+// double.
+//
+// Domains: log/log2 of x <= 0 returns -inf (x == 0) or NaN (x < 0); pow(x, y) for x < 0 returns
+// NaN unless y is an integer (then the sign follows the parity of y) -- the shader only calls it
+// with x >= 0. Trigonometric functions take radians and reduce the argument by 2*pi in double,
+// accurate for |x| < 1e5.
+#pragma once
+
+namespace pbgi::detmath {
+
+double exp(double x);
+double exp2(double x);
+double log(double x);
+double log2(double x);
+double pow(double x, double y);
+double sin(double x);
+double cos(double x);
+double tan(double x);
+double atan(double x);
+double atan2(double y, double x);
+double acos(double x);
+double asin(double x);
+
+inline float powf(float x, float y) { return static_cast<float>(pow(x, y)); }
+inline float expf(float x) { return static_cast<float>(exp(x)); }
+inline float sinf(float x) { return static_cast<float>(sin(x)); }
+inline float cosf(float x) { return static_cast<float>(cos(x)); }
+inline float tanf(float x) { return static_cast<float>(tan(x)); }
+
+inline constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace pbgi::detmath

@@ -1,0 +1,21 @@
+# Tests mirror the source tree: tests/raster/*_test.cpp tests raster/, and so on. Each folder
+# builds one doctest executable registered with CTest.
+find_package(doctest REQUIRED)
+include(doctest)
+
+# pbgi_add_test(NAME <name> SOURCES <files...> LIBS <targets...>)
+function(pbgi_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE doctest::doctest ${T_LIBS})
+  target_compile_definitions(${T_NAME} PRIVATE
+    PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PBGI_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  doctest_discover_tests(${T_NAME} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+add_subdirectory(core)
+foreach(module raster gi shading scenes cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

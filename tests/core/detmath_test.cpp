@@ -1,0 +1,81 @@
+// Accuracy of the deterministic elementary functions against the system libm (which is correctly
+// rounded or within an ulp for these functions on glibc). Each case states its bound in float ulps
+// of the system result; the worst error seen is printed so the README's figures can be checked.
+#include "core/detmath.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+
+namespace {
+
+// Distance in units in the last place between two floats of the same sign.
+std::int64_t float_ulps(float a, float b) {
+  std::int32_t ia, ib;
+  std::memcpy(&ia, &a, 4);
+  std::memcpy(&ib, &b, 4);
+  if (ia < 0) ia = INT32_MIN - ia;
+  if (ib < 0) ib = INT32_MIN - ib;
+  return std::llabs(static_cast<std::int64_t>(ia) - ib);
+}
+
+// Samples [lo, hi] at n evenly spaced points and returns the worst float ulp error.
+std::int64_t worst_ulps(const char* name, double lo, double hi, int n, const std::function<double(double)>& ours,
+                        const std::function<double(double)>& reference) {
+  std::int64_t worst = 0;
+  double worst_x = lo;
+  for (int i = 0; i <= n; ++i) {
+    double x = lo + (hi - lo) * i / n;
+    std::int64_t e = float_ulps(static_cast<float>(ours(x)), static_cast<float>(reference(x)));
+    if (e > worst) worst = e, worst_x = x;
+  }
+  std::printf("detmath %-6s on [%g, %g]: max error %lld float ulp (at x = %.17g)\n", name, lo, hi,
+              static_cast<long long>(worst), worst_x);
+  return worst;
+}
+
+}  // namespace
+
+using namespace pbgi;
+
+TEST_CASE("detmath: elementary functions are within 1 float ulp of the system libm") {
+  const int n = 200000;
+  CHECK(worst_ulps("exp", -80, 80, n, detmath::exp, [](double x) { return std::exp(x); }) <= 1);
+  CHECK(worst_ulps("exp2", -120, 120, n, detmath::exp2, [](double x) { return std::exp2(x); }) <= 1);
+  CHECK(worst_ulps("log", 1e-30, 1e30, n, detmath::log, [](double x) { return std::log(x); }) <= 1);
+  CHECK(worst_ulps("log", 0.5, 2, n, detmath::log, [](double x) { return std::log(x); }) <= 1);
+  CHECK(worst_ulps("log2", 1e-6, 1e6, n, detmath::log2, [](double x) { return std::log2(x); }) <= 1);
+  CHECK(worst_ulps("sin", -100, 100, n, detmath::sin, [](double x) { return std::sin(x); }) <= 1);
+  CHECK(worst_ulps("cos", -100, 100, n, detmath::cos, [](double x) { return std::cos(x); }) <= 1);
+  CHECK(worst_ulps("tan", -1.5, 1.5, n, detmath::tan, [](double x) { return std::tan(x); }) <= 1);
+  CHECK(worst_ulps("atan", -50, 50, n, detmath::atan, [](double x) { return std::atan(x); }) <= 1);
+  CHECK(worst_ulps("acos", -1, 1, n, detmath::acos, [](double x) { return std::acos(x); }) <= 1);
+  CHECK(worst_ulps("asin", -1, 1, n, detmath::asin, [](double x) { return std::asin(x); }) <= 1);
+}
+
+TEST_CASE("detmath: pow over the shader's and the sRGB encoder's ranges") {
+  for (double y : {1.0 / 2.4, 0.5, 2.0, 7.5, 16.0, 64.0, 1000.0}) {
+    auto ours = [y](double x) { return detmath::pow(x, y); };
+    auto ref = [y](double x) { return std::pow(x, y); };
+    CHECK(worst_ulps("pow", 1e-4, 1, 50000, ours, ref) <= 1);
+  }
+  CHECK(detmath::pow(0.0, 2.0) == 0.0);
+  CHECK(detmath::pow(2.0, 10.0) == 1024.0);
+  CHECK(detmath::pow(-2.0, 3.0) == -8.0);
+  CHECK(std::isnan(detmath::pow(-2.0, 0.5)));
+  CHECK(detmath::pow(5.0, 0.0) == 1.0);
+}
+
+TEST_CASE("detmath: atan2 covers all four quadrants and the axes") {
+  for (double a = -3.1; a <= 3.1; a += 0.01) {
+    double y = std::sin(a) * 3.0, x = std::cos(a) * 3.0;
+    CHECK(std::fabs(detmath::atan2(y, x) - std::atan2(y, x)) < 1e-14);
+  }
+  CHECK(detmath::atan2(0.0, -1.0) == doctest::Approx(detmath::kPi));
+  CHECK(detmath::atan2(1.0, 0.0) == doctest::Approx(detmath::kPi / 2));
+  CHECK(detmath::atan2(-1.0, 0.0) == doctest::Approx(-detmath::kPi / 2));
+}

@@ -1,1 +1,6 @@
-# (filled in by its module)
+# The command-line program `pbgi`. pbgi_cli holds option parsing so tests can reach it.
+add_library(pbgi_cli options.cpp)
+target_link_libraries(pbgi_cli PUBLIC pbgi_core)
+
+add_executable(pbgi main.cpp)
+target_link_libraries(pbgi PRIVATE pbgi_cli pbgi_shading)

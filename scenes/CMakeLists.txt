@@ -1,1 +1,21 @@
-# (filled in by its module)
+# pbgi_scenes: glTF loading and the embedded default scene. Depends on pbgi_core only.
+
+# Embed the default scene's glTF text into the library, so the program runs from any folder.
+set(cornell_gltf ${CMAKE_CURRENT_SOURCE_DIR}/cornell/cornell_box.gltf)
+set(cornell_header ${CMAKE_CURRENT_BINARY_DIR}/generated/scenes/cornell_box_gltf.h)
+add_custom_command(
+  OUTPUT ${cornell_header}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${cornell_gltf} -DOUTPUT=${cornell_header} -DSYMBOL=kCornellBoxGltf
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  DEPENDS ${cornell_gltf} ${CMAKE_CURRENT_SOURCE_DIR}/embed_text.cmake
+  COMMENT "Embedding the default scene")
+
+add_library(pbgi_scenes
+  default_scene.cpp
+  gltf_accessor.cpp
+  gltf_loader.cpp
+  scene.cpp
+  tangent_frame.cpp
+  ${cornell_header})
+target_include_directories(pbgi_scenes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(pbgi_scenes PUBLIC pbgi_core TinyGLTF::TinyGLTF)

@@ -1,1 +1,5 @@
-# (filled in by its module)
+# pbgi_shading: the talk's shader and the frame renderer. Depends on core, scenes, raster, gi.
+add_library(pbgi_shading
+  projection.cpp
+  renderer.cpp)
+target_link_libraries(pbgi_shading PUBLIC pbgi_core pbgi_scenes pbgi_raster pbgi_gi)

@@ -1,0 +1,82 @@
+#include "cli/options.h"
+
+#include <charconv>
+#include <cstdlib>
+#include <limits>
+
+#include "core/error.h"
+
+namespace pbgi::cli {
+namespace {
+
+template <typename T>
+T parse_number(const std::string& option, const std::string& text, T lo, T hi) {
+  T value{};
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  bool ok = ec == std::errc() && ptr == end && !text.empty() && value >= lo && value <= hi;
+  if (!ok) {
+    std::string kind = std::numeric_limits<T>::is_integer ? "an integer" : "a number";
+    throw InputError(option + " " + (text.empty() ? "''" : text) + ": must be " + kind + " from " +
+                     std::to_string(lo) + " to " + std::to_string(hi));
+  }
+  return value;
+}
+
+}  // namespace
+
+std::string usage_text() {
+  return "usage: pbgi [SCENE.gltf|SCENE.glb] [options]\n"
+         "Renders a glTF 2.0 scene with point-based global illumination (Bunnell 2010) on the CPU.\n"
+         "With no SCENE, renders the built-in Cornell box.\n"
+         "\n"
+         "  -o, --output FILE     output image, .png (sRGB, 8-bit) or .exr (linear float) [render.png]\n"
+         "  --width N             image width in pixels, 1..16384 [512]\n"
+         "  --height N            image height in pixels, 1..16384 [512]\n"
+         "  --threads N           worker threads, 1..256; 0 = one per hardware thread [0]\n"
+         "  --samples N           target number of PBGI samples, 16..1000000 [4096]\n"
+         "  --iterations N        run exactly N solver iterations (1 = direct light only) [until converged]\n"
+         "  --max-iterations N    cap on iterations when converging [200]\n"
+         "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
+         "  --exposure X          multiply the image by X before encoding [1]\n"
+         "  -h, --help            show this help\n"
+         "\n"
+         "The image is bit-identical for any --threads value. Ends with one summary line on stderr.\n";
+}
+
+Options parse_options(int argc, const char* const* argv) {
+  Options o;
+  bool have_scene = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw InputError(arg + ": needs a value (see --help)");
+      return argv[++i];
+    };
+    if (arg == "-h" || arg == "--help") o.help = true;
+    else if (arg == "-o" || arg == "--output") {
+      o.output = value();
+      if (o.output.empty()) throw InputError(arg + ": the output path is empty");
+    }
+    else if (arg == "--width") o.width = parse_number<int>(arg, value(), 1, kMaxImageSide);
+    else if (arg == "--height") o.height = parse_number<int>(arg, value(), 1, kMaxImageSide);
+    else if (arg == "--threads") o.threads = parse_number<unsigned>(arg, value(), 0, 256);
+    else if (arg == "--samples") o.samples = parse_number<std::size_t>(arg, value(), 16, 1000000);
+    else if (arg == "--iterations") o.iterations = parse_number<int>(arg, value(), 1, 100000);
+    else if (arg == "--max-iterations") o.max_iterations = parse_number<int>(arg, value(), 1, 100000);
+    else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
+    else if (arg == "--exposure") o.exposure = parse_number<float>(arg, value(), 0.0f, 1e9f);
+    else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
+    else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
+    else {
+      o.scene = arg;
+      have_scene = true;
+    }
+  }
+  if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)
+    throw InputError(std::to_string(o.width) + "x" + std::to_string(o.height) + ": more than " +
+                     std::to_string(kMaxImagePixels) + " pixels");
+  return o;
+}
+
+}  // namespace pbgi::cli

@@ -1,0 +1,32 @@
+// The command line of `pbgi` (see usage_text() and the README).
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace pbgi::cli {
+
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
+
+struct Options {
+  std::string scene;                // empty: the embedded default scene
+  std::string output = "render.png";
+  int width = 512;
+  int height = 512;
+  unsigned threads = 0;             // 0: one per hardware thread
+  int iterations = 0;               // 0: iterate until converged
+  int max_iterations = 200;
+  float tolerance = 1e-4f;
+  std::size_t samples = 4096;
+  float exposure = 1.0f;
+  bool help = false;
+};
+
+// Throws InputError with a one-line message for an unknown option, a missing or malformed value,
+// or a value out of range (e.g. "--width 0: must be an integer from 1 to 16384").
+Options parse_options(int argc, const char* const* argv);
+
+std::string usage_text();
+
+}  // namespace pbgi::cli

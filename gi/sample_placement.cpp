@@ -1,0 +1,189 @@
+#include "gi/sample_placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "scenes/tangent_frame.h"
+
+namespace pbgi::gi {
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+float longest_edge(const scenes::Primitive& p) {
+  float longest = 0;
+  for (std::size_t t = 0; t + 2 < p.indices.size(); t += 3)
+    for (int e = 0; e < 3; ++e) {
+      vec3 d = p.positions[p.indices[t + (e + 1) % 3]] - p.positions[p.indices[t + e]];
+      longest = std::max(longest, std::sqrt(glm::dot(d, d)));
+    }
+  return longest;
+}
+
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+std::size_t unique_edge_count(const scenes::Primitive& p) {
+  std::unordered_set<std::uint64_t> edges;
+  for (std::size_t t = 0; t + 2 < p.indices.size(); t += 3)
+    for (int e = 0; e < 3; ++e) edges.insert(edge_key(p.indices[t + e], p.indices[t + (e + 1) % 3]));
+  return edges.size();
+}
+
+// Vertices after splitting into n x n: originals + (n-1) per edge + (n-1)(n-2)/2 per triangle.
+std::size_t refined_vertex_count(std::size_t vertices, std::size_t edges, std::size_t triangles, int n) {
+  std::size_t m = static_cast<std::size_t>(n);
+  return vertices + edges * (m - 1) + triangles * ((m - 1) * (m > 1 ? m - 2 : 0) / 2);
+}
+
+int split_count(float longest, float spacing) {
+  if (!(spacing > 0) || !(longest > spacing)) return 1;
+  double n = std::ceil(static_cast<double>(longest) / spacing);
+  return static_cast<int>(std::min(n, 4096.0));
+}
+
+struct PrimitiveStats {
+  float longest;
+  std::size_t vertices, edges, triangles;
+};
+
+std::size_t total_vertices(const std::vector<PrimitiveStats>& stats, float spacing) {
+  std::size_t total = 0;
+  for (const auto& s : stats) total += refined_vertex_count(s.vertices, s.edges, s.triangles, split_count(s.longest, spacing));
+  return total;
+}
+
+}  // namespace
+
+scenes::Primitive refine_primitive(const scenes::Primitive& in, int n) {
+  scenes::Primitive out;
+  out.name = in.name;
+  out.material = in.material;
+  if (n <= 1) {
+    out = in;
+    return out;
+  }
+  auto add_vertex = [&](vec3 p, vec3 normal, vec4 tangent) {
+    float len = std::sqrt(glm::dot(normal, normal));
+    normal = len > 0 ? normal / len : vec3(0, 0, 1);
+    out.positions.push_back(p);
+    out.normals.push_back(normal);
+    out.tangents.push_back(vec4(scenes::orthonormal_tangent(normal, vec3(tangent)), tangent.w < 0 ? -1.0f : 1.0f));
+    return static_cast<std::uint32_t>(out.positions.size() - 1);
+  };
+  // Original vertices keep their attributes; they are added when first used.
+  std::unordered_map<std::uint32_t, std::uint32_t> corner;
+  // Edge points by (edge, step from the edge's lower vertex index).
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> edge_points;
+  const float inv_n = 1.0f / static_cast<float>(n);
+
+  auto corner_vertex = [&](std::uint32_t v) {
+    auto it = corner.find(v);
+    if (it != corner.end()) return it->second;
+    std::uint32_t id = add_vertex(in.positions[v], in.normals[v], in.tangents[v]);
+    corner.emplace(v, id);
+    return id;
+  };
+  // Point `step` (0..n) along the edge from `from` to `to`, computed from the lower index so
+  // both triangles sharing the edge produce the same bits and the same vertex.
+  auto edge_vertex = [&](std::uint32_t from, std::uint32_t to, int step) {
+    if (step == 0) return corner_vertex(from);
+    if (step == n) return corner_vertex(to);
+    std::uint32_t lo = std::min(from, to), hi = std::max(from, to);
+    int k = from == lo ? step : n - step;
+    auto& points = edge_points[edge_key(lo, hi)];
+    if (points.empty()) {
+      points.resize(n + 1);
+      for (int s = 1; s < n; ++s) {
+        float t = static_cast<float>(s) * inv_n;
+        points[s] = add_vertex(in.positions[lo] + (in.positions[hi] - in.positions[lo]) * t,
+                               in.normals[lo] + (in.normals[hi] - in.normals[lo]) * t,
+                               in.tangents[lo] + (in.tangents[hi] - in.tangents[lo]) * t);
+      }
+    }
+    return points[k];
+  };
+
+  std::vector<std::uint32_t> grid;  // grid[(a, b)] for a + b <= n, row-major by b
+  for (std::size_t t = 0; t + 2 < in.indices.size(); t += 3) {
+    std::uint32_t i0 = in.indices[t], i1 = in.indices[t + 1], i2 = in.indices[t + 2];
+    // Build the triangle's grid of vertices: (a, b) has barycentrics ((n-a-b), a, b) / n.
+    grid.assign(static_cast<std::size_t>(n + 1) * (n + 1), 0);
+    auto at = [&](int a, int b) -> std::uint32_t& { return grid[static_cast<std::size_t>(b) * (n + 1) + a]; };
+    for (int b = 0; b <= n; ++b)
+      for (int a = 0; a + b <= n; ++a) {
+        if (b == 0) at(a, b) = edge_vertex(i0, i1, a);
+        else if (a == 0) at(a, b) = edge_vertex(i0, i2, b);
+        else if (a + b == n) at(a, b) = edge_vertex(i1, i2, b);
+        else {
+          float w1 = a * inv_n, w2 = b * inv_n, w0 = 1.0f - w1 - w2;
+          at(a, b) = add_vertex(in.positions[i0] * w0 + in.positions[i1] * w1 + in.positions[i2] * w2,
+                                in.normals[i0] * w0 + in.normals[i1] * w1 + in.normals[i2] * w2,
+                                in.tangents[i0] * w0 + in.tangents[i1] * w1 + in.tangents[i2] * w2);
+        }
+      }
+    // Emit the n^2 small triangles with the original winding.
+    for (int b = 0; b < n; ++b)
+      for (int a = 0; a + b < n; ++a) {
+        out.indices.insert(out.indices.end(), {at(a, b), at(a + 1, b), at(a, b + 1)});
+        if (a + b + 1 < n) out.indices.insert(out.indices.end(), {at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)});
+      }
+  }
+  return out;
+}
+
+SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples) {
+  SampledScene out;
+  // Choose the spacing: bisect on h for the largest sample count not above the target.
+  std::vector<PrimitiveStats> stats;
+  for (const auto& p : scene.primitives)
+    stats.push_back({longest_edge(p), p.positions.size(), unique_edge_count(p), p.indices.size() / 3});
+  float hi = 0;
+  for (const auto& s : stats) hi = std::max(hi, s.longest);
+  float spacing = hi;  // n = 1 everywhere
+  if (hi > 0 && total_vertices(stats, hi) < target_samples) {
+    float lo = hi / 4096.0f;
+    for (int iteration = 0; iteration < 40; ++iteration) {
+      float mid = 0.5f * (lo + hi);
+      if (total_vertices(stats, mid) > target_samples) lo = mid;
+      else hi = mid;
+    }
+    spacing = hi;
+  }
+  out.spacing = spacing;
+
+  // Refine each primitive and make one sample per refined vertex.
+  for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+    const scenes::Primitive& source = scene.primitives[p];
+    const scenes::Material& material = scene.materials[source.material];
+    scenes::Primitive refined = refine_primitive(source, split_count(stats[p].longest, spacing));
+    std::uint32_t first = static_cast<std::uint32_t>(out.samples.size());
+    out.first_sample.push_back(first);
+    out.samples.resize(first + refined.positions.size());
+    for (std::size_t v = 0; v < refined.positions.size(); ++v) {
+      Sample& s = out.samples[first + v];
+      s.position = refined.positions[v];
+      s.normal = refined.normals[v];
+      s.tangent = vec3(refined.tangents[v]);
+      s.bitangent = glm::cross(s.normal, s.tangent) * refined.tangents[v].w;
+      s.reflectance = material.base_colour * (1.0f - material.metallic);
+      s.emission = material.emission * kPi;
+      s.shadow = 1.0f;
+    }
+    for (std::size_t t = 0; t + 2 < refined.indices.size(); t += 3) {
+      vec3 a = refined.positions[refined.indices[t]], b = refined.positions[refined.indices[t + 1]],
+           c = refined.positions[refined.indices[t + 2]];
+      vec3 n = glm::cross(b - a, c - a);
+      float third_area = std::sqrt(glm::dot(n, n)) * (0.5f / 3.0f);
+      for (int k = 0; k < 3; ++k) out.samples[first + refined.indices[t + k]].area += third_area;
+    }
+    out.primitives.push_back(std::move(refined));
+  }
+  return out;
+}
+
+}  // namespace pbgi::gi

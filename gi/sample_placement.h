@@ -1,0 +1,41 @@
+// Where the samples go (issue 2's placement; proxy meshes and subdivision cages come later).
+//
+// Uniform remeshing: every primitive's triangles are split into n x n smaller triangles
+// (n per primitive, from the primitive's longest edge and a target spacing h), and every vertex
+// of the refined mesh is one sample. The refined mesh is also what gets rendered, so sample i
+// is exactly vertex i of the render mesh and "per-vertex results interpolated across triangles"
+// needs no lookup. h is chosen so the sample count comes close to (and not above) a target.
+//
+// Refinement is watertight within a primitive: points on an edge shared by two triangles are
+// computed once from the edge's end points in a canonical order and welded by topology, so the
+// rasterizer sees shared vertices, not T-junctions. Primitives are refined independently.
+//
+// Per sample (pbgi.md section 1): position and frame from the interpolated vertex attributes;
+// area = sum over adjacent refined triangles of area / 3; reflectance = the material's diffuse
+// albedo base_colour * (1 - metallic); emission = pi * emitted radiance (radiant exitance of a
+// Lambertian emitter); shadow intensity 1.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "gi/sample.h"
+#include "scenes/scene.h"
+
+namespace pbgi::gi {
+
+struct SampledScene {
+  // Refined copies of the scene's primitives, in the scene's order. Vertex v of primitive p is
+  // sample first_sample[p] + v.
+  std::vector<scenes::Primitive> primitives;
+  std::vector<std::uint32_t> first_sample;
+  std::vector<Sample> samples;
+  float spacing = 0;  // the target edge length h used
+};
+
+SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples);
+
+// The refinement alone: each triangle split into n x n (n >= 1).
+scenes::Primitive refine_primitive(const scenes::Primitive& primitive, int n);
+
+}  // namespace pbgi::gi

@@ -1,0 +1,70 @@
+// A scene as the renderer consumes it: triangle primitives already in world space, their
+// materials, and at most one camera. Loaders (scenes/gltf_loader.h) flatten the glTF node
+// hierarchy into this form.
+//
+// Conventions: world space is glTF's (right-handed, +y up, metres). Triangles are wound
+// counter-clockwise seen from their front. Normals and tangents are unit length; tangent.w is
+// the bitangent sign (bitangent = cross(normal, tangent.xyz) * tangent.w), as in glTF.
+// Colours are linear RGB; emission is radiance (the glTF emissive factor times
+// KHR_materials_emissive_strength).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+
+namespace pbgi::scenes {
+
+struct Material {
+  std::string name;
+  vec3 base_colour{1.0f};  // glTF baseColorFactor (rgb)
+  float metallic = 1.0f;   // glTF defaults
+  float roughness = 1.0f;
+  vec3 emission{0.0f};     // radiance
+  bool double_sided = false;
+};
+
+struct Primitive {
+  std::string name;  // where it came from, for messages: "meshes[3].primitives[0]"
+  std::vector<vec3> positions;
+  std::vector<vec3> normals;
+  std::vector<vec4> tangents;
+  std::vector<std::uint32_t> indices;  // three per triangle
+  std::uint32_t material = 0;          // index into Scene::materials
+};
+
+struct Camera {
+  enum class Type { Perspective, Orthographic };
+  Type type = Type::Perspective;
+  std::string name;
+  float yfov = 0.6860f;     // radians (perspective)
+  float xmag = 1, ymag = 1;  // half extents (orthographic)
+  float znear = 0.01f;
+  float zfar = 0.0f;        // 0: infinite (perspective only)
+  mat4 camera_to_world{1.0f};  // rigid: looks along its local -z with +y up
+};
+
+struct Bounds {
+  vec3 lo{0.0f}, hi{0.0f};
+  bool empty = true;
+  void extend(const vec3& p);
+};
+
+struct Scene {
+  std::string source;  // the file it came from, for messages
+  std::vector<Primitive> primitives;
+  std::vector<Material> materials;
+  std::optional<Camera> camera;
+
+  Bounds bounds() const;
+  std::size_t triangle_count() const;
+};
+
+// A camera that frames `bounds` from the +z side looking along -z, with the default scene's
+// field of view; used when a file has no camera.
+Camera framing_camera(const Bounds& bounds, float aspect);
+
+}  // namespace pbgi::scenes

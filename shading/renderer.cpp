@@ -1,0 +1,136 @@
+#include "shading/renderer.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "gi/sample_placement.h"
+#include "raster/rasterizer.h"
+#include "shading/material_model.h"
+#include "shading/projection.h"
+#include "shading/shader.h"
+
+namespace pbgi::shading {
+namespace {
+
+constexpr float kInvPi = 0.318309886183790671538f;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Everything the pixel shader reads, concatenated over primitives; vertex i is sample i.
+struct VertexStream {
+  std::vector<vec3> positions, normals;
+  std::vector<vec4> tangents;
+  std::vector<gi::SampleIrradiance> irradiance;  // ir / pi: radiance off a white Lambertian surface
+  std::vector<std::uint32_t> indices;             // global vertex ids, three per triangle
+  std::vector<std::uint32_t> triangle_material;
+  std::vector<vec4> clip;
+};
+
+VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult& solution, const mat4& world_to_clip) {
+  VertexStream s;
+  for (std::size_t p = 0; p < sampled.primitives.size(); ++p) {
+    const scenes::Primitive& prim = sampled.primitives[p];
+    std::uint32_t base = sampled.first_sample[p];
+    s.positions.insert(s.positions.end(), prim.positions.begin(), prim.positions.end());
+    s.normals.insert(s.normals.end(), prim.normals.begin(), prim.normals.end());
+    s.tangents.insert(s.tangents.end(), prim.tangents.begin(), prim.tangents.end());
+    for (std::uint32_t index : prim.indices) s.indices.push_back(base + index);
+    s.triangle_material.insert(s.triangle_material.end(), prim.indices.size() / 3, prim.material);
+  }
+  s.irradiance.resize(solution.irradiance.size());
+  for (std::size_t i = 0; i < s.irradiance.size(); ++i)
+    for (int k = 0; k < 3; ++k) s.irradiance[i].ir[k] = solution.irradiance[i].ir[k] * kInvPi;
+  s.clip.resize(s.positions.size());
+  for (std::size_t i = 0; i < s.positions.size(); ++i) s.clip[i] = world_to_clip * vec4(s.positions[i], 1.0f);
+  return s;
+}
+
+vec3 normalized(const vec3& v) {
+  float len2 = glm::dot(v, v);
+  return len2 > 0 ? v / std::sqrt(len2) : v;
+}
+
+}  // namespace
+
+RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, const RenderSettings& settings,
+                    ThreadPool& pool) {
+  RenderResult result;
+  RenderStats& stats = result.stats;
+
+  // Place samples and solve.
+  auto start = std::chrono::steady_clock::now();
+  gi::SampledScene sampled = gi::place_samples(scene, settings.target_samples);
+  stats.placement_seconds = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  gi::SolveResult solution = gi::solve(sampled.samples, settings.solve, pool);
+  stats.solve_seconds = seconds_since(start);
+  stats.samples = sampled.samples.size();
+  stats.iterations = solution.stats.iterations;
+  stats.residual = solution.stats.residual;
+
+  // Build the vertex stream and the draws.
+  start = std::chrono::steady_clock::now();
+  float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
+  Projection projection = make_projection(camera, aspect);
+  VertexStream stream = build_stream(sampled, solution, projection.world_to_clip);
+  stats.triangles = stream.indices.size() / 3;
+  std::vector<raster::DrawCall> draws;
+  std::size_t offset = 0;
+  for (const auto& prim : sampled.primitives) {
+    raster::DrawCall draw;
+    draw.clip_positions = stream.clip;
+    draw.indices = std::span<const std::uint32_t>(stream.indices).subspan(offset, prim.indices.size());
+    draw.double_sided = scene.materials[prim.material].double_sided;
+    draws.push_back(draw);
+    offset += prim.indices.size();
+  }
+  std::vector<ShadingMaterial> materials;
+  for (const auto& m : scene.materials) materials.push_back(shading_material(m));
+
+  // Rasterize and shade each tile.
+  result.image = Image(settings.width, settings.height);
+  Image& image = result.image;
+  const vec3 ic = flat_irradiance_coefficients();
+  auto shade_tile = [&](const raster::TileView& tile, unsigned) {
+    for (int y = 0; y < tile.height; ++y)
+      for (int x = 0; x < tile.width; ++x) {
+        const raster::Fragment& f = tile.fragments[y * tile.stride + x];
+        vec3& pixel = image.at(tile.x0 + x, tile.y0 + y);
+        if (f.triangle == raster::kNoTriangle) {
+          pixel = vec3(0.0f);
+          continue;
+        }
+        const std::uint32_t* v = &stream.indices[3 * static_cast<std::size_t>(f.triangle)];
+        auto lerp3 = [&](const std::vector<vec3>& a) { return a[v[0]] * f.b[0] + a[v[1]] * f.b[1] + a[v[2]] * f.b[2]; };
+        vec3 position = lerp3(stream.positions);
+        vec3 normal = normalized(lerp3(stream.normals));
+        vec4 t4 = stream.tangents[v[0]] * f.b[0] + stream.tangents[v[1]] * f.b[1] + stream.tangents[v[2]] * f.b[2];
+        float handedness = stream.tangents[v[0]].w < 0 ? -1.0f : 1.0f;
+        if (!f.front_facing) normal = -normal;  // the back of a double-sided surface
+        SurfaceFrame frame;
+        frame.normal = normal;
+        frame.tangent = normalized(vec3(t4) - normal * glm::dot(normal, vec3(t4)));
+        frame.bitangent = glm::cross(normal, frame.tangent) * handedness;
+        vec3 ir[3];
+        for (int k = 0; k < 3; ++k)
+          ir[k] = stream.irradiance[v[0]].ir[k] * f.b[0] + stream.irradiance[v[1]].ir[k] * f.b[1] +
+                  stream.irradiance[v[2]].ir[k] * f.b[2];
+        vec3 view = projection.orthographic ? -projection.forward : normalized(projection.eye - position);
+        std::uint32_t material = stream.triangle_material[f.triangle];
+        vec3 radiance = shade(frame, view, ir, ic, materials[material]) + scene.materials[material].emission;
+        pixel = radiance * settings.exposure;
+      }
+  };
+  raster::RasterOptions options;
+  options.width = settings.width;
+  options.height = settings.height;
+  options.tile_size = settings.tile_size;
+  raster::TileRasterizer rasterizer;
+  rasterizer.render(draws, options, pool, shade_tile);
+  stats.raster_seconds = seconds_since(start);
+  return result;
+}
+
+}  // namespace pbgi::shading

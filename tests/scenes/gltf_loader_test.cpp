@@ -1,0 +1,131 @@
+// The glTF loader on real files and on broken ones: broken input gives one InputError that names
+// the file and the element, never a crash.
+#include "scenes/gltf_loader.h"
+
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+using namespace pbgi;
+
+namespace {
+
+const std::string kAssets = PBGI_SOURCE_DIR "/../shared/assets";
+void ignore(const std::string&) {}
+
+// A one-triangle glTF whose buffer is a data URI; `patch` edits the JSON text before loading.
+std::string triangle_gltf(const std::string& positions_b64 = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA",
+                          const std::string& extra_top_level = "") {
+  return std::string("{\"asset\":{\"version\":\"2.0\"},") + extra_top_level +
+         "\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],"
+         "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0}}]}],"
+         "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\","
+         "\"min\":[0,0,0],\"max\":[1,1,0]}],"
+         "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}],"
+         "\"buffers\":[{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64," +
+         positions_b64 + "\"}]}";
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    scenes::load_gltf_text(text, "broken.gltf", "", ignore);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("glTF loader: a minimal triangle loads, gets flat normals and a tangent frame") {
+  scenes::Scene scene = scenes::load_gltf_text(triangle_gltf(), "tri.gltf", "", ignore);
+  REQUIRE(scene.primitives.size() == 1);
+  const auto& p = scene.primitives[0];
+  CHECK(p.indices.size() == 3);
+  REQUIRE(p.normals.size() == 3);
+  CHECK(p.normals[0].z == doctest::Approx(1.0f));
+  CHECK(glm::dot(vec3(p.tangents[0]), p.normals[0]) == doctest::Approx(0.0f));
+  CHECK(!scene.camera);
+}
+
+TEST_CASE("glTF loader: the Khronos Box (external .bin, node matrix) and the Bevy Cornell box load") {
+  scenes::Scene box = scenes::load_gltf_file(kAssets + "/khronos/Box/glTF/Box.gltf", ignore);
+  CHECK(box.triangle_count() == 12);
+  // Box.gltf's root node rotates y-up to z-up and back: the bounds stay a unit cube.
+  scenes::Bounds b = box.bounds();
+  CHECK(b.hi.x - b.lo.x == doctest::Approx(1.0f));
+  scenes::Scene glb = scenes::load_gltf_file(kAssets + "/khronos/Box/glTF-Binary/Box.glb", ignore);
+  CHECK(glb.triangle_count() == 12);
+  scenes::Scene bevy = scenes::load_gltf_file(kAssets + "/cornell/bevy/CornellBox.glb", ignore);
+  CHECK(bevy.triangle_count() == 36);
+  CHECK(!bevy.camera);
+  bool has_light = false;
+  for (const auto& m : bevy.materials) has_light |= m.emission.x == doctest::Approx(100.0f);
+  CHECK(has_light);  // emissiveFactor 1 x KHR_materials_emissive_strength 100
+}
+
+TEST_CASE("glTF loader: broken files give one error naming the file and the element") {
+  SUBCASE("missing file") {
+    CHECK_THROWS_WITH_AS(scenes::load_gltf_file("/nonexistent/scene.gltf", ignore),
+                         doctest::Contains("/nonexistent/scene.gltf: no such file"), InputError);
+  }
+  SUBCASE("truncated JSON") {
+    std::string text = triangle_gltf();
+    std::string e = error_of(text.substr(0, text.size() / 2));
+    CHECK(e.find("broken.gltf") == 0);
+  }
+  SUBCASE("not JSON at all") { CHECK(error_of("this is not glTF").find("broken.gltf") == 0); }
+  SUBCASE("buffer too short for its view") {
+    std::string text = triangle_gltf("AAAAAAAAAAAAAAAA");  // 12 bytes, byteLength says 36
+    CHECK(!error_of(text).empty());
+  }
+  SUBCASE("accessor larger than its buffer view") {
+    std::string text = triangle_gltf();
+    text.replace(text.find("\"count\":3"), 9, "\"count\":4");
+    CHECK(error_of(text).find("accessors[0]") != std::string::npos);
+  }
+  SUBCASE("index out of range") {
+    // Indices 0, 1, 9 (unsigned shorts, base64 "AAABAAkA") for a 3-vertex triangle.
+    std::string text = triangle_gltf();
+    auto replace = [&](const std::string& from, const std::string& to) {
+      REQUIRE(text.find(from) != std::string::npos);
+      text.replace(text.find(from), from.size(), to);
+    };
+    replace("{\"POSITION\":0}", "{\"POSITION\":0},\"indices\":1");
+    replace("\"max\":[1,1,0]}", "\"max\":[1,1,0]},{\"bufferView\":1,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}");
+    replace("{\"buffer\":0,\"byteLength\":36}", "{\"buffer\":0,\"byteLength\":36},{\"buffer\":1,\"byteLength\":6}");
+    text.insert(text.rfind("]}"), ",{\"byteLength\":6,\"uri\":\"data:application/octet-stream;base64,AAABAAkA\"}");
+    std::string e = error_of(text);
+    CHECK(e.find("meshes[0].primitives[0]") != std::string::npos);
+    CHECK(e.find("index 9") != std::string::npos);
+  }
+  SUBCASE("NaN position") {
+    // The first x is 0x7fc00000 (a quiet NaN).
+    std::string e = error_of(triangle_gltf("AADAfwAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"));
+    CHECK(e.find("accessors[0]") != std::string::npos);
+    CHECK(e.find("not a finite number") != std::string::npos);
+  }
+  SUBCASE("unknown required extension") {
+    std::string e = error_of(triangle_gltf("AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA",
+                                           "\"extensionsRequired\":[\"EXT_made_up\"],\"extensionsUsed\":[\"EXT_made_up\"],"));
+    CHECK(e.find("EXT_made_up") != std::string::npos);
+  }
+}
+
+TEST_CASE("glTF loader: a truncated GLB file is an error, not a crash") {
+  std::ifstream in(kAssets + "/khronos/Box/glTF-Binary/Box.glb", std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(bytes.size() > 100);
+  std::string path = PBGI_BINARY_DIR "/truncated_box.glb";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  }
+  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore), doctest::Contains("truncated_box.glb"), InputError);
+  std::remove(path.c_str());
+}

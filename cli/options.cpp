@@ -34,7 +34,7 @@ std::string usage_text() {
          "  --width N             image width in pixels, 1..16384 [512]\n"
          "  --height N            image height in pixels, 1..16384 [512]\n"
          "  --threads N           worker threads, 1..256; 0 = one per hardware thread [0]\n"
-         "  --samples N           target number of PBGI samples, 16..1000000 [4096]\n"
+         "  --samples N           target number of PBGI samples, 16..200000 [4096]; the solve costs O(N^2)\n"
          "  --iterations N        run exactly N solver iterations (1 = direct light only) [until converged]\n"
          "  --max-iterations N    cap on iterations when converging [200]\n"
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
@@ -61,7 +61,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--width") o.width = parse_number<int>(arg, value(), 1, kMaxImageSide);
     else if (arg == "--height") o.height = parse_number<int>(arg, value(), 1, kMaxImageSide);
     else if (arg == "--threads") o.threads = parse_number<unsigned>(arg, value(), 0, 256);
-    else if (arg == "--samples") o.samples = parse_number<std::size_t>(arg, value(), 16, 1000000);
+    else if (arg == "--samples") o.samples = parse_number<std::size_t>(arg, value(), 16, 200000);
     else if (arg == "--iterations") o.iterations = parse_number<int>(arg, value(), 1, 100000);
     else if (arg == "--max-iterations") o.max_iterations = parse_number<int>(arg, value(), 1, 100000);
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);

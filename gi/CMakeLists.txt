@@ -1,1 +1,6 @@
-# (filled in by its module)
+# pbgi_gi: PBGI samples, their placement on a scene, and the solver. Depends on core and scenes.
+add_library(pbgi_gi
+  sample_placement.cpp
+  solver.cpp
+)
+target_link_libraries(pbgi_gi PUBLIC pbgi_core pbgi_scenes)

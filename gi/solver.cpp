@@ -1,0 +1,296 @@
+// Brute-force Jacobi solve of Bunnell's negative-light PBGI equations (see gi/solver.h).
+//
+// Inner loop. For receiver i and emitter j, with v = p_j - p_i left unnormalised (|v| = r), the
+// products of gi/solver.h need no square root:
+//     g_ij c_i = A_j cos_j c_i / (pi r2 + A_j) = a_j (|n_j.v|)(n_i.v) / (r2 (r2 + a_j)),
+//     g_ij (u_k . v_hat) = a_j (|n_j.v|)(u_k.v) / (r2 (r2 + a_j)),        a_j = A_j / pi,
+// so per pair one division gives the common factor f = |n_j.v| / (r2 (r2 + a_j)), and the
+// receiver accumulates, per colour channel, S0 = sum a_j B_j f (n_i.v), St = sum a_j B_j f (t_i.v)
+// and Sb = sum a_j B_j f (b_i.v). Then ir_k = S0 + cos(phi_k) St + sin(phi_k) Sb.
+// a_j B+_j and a_j B-_j are computed once per iteration.
+//
+// Vectorisation and determinism. Emitters are stored as structure-of-arrays blocks of kLanes = 8
+// floats and processed with GCC/Clang vector extensions: element-wise IEEE + - * / and compares,
+// which round identically on every ISA (no FMA: -ffp-contract=off). Lane l of each accumulator
+// sums emitters j = l mod 8 in index order; the lanes are then reduced in a fixed tree. The
+// order of every addition depends only on the sample indices, never on the thread count or the
+// kernel's vector width (4-wide SSE2, or 8-wide AVX2 when the CPU has it: the 8 lanes need 18
+// SSE registers for the accumulators alone, so the 4-wide kernel makes two passes).
+#include "gi/solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+
+#include "core/error.h"
+#include "gi/form_factor.h"
+
+namespace pbgi::gi {
+namespace {
+
+// Emitters are stored in blocks of kLanes; lane l of every accumulator sums the emitters
+// j = l (mod kLanes) in index order. kLanes is part of the result's definition; the kernel's
+// vector width (4 or 8 floats, see gather_lanes) is not.
+constexpr std::size_t kLanes = 8;
+
+struct Block {
+  alignas(32) float v[kLanes];
+};
+
+// Receivers per parallel_for index: each index owns (writes) exactly these samples.
+constexpr std::size_t kReceiverBlock = 32;
+
+// Emitter side, structure of arrays in blocks of kLanes, padded with inert emitters (zero area,
+// normal and radiance, placed at the last sample's position so that r2 stays finite).
+struct Emitters {
+  std::size_t blocks = 0;
+  std::vector<Block> px, py, pz, nx, ny, nz, a;  // a = A / pi; fixed during the solve
+  std::vector<Block> front[3], back[3];          // a B+ and a B- per colour channel, per iteration
+
+  explicit Emitters(std::span<const Sample> samples) {
+    const std::size_t n = samples.size();
+    blocks = (n + kLanes - 1) / kLanes;
+    for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &a}) v->assign(blocks, Block{});
+    for (int c = 0; c < 3; ++c) {
+      front[c].assign(blocks, Block{});
+      back[c].assign(blocks, Block{});
+    }
+    for (std::size_t j = 0; j < blocks * kLanes; ++j) {
+      const std::size_t b = j / kLanes, l = j % kLanes;
+      const Sample& s = samples[std::min(j, n - 1)];
+      px[b].v[l] = s.position.x;
+      py[b].v[l] = s.position.y;
+      pz[b].v[l] = s.position.z;
+      if (j >= n) continue;
+      nx[b].v[l] = s.normal.x;
+      ny[b].v[l] = s.normal.y;
+      nz[b].v[l] = s.normal.z;
+      a[b].v[l] = s.area / kPiF;
+    }
+  }
+
+  // B+_j = E_j + rho_j R_j, B-_j = -s_j R_j, each scaled by a_j.
+  void set_radiance(std::span<const Sample> samples, std::span<const SampleIrradiance> current) {
+    for (std::size_t j = 0; j < samples.size(); ++j) {
+      const std::size_t b = j / kLanes, l = j % kLanes;
+      const Sample& s = samples[j];
+      const vec3 r = received_along_normal(current[j]);
+      const vec3 bp = s.emission + s.reflectance * r;
+      const vec3 bm = -s.shadow * r;
+      const float aj = a[b].v[l];
+      for (int c = 0; c < 3; ++c) {
+        front[c][b].v[l] = aj * bp[c];
+        back[c][b].v[l] = aj * bm[c];
+      }
+    }
+  }
+};
+
+// Per-lane partial sums of one receiver: S0, St, Sb for each colour channel.
+struct LaneSums {
+  float s0[3][kLanes], st[3][kLanes], sb[3][kLanes];
+};
+
+// Vector types for the two kernel widths. may_alias: the kernel loads them straight from the
+// Block float arrays, as the SSE/AVX intrinsic types do.
+struct Width4 {
+  static constexpr int W = 4;
+  typedef float V __attribute__((vector_size(16), may_alias));
+  typedef int M __attribute__((vector_size(16), may_alias));  // lanes all 0 or all 1 bits
+};
+struct Width8 {
+  static constexpr int W = 8;
+  typedef float V __attribute__((vector_size(32), may_alias));
+  typedef int M __attribute__((vector_size(32), may_alias));
+};
+
+// The inner loop over all emitters for one receiver, W floats per vector. With W < kLanes it
+// makes kLanes / W passes, pass h covering lanes [h W, (h + 1) W) of every block, so each lane
+// sums the same emitters in the same order as with W = kLanes. Written without helper
+// functions so that no vector type crosses a function boundary (ABI differs between ISAs).
+template <class Width>
+[[gnu::always_inline]] inline void gather_lanes(const Sample& receiver, const Emitters& em,
+                                                LaneSums& out) {
+  constexpr int W = Width::W;
+  using V = typename Width::V;
+  using M = typename Width::M;
+#define PBGI_LOAD(array) (*reinterpret_cast<const V*>((array)[b].v + h * W))
+  const V zero = {};
+  const V pix = zero + receiver.position.x, piy = zero + receiver.position.y,
+          piz = zero + receiver.position.z;
+  const V nix = zero + receiver.normal.x, niy = zero + receiver.normal.y,
+          niz = zero + receiver.normal.z;
+  const V tix = zero + receiver.tangent.x, tiy = zero + receiver.tangent.y,
+          tiz = zero + receiver.tangent.z;
+  const V bix = zero + receiver.bitangent.x, biy = zero + receiver.bitangent.y,
+          biz = zero + receiver.bitangent.z;
+
+  for (std::size_t h = 0; h < kLanes / W; ++h) {
+    V s0[3] = {zero, zero, zero}, st[3] = {zero, zero, zero}, sb[3] = {zero, zero, zero};
+    for (std::size_t b = 0; b < em.blocks; ++b) {
+      // Unnormalised direction to the emitter and the cosines it makes, times r
+      const V vx = PBGI_LOAD(em.px) - pix, vy = PBGI_LOAD(em.py) - piy,
+              vz = PBGI_LOAD(em.pz) - piz;
+      const V r2 = (vx * vx + vy * vy) + vz * vz;
+      const V ci = (nix * vx + niy * vy) + niz * vz;
+      const V ti = (tix * vx + tiy * vy) + tiz * vz;
+      const V bi = (bix * vx + biy * vy) + biz * vz;
+      const V cj = (PBGI_LOAD(em.nx) * vx + PBGI_LOAD(em.ny) * vy) + PBGI_LOAD(em.nz) * vz;
+      // j's front faces i when n_j . v < 0: it sends B+, otherwise its back sends B-
+      const M faces_receiver = cj < zero;
+      const V cos_j = (V)((M)cj & 0x7fffffff);
+      // Common factor; the receiver keeps only its front hemisphere (this also drops r2 == 0)
+      const V f_all = cos_j / (r2 * (r2 + PBGI_LOAD(em.a)));
+      const V f = (V)((ci > zero) & (M)f_all);
+      for (int c = 0; c < 3; ++c) {
+        const M radiance = (faces_receiver & (M)PBGI_LOAD(em.front[c])) |
+                           (~faces_receiver & (M)PBGI_LOAD(em.back[c]));
+        const V w = (V)radiance * f;
+        s0[c] += w * ci;
+        st[c] += w * ti;
+        sb[c] += w * bi;
+      }
+    }
+    for (int c = 0; c < 3; ++c)
+      for (int l = 0; l < W; ++l) {
+        out.s0[c][h * W + l] = s0[c][l];
+        out.st[c][h * W + l] = st[c][l];
+        out.sb[c][h * W + l] = sb[c][l];
+      }
+  }
+#undef PBGI_LOAD
+}
+
+// Two builds of the kernel: 4-wide for any x86-64 (SSE2) or other target, 8-wide compiled for
+// AVX2 and picked at run time when the CPU has it. Both use only IEEE + - * / and bit
+// operations (no FMA: -ffp-contract=off, and "avx2" does not enable FMA), so they produce the
+// same bits; tests/gi/solver_test.cpp checks that.
+void gather_lanes_4(const Sample& receiver, const Emitters& em, LaneSums& out) {
+  gather_lanes<Width4>(receiver, em, out);
+}
+#if defined(__x86_64__) || defined(__i386__)
+#define PBGI_GI_HAVE_AVX2_KERNEL 1
+[[gnu::target("avx2")]] void gather_lanes_8(const Sample& receiver, const Emitters& em,
+                                            LaneSums& out) {
+  gather_lanes<Width8>(receiver, em, out);
+}
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+#else
+#define PBGI_GI_HAVE_AVX2_KERNEL 0
+#endif
+
+// Fixed-order reduction of one accumulator's lanes.
+inline float reduce_lanes(const float (&x)[kLanes]) {
+  static_assert(kLanes == 8, "reduce_lanes is written for 8 lanes");
+  return ((x[0] + x[1]) + (x[2] + x[3])) + ((x[4] + x[5]) + (x[6] + x[7]));
+}
+
+using GatherKernel = void (*)(const Sample&, const Emitters&, LaneSums&);
+
+GatherKernel pick_kernel(int vector_width) {
+#if PBGI_GI_HAVE_AVX2_KERNEL
+  if (vector_width == 8 || (vector_width == 0 && cpu_has_avx2())) {
+    PBGI_ASSERT(cpu_has_avx2());
+    return gather_lanes_8;
+  }
+#endif
+  PBGI_ASSERT(vector_width == 0 || vector_width == 4);
+  return gather_lanes_4;
+}
+
+// Gathers the three irradiance values of one receiver from all emitters (undamped).
+SampleIrradiance gather(const Sample& receiver, const Emitters& em, GatherKernel kernel) {
+  LaneSums sums;
+  kernel(receiver, em, sums);
+  // Reduce the lanes in a fixed order and form ir_k = S0 + cos(phi_k) St + sin(phi_k) Sb
+  SampleIrradiance out;
+  for (int c = 0; c < 3; ++c) {
+    const float e0 = reduce_lanes(sums.s0[c]), et = reduce_lanes(sums.st[c]),
+                eb = reduce_lanes(sums.sb[c]);
+    for (int k = 0; k < 3; ++k) out.ir[k][c] = e0 + (kBasisCos[k] * et + kBasisSin[k] * eb);
+  }
+  return out;
+}
+
+struct BlockStats {
+  float max_change = 0;
+  float max_value = 0;
+};
+
+}  // namespace
+
+SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, ThreadPool& pool,
+                  const IterationCallback& on_iteration, std::span<const SampleIrradiance> initial) {
+  const auto start = std::chrono::steady_clock::now();
+  PBGI_ASSERT(options.damping > 0.0f && options.damping <= 1.0f);
+  PBGI_ASSERT(initial.empty() || initial.size() == samples.size());
+
+  const std::size_t n = samples.size();
+  SolveResult result;
+  result.irradiance.assign(n, SampleIrradiance{});
+  if (!initial.empty()) std::copy(initial.begin(), initial.end(), result.irradiance.begin());
+  if (n == 0) return result;
+
+  // Copy the emitter geometry into vector-friendly blocks
+  Emitters emitters(samples);
+  std::vector<SampleIrradiance> gathered(n);
+  const std::size_t receiver_blocks = (n + kReceiverBlock - 1) / kReceiverBlock;
+  std::vector<BlockStats> block_stats(receiver_blocks);
+  const int iterations =
+      options.fixed_iterations > 0 ? options.fixed_iterations : std::max(1, options.max_iterations);
+  const float w = options.damping;
+  const GatherKernel kernel = pick_kernel(options.vector_width);
+
+  for (int iteration = 1; iteration <= iterations; ++iteration) {
+    // Emitted light from the previous iteration's irradiance
+    std::vector<SampleIrradiance>& current = result.irradiance;
+    emitters.set_radiance(samples, current);
+
+    // Gather for every receiver, one writer per block; measure the change per block
+    pool.parallel_for(receiver_blocks, [&](std::size_t block, unsigned) {
+      BlockStats st;
+      const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
+      for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
+        gathered[i] = gather(samples[i], emitters, kernel);
+        for (int k = 0; k < 3; ++k)
+          for (int c = 0; c < 3; ++c) {
+            const float value = gathered[i].ir[k][c];
+            st.max_change = std::max(st.max_change, std::fabs(value - current[i].ir[k][c]));
+            st.max_value = std::max(st.max_value, std::fabs(value));
+          }
+      }
+      block_stats[block] = st;
+    });
+
+    // Residual, reduced over blocks in index order
+    BlockStats total;
+    for (const BlockStats& st : block_stats) {
+      total.max_change = std::max(total.max_change, st.max_change);
+      total.max_value = std::max(total.max_value, st.max_value);
+    }
+    result.stats.iterations = iteration;
+    result.stats.residual = total.max_change / std::max(total.max_value, 1e-30f);
+
+    // Damped update: stored = w new + (1 - w) old
+    if (w == 1.0f) {
+      current.swap(gathered);
+    } else {
+      for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 3; ++k)
+          current[i].ir[k] = w * gathered[i].ir[k] + (1.0f - w) * current[i].ir[k];
+    }
+    if (on_iteration) on_iteration(iteration, current);
+    if (options.fixed_iterations <= 0 && result.stats.residual < options.tolerance) break;
+  }
+
+  result.stats.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace pbgi::gi

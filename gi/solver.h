@@ -1,0 +1,91 @@
+// The brute-force PBGI solver: every sample gathers from every other sample, O(n^2) per iteration.
+//
+// Conventions (Bunnell 2010, slide 10; GPU Gems 2 ch. 14 for the transfer):
+//  - Units. B, the light leaving a sample, is radiant exitance; R, the light a sample receives,
+//    is irradiance; E (Sample::emission) is radiant exitance. All W/m^2 (or power per scene
+//    unit^2). The solver is scale-free: multiplying every length by k leaves B and R unchanged.
+//  - Per sample j, with R_j its irradiance along its normal:
+//        B+_j = E_j + rho_j R_j      emitted forward, from the side n_j points to;
+//        B-_j = -s_j R_j             negative light emitted backward: the shadow it casts.
+//  - Transfer from j to receiver i (visibility ignored). v = p_j - p_i, r2 = v.v, v_hat = v/|v|.
+//    Pairs with j == i or r2 == 0 are skipped. The receiver gathers only from its front
+//    hemisphere: c_i = n_i . v_hat, skipped if c_i <= 0. With c_j = n_j . v_hat: if c_j < 0, j's
+//    front faces i and B = B+_j, cos_j = -c_j; otherwise B = B-_j, cos_j = c_j. Then
+//        g_ij = A_j cos_j / (pi r2 + A_j)                       (gi/form_factor.h)
+//        E_n,i += B g_ij c_i                                     (irradiance along n_i)
+//        ir_k,i += B g_ij sqrt(2) (d_k . v_hat) = B g_ij (c_i + u_k . v_hat)
+//    for the three tangent-space directions d_k of gi/irradiance_basis.h (45 degrees from the
+//    normal, azimuths 0/120/240 degrees). The receiver cosine in ir_k is NOT clamped, so:
+//        (ir_1 + ir_2 + ir_3) / 3 = E_n exactly (up to rounding), and what a sample re-emits is
+//        R_j = received_along_normal(ir_j) = that average.
+//    ir_k may be negative (negative light, or an unclamped cosine at a grazing emitter).
+//  - Iteration: Jacobi. R starts at 0, or at a caller-supplied previous result (frame-to-frame
+//    coherence, slide 22). Iteration n computes every receiver's new values from B computed
+//    from iteration n-1's values, so iteration 1 from R = 0 is direct light from emitters only,
+//    iteration 2 adds the first bounce and the first shadows, and so on (slides 11-16).
+//    Damping w: stored = w * new + (1 - w) * old (w = 1: plain Jacobi). Negative light makes
+//    plain Jacobi oscillate in closed scenes (shadows overshoot, then the negative light of
+//    under-lit surfaces overshoots back; tests/gi/solver_test.cpp "Damping"); it still converges
+//    there, and w = 0.6 removes the oscillation at the cost of more iterations.
+//  - Residual of an iteration: max over samples, k and colour channels of |new - old| (new =
+//    undamped, so the residual measures the fixed-point equation and is comparable across
+//    damping factors), divided by max(max |new| over everything, 1e-30).
+//  - Sample order: results are indexed like the input samples.
+//  - Determinism: bit-identical results for any thread count (one writer per sample, emitters
+//    summed in index order into 8 fixed lanes reduced in a fixed order). The lane count is part
+//    of the result: changing kLanes in solver.cpp changes the last bits.
+//  - Range: r2 * (r2 + A/pi) is formed in float, so distances between samples should stay within
+//    about 1e-9 .. 1e9 scene units.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "core/math.h"
+#include "core/thread_pool.h"
+#include "gi/irradiance_basis.h"
+#include "gi/sample.h"
+
+namespace pbgi::gi {
+
+struct SampleIrradiance {
+  vec3 ir[3];  // W/m^2 along d_1, d_2, d_3 (times sqrt(2), see above)
+};
+
+struct SolveOptions {
+  int fixed_iterations = 0;  // > 0: run exactly this many iterations (teaching, slides 11-16)
+  int max_iterations = 200;  // otherwise iterate until residual < tolerance or this count
+  float tolerance = 1e-4f;
+  float damping = 1.0f;  // w in (0, 1]
+  // Inner-loop kernel: 0 picks the fastest the CPU supports; 4 forces the SSE2/generic kernel,
+  // 8 the AVX2 one (x86 CPUs with AVX2 only). The results are bit-identical for every value;
+  // 8 is ~2.2x faster than 4 (0.87 vs 1.9 ns per sample pair per thread, bench/solve_bench.cpp).
+  int vector_width = 0;
+};
+
+struct SolveStats {
+  int iterations = 0;
+  float residual = 0;  // of the last iteration
+  double seconds = 0;  // wall time of the whole solve
+};
+
+struct SolveResult {
+  std::vector<SampleIrradiance> irradiance;
+  SolveStats stats;
+};
+
+using IterationCallback = std::function<void(int iteration, std::span<const SampleIrradiance>)>;
+
+// Solves for every sample's three irradiance values. on_iteration(n, current) is called after
+// each iteration n = 1, 2, ... if set. initial, if not empty, must have one entry per sample.
+SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, ThreadPool& pool,
+                  const IterationCallback& on_iteration = {},
+                  std::span<const SampleIrradiance> initial = {});
+
+// Irradiance along the sample's normal: the average of the three values (slide 23).
+inline vec3 received_along_normal(const SampleIrradiance& s) {
+  return (s.ir[0] + s.ir[1] + s.ir[2]) / 3.0f;
+}
+
+}  // namespace pbgi::gi

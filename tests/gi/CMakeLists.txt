@@ -1,0 +1,8 @@
+pbgi_add_test(NAME gi_tests
+  SOURCES
+    form_factor_test.cpp
+    irradiance_basis_test.cpp
+    furnace_test.cpp
+    shadow_test.cpp
+    solver_test.cpp
+  LIBS pbgi_gi)

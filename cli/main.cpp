@@ -6,6 +6,7 @@
 
 #include "cli/options.h"
 #include "core/error.h"
+#include "core/fp_environment.h"
 #include "core/image.h"
 #include "core/thread_pool.h"
 #include "scenes/default_scene.h"
@@ -36,6 +37,8 @@ int run(int argc, char** argv) {
     return 0;
   }
   check_output_path(options.output);
+  std::string fp_problem = pbgi::floating_point_environment_problem();
+  if (!fp_problem.empty()) throw std::runtime_error("floating-point environment: " + fp_problem + "; images would not be reproducible");
 
   pbgi::scenes::Scene scene = options.scene.empty() ? pbgi::scenes::load_default_scene(warn)
                                                     : pbgi::scenes::load_gltf_file(options.scene, warn);

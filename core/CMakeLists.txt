@@ -1,5 +1,6 @@
 add_library(pbgi_core
   detmath.cpp
+  fp_environment.cpp
   image.cpp
   thread_pool.cpp)
 target_include_directories(pbgi_core PUBLIC ${PROJECT_SOURCE_DIR})

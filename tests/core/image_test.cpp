@@ -1,0 +1,44 @@
+#include "core/image.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/error.h"
+
+using namespace pbgi;
+
+TEST_CASE("Image: sRGB encoding follows IEC 61966-2-1 and clamps") {
+  CHECK(encode_srgb8(0.0f) == 0);
+  CHECK(encode_srgb8(1.0f) == 255);
+  CHECK(encode_srgb8(7.0f) == 255);
+  CHECK(encode_srgb8(-1.0f) == 0);
+  CHECK(encode_srgb8(std::nanf("")) == 0);
+  CHECK(encode_srgb8(0.0031308f * 0.5f) == 5);  // linear segment: 12.92 * 0.0015654 * 255 = 5.16
+  for (int i = 1; i < 255; ++i) {
+    // Decoding the 8-bit value and encoding it again gives the same value.
+    double c = i / 255.0;
+    double linear = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    CHECK(encode_srgb8(static_cast<float>(linear)) == i);
+  }
+}
+
+TEST_CASE("Image: PNG and EXR round trips; failures name the path and leave no file") {
+  std::string dir = PBGI_BINARY_DIR "/image-test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  Image img(3, 2);
+  img.at(0, 0) = vec3(1.0f, 0.5f, 0.25f);
+  img.at(2, 1) = vec3(0.001f, 10.0f, 0.0f);
+  write_image(dir + "/a.exr", img);
+  Image back = read_float_image(dir + "/a.exr");
+  CHECK(back.pixels == img.pixels);
+  write_image(dir + "/a.png", img);
+  CHECK(read_png8(dir + "/a.png").rgb == to_srgb8(img).rgb);
+  CHECK_THROWS_WITH_AS(write_image(dir + "/a.bmp", img), doctest::Contains("a.bmp"), InputError);
+  CHECK_THROWS_WITH_AS(write_image(dir + "/missing/a.png", img), doctest::Contains("missing/a.png"), InputError);
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.is_regular_file();
+  CHECK(files == 2);
+}

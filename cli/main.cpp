@@ -7,7 +7,7 @@
 #include "cli/options.h"
 #include "core/error.h"
 #include "core/fp_environment.h"
-#include "core/image.h"
+#include "core/image_io.h"
 #include "core/thread_pool.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_loader.h"

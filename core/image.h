@@ -1,9 +1,8 @@
-// Images: linear float RGB in memory, written as sRGB-encoded 8-bit PNG or linear float EXR.
+// Images in memory: linear float RGB, and its sRGB-encoded 8-bit form. Reading and writing
+// files is core/image_io.h (kept apart so the renderer itself does not need OpenImageIO).
 //
-// Conventions: row 0 is the top row; pixel (x, y) is data[y * width + x]; values are linear
-// radiance in the scene's units (1.0 = white at exposure 1). Files are written to a temporary
-// name in the destination folder and renamed, so a failed or interrupted write never leaves a
-// partial file under the requested name.
+// Conventions: row 0 is the top row; pixel (x, y) is pixels[y * width + x]; values are linear
+// radiance in the scene's units (1.0 = white at exposure 1).
 #pragma once
 
 #include <cstdint>
@@ -36,18 +35,5 @@ struct Image8 {
 // [0, 1], quantised with round-to-nearest.
 std::uint8_t encode_srgb8(float linear);
 Image8 to_srgb8(const Image& image);
-
-enum class ImageFormat { Png, Exr };
-// Picks the format from the file extension (.png or .exr, any case); throws InputError otherwise.
-ImageFormat image_format_for(const std::string& path);
-
-// Writes atomically (temporary file + rename). Throws InputError naming the path on failure.
-void write_image(const std::string& path, const Image& image);
-void write_png8(const std::string& path, const Image8& image);
-
-// Reads a PNG as decoded 8-bit RGB (for golden comparisons). Throws InputError on failure.
-Image8 read_png8(const std::string& path);
-// Reads an EXR or any float image as linear RGB. Throws InputError on failure.
-Image read_float_image(const std::string& path);
 
 }  // namespace pbgi

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/image.h"
+#include "core/image_io.h"
 
 namespace fs = std::filesystem;
 

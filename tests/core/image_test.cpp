@@ -1,4 +1,4 @@
-#include "core/image.h"
+#include "core/image_io.h"
 
 #include <doctest/doctest.h>
 

@@ -4,7 +4,7 @@ pbgi_add_test(NAME shading_tests SOURCES determinism_test.cpp furnace_render_tes
 # pixels, with golden/<NAME>.png. Regenerate all of them with
 #   cmake --build build --target update-goldens
 add_executable(golden_check golden_check.cpp)
-target_link_libraries(golden_check PRIVATE pbgi_shading)
+target_link_libraries(golden_check PRIVATE pbgi_shading pbgi_image_io)
 
 function(pbgi_add_golden NAME)
   cmake_parse_arguments(G "" "SCENE;WIDTH;HEIGHT;SAMPLES" "" ${ARGN})

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "core/image.h"
+#include "core/image_io.h"
 #include "core/thread_pool.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_loader.h"

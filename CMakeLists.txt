@@ -28,12 +28,18 @@ foreach(flags_var CMAKE_CXX_FLAGS CMAKE_C_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CX
   endif()
 endforeach()
 
+# PBGI_RENDERER_ONLY builds the renderer's libraries and tests/determinism/render_hash alone,
+# without OpenImageIO or doctest: what tests/determinism/matrix.sh cross-builds for aarch64.
+option(PBGI_RENDERER_ONLY "Build only the renderer libraries and render_hash" OFF)
+
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
-find_package(PkgConfig REQUIRED)
-# Debian's OpenImageIOConfig.cmake lists /usr/include/opencv4 and fails without OpenCV: use pkg-config.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+if(NOT PBGI_RENDERER_ONLY)
+  find_package(PkgConfig REQUIRED)
+  # Debian's OpenImageIOConfig.cmake lists /usr/include/opencv4 and fails without OpenCV: use pkg-config.
+  pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+endif()
 
 enable_testing()
 
@@ -42,6 +48,10 @@ add_subdirectory(scenes)
 add_subdirectory(raster)
 add_subdirectory(gi)
 add_subdirectory(shading)
-add_subdirectory(cli)
-add_subdirectory(bench)
-add_subdirectory(tests)
+if(PBGI_RENDERER_ONLY)
+  add_subdirectory(tests/determinism)
+else()
+  add_subdirectory(cli)
+  add_subdirectory(bench)
+  add_subdirectory(tests)
+endif()

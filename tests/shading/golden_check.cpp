@@ -1,5 +1,5 @@
 // golden_check: renders one golden scene and compares its decoded 8-bit pixels exactly with
-// golden/<name>.png. Declared per scene by pbgi_add_golden() in tests/shading/CMakeLists.txt.
+// golden/<name>.png. One test per line of golden/manifest.txt (tests/shading/CMakeLists.txt).
 //
 // On a mismatch it writes <out-dir>/<name>.actual.png, .expected.png and .diff.png (the absolute
 // difference amplified x16), prints how many pixels differ, the largest difference and the first
@@ -12,19 +12,14 @@
 
 #include "core/error.h"
 #include "core/image_io.h"
-#include "core/thread_pool.h"
-#include "scenes/default_scene.h"
-#include "scenes/gltf_loader.h"
-#include "shading/renderer.h"
+#include "tests/golden_scene.h"
 
 using namespace pbgi;
 
 namespace {
 
 struct Args {
-  std::string name, scene, golden_dir, out_dir;
-  int width = 128, height = 128;
-  std::size_t samples = 2048;
+  std::string name, source_dir, golden_dir, out_dir;
   unsigned threads = 2;
 };
 
@@ -33,31 +28,21 @@ Args parse(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     std::string k = argv[i], v = argv[i + 1];
     if (k == "--name") a.name = v;
-    else if (k == "--scene") a.scene = v;
-    else if (k == "--golden-dir") a.golden_dir = v;
+    else if (k == "--source-dir") a.source_dir = v;
     else if (k == "--out-dir") a.out_dir = v;
-    else if (k == "--width") a.width = std::stoi(v);
-    else if (k == "--height") a.height = std::stoi(v);
-    else if (k == "--samples") a.samples = std::stoul(v);
     else if (k == "--threads") a.threads = static_cast<unsigned>(std::stoul(v));
     else throw InputError("golden_check: unknown argument " + k);
   }
-  if (a.name.empty() || a.golden_dir.empty() || a.out_dir.empty())
-    throw InputError("golden_check: needs --name, --golden-dir and --out-dir");
+  if (a.name.empty() || a.source_dir.empty() || a.out_dir.empty())
+    throw InputError("golden_check: needs --name, --source-dir and --out-dir");
+  a.golden_dir = a.source_dir + "/golden";
   return a;
 }
 
 Image8 render_golden(const Args& a) {
-  auto quiet = [](const std::string&) {};
-  scenes::Scene scene = a.scene.empty() ? scenes::load_default_scene(quiet) : scenes::load_gltf_file(a.scene, quiet);
-  float aspect = static_cast<float>(a.width) / static_cast<float>(a.height);
-  scenes::Camera camera = scene.camera ? *scene.camera : scenes::framing_camera(scene.bounds(), aspect);
-  shading::RenderSettings settings;
-  settings.width = a.width;
-  settings.height = a.height;
-  settings.target_samples = a.samples;
-  ThreadPool pool(a.threads);
-  return to_srgb8(shading::render(scene, camera, settings, pool).image);
+  for (const auto& g : testing::read_golden_manifest(a.source_dir))
+    if (g.name == a.name) return to_srgb8(testing::render_golden_scene(g, a.threads));
+  throw InputError("golden_check: no scene named " + a.name + " in golden/manifest.txt");
 }
 
 }  // namespace

@@ -1,0 +1,59 @@
+// The golden scenes of golden/manifest.txt, and how each is rendered. Shared by
+// tests/shading/golden_check (exact comparison with golden/*.png) and
+// tests/determinism/render_hash (pixel hashes for the determinism matrix), so both render
+// exactly the same thing.
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/image.h"
+#include "core/thread_pool.h"
+#include "scenes/default_scene.h"
+#include "scenes/gltf_loader.h"
+#include "shading/renderer.h"
+
+namespace pbgi::testing {
+
+struct GoldenScene {
+  std::string name;
+  std::string scene;  // path relative to the project root, or empty for the default scene
+  int width = 0, height = 0;
+  std::size_t samples = 0;
+};
+
+inline std::vector<GoldenScene> read_golden_manifest(const std::string& source_dir) {
+  std::string path = source_dir + "/golden/manifest.txt";
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read the golden manifest");
+  std::vector<GoldenScene> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    GoldenScene g;
+    fields >> g.name >> g.scene >> g.width >> g.height >> g.samples;
+    if (!fields) throw InputError(path + ": malformed line: " + line);
+    g.scene = g.scene == "-" ? "" : source_dir + "/" + g.scene;
+    out.push_back(g);
+  }
+  return out;
+}
+
+inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
+  auto quiet = [](const std::string&) {};
+  scenes::Scene scene = g.scene.empty() ? scenes::load_default_scene(quiet) : scenes::load_gltf_file(g.scene, quiet);
+  float aspect = static_cast<float>(g.width) / static_cast<float>(g.height);
+  scenes::Camera camera = scene.camera ? *scene.camera : scenes::framing_camera(scene.bounds(), aspect);
+  shading::RenderSettings settings;
+  settings.width = g.width;
+  settings.height = g.height;
+  settings.target_samples = g.samples;
+  ThreadPool pool(threads);
+  return shading::render(scene, camera, settings, pool).image;
+}
+
+}  // namespace pbgi::testing

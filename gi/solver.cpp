@@ -163,6 +163,34 @@ template <class Width>
 #undef PBGI_LOAD
 }
 
+// The scalar reference kernel: the same lanes, the same expressions in the same order, one float
+// at a time. The vector kernels must give exactly its bits (tests/gi/solver_test.cpp).
+void gather_lanes_scalar(const Sample& receiver, const Emitters& em, LaneSums& out) {
+  const vec3 pi = receiver.position, ni = receiver.normal, ti = receiver.tangent, bi = receiver.bitangent;
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t l = 0; l < kLanes; ++l) out.s0[c][l] = out.st[c][l] = out.sb[c][l] = 0.0f;
+  for (std::size_t b = 0; b < em.blocks; ++b)
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      const float vx = em.px[b].v[l] - pi.x, vy = em.py[b].v[l] - pi.y, vz = em.pz[b].v[l] - pi.z;
+      const float r2 = (vx * vx + vy * vy) + vz * vz;
+      const float ci = (ni.x * vx + ni.y * vy) + ni.z * vz;
+      const float tv = (ti.x * vx + ti.y * vy) + ti.z * vz;
+      const float bv = (bi.x * vx + bi.y * vy) + bi.z * vz;
+      const float cj = (em.nx[b].v[l] * vx + em.ny[b].v[l] * vy) + em.nz[b].v[l] * vz;
+      const bool faces_receiver = cj < 0.0f;
+      const float cos_j = std::fabs(cj);
+      const float f_all = cos_j / (r2 * (r2 + em.a[b].v[l]));
+      const float f = ci > 0.0f ? f_all : 0.0f;
+      for (int c = 0; c < 3; ++c) {
+        const float radiance = faces_receiver ? em.front[c][b].v[l] : em.back[c][b].v[l];
+        const float w = radiance * f;
+        out.s0[c][l] += w * ci;
+        out.st[c][l] += w * tv;
+        out.sb[c][l] += w * bv;
+      }
+    }
+}
+
 // Two builds of the kernel: 4-wide for any x86-64 (SSE2) or other target, 8-wide compiled for
 // AVX2 and picked at run time when the CPU has it. Both use only IEEE + - * / and bit
 // operations (no FMA: -ffp-contract=off, and "avx2" does not enable FMA), so they produce the
@@ -199,6 +227,7 @@ GatherKernel pick_kernel(int vector_width) {
     return gather_lanes_8;
   }
 #endif
+  if (vector_width == 1) return gather_lanes_scalar;
   PBGI_ASSERT(vector_width == 0 || vector_width == 4);
   return gather_lanes_4;
 }

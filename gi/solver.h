@@ -58,7 +58,8 @@ struct SolveOptions {
   int max_iterations = 200;  // otherwise iterate until residual < tolerance or this count
   float tolerance = 1e-4f;
   float damping = 1.0f;  // w in (0, 1]
-  // Inner-loop kernel: 0 picks the fastest the CPU supports; 4 forces the SSE2/generic kernel,
+  // Inner-loop kernel: 0 picks the fastest the CPU supports; 1 is the scalar reference; 4 forces
+  // the SSE2/generic kernel,
   // 8 the AVX2 one (x86 CPUs with AVX2 only). The results are bit-identical for every value;
   // 8 is ~2.2x faster than 4 (0.87 vs 1.9 ns per sample pair per thread, bench/solve_bench.cpp).
   int vector_width = 0;

@@ -198,6 +198,20 @@ TEST_CASE("Determinism: bit-identical results for pools of 1, 2, 3 and 8 threads
   }
 }
 
+TEST_CASE("Determinism: the vector kernels give exactly the scalar kernel's bits") {
+  const std::vector<Sample> samples = random_scene(517, 5);
+  const std::vector<SampleIrradiance> initial = some_initial(samples.size());
+  ThreadPool pool(2);
+  SolveOptions options;
+  options.fixed_iterations = 3;
+  options.vector_width = 1;
+  const SolveResult scalar = solve(samples, options, pool, {}, initial);
+  options.vector_width = 4;
+  CHECK(bit_identical(scalar.irradiance, solve(samples, options, pool, {}, initial).irradiance));
+  options.vector_width = 0;
+  CHECK(bit_identical(scalar.irradiance, solve(samples, options, pool, {}, initial).irradiance));
+}
+
 TEST_CASE("Determinism: the 4-wide and 8-wide kernels give the same bits") {
 #if defined(__x86_64__) || defined(__i386__)
   if (!__builtin_cpu_supports("avx2")) {

@@ -1,1 +1,6 @@
-# (filled in by its module)
+# raster_bench: the llvmpipe-bench workload (/work/shared/tools/llvmpipe-bench) on pbgi_raster and
+# the project's shader (shading/shader.h is header-only, so pbgi_shading is not linked).
+# Not a test; bench/run_llvmpipe.sh compares it against Mesa llvmpipe. pbgi_image_io only for the
+# optional PNG of the last frame.
+add_executable(raster_bench raster_bench.cpp)
+target_link_libraries(raster_bench PRIVATE pbgi_raster pbgi_core pbgi_image_io)

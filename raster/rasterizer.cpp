@@ -1,0 +1,184 @@
+#include "raster/rasterizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+#include "core/error.h"
+#include "raster/frontend.h"
+#include "raster/tile.h"
+
+namespace pbgi::raster {
+
+struct TileRasterizer::Scratch {
+  struct ChunkJob {
+    std::size_t draw, first, count;
+    std::uint32_t first_id;
+  };
+  struct VertexJob {
+    std::size_t draw, first, count;
+  };
+  struct Worker {
+    std::vector<float> depth;
+    std::vector<std::uint32_t> winner;
+    std::vector<const SetupTriangle*> replayed;
+    std::vector<Fragment> fragments;
+    std::vector<std::uint32_t> count;
+    double shade_seconds = 0;
+  };
+  std::vector<std::vector<ProjectedVertex>> vertices;  // per draw
+  std::vector<VertexJob> vertex_jobs;
+  std::vector<ChunkJob> chunk_jobs;
+  std::vector<Chunk> chunks;
+  std::vector<Worker> workers;
+};
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+void check_options(const RasterOptions& o) {
+  if (o.width < 1 || o.height < 1 || o.width > kMaxImageSize || o.height > kMaxImageSize)
+    throw InputError("raster: image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                     " outside 1.." + std::to_string(kMaxImageSize));
+  if (o.tile_size < 8 || o.tile_size > 256 || o.tile_size % kBlockSize != 0)
+    throw InputError("raster: tile size " + std::to_string(o.tile_size) + " is not a multiple of 8 in 8..256");
+}
+
+TileRect tile_rect(const TileGrid& grid, std::size_t tile, const RasterOptions& o) {
+  int tx = static_cast<int>(tile % grid.tiles_x), ty = static_cast<int>(tile / grid.tiles_x);
+  TileRect r;
+  r.x0 = tx * grid.tile_size;
+  r.y0 = ty * grid.tile_size;
+  r.x1 = std::min(r.x0 + grid.tile_size, o.width);
+  r.y1 = std::min(r.y0 + grid.tile_size, o.height);
+  return r;
+}
+
+}  // namespace
+
+TileRasterizer::TileRasterizer() : scratch_(std::make_unique<Scratch>()) {}
+TileRasterizer::~TileRasterizer() = default;
+
+// Front end shared by render() and count_coverage(): projection, setup and binning into
+// scratch_->chunks, in submission order.
+static TileGrid run_front_end(TileRasterizer::Scratch& s, std::span<const DrawCall> draws, const RasterOptions& o,
+                              ThreadPool& pool, RasterStats& stats) {
+  check_options(o);
+  Viewport viewport = make_viewport(o.width, o.height);
+  TileGrid grid;
+  grid.tile_size = o.tile_size;
+  grid.tile_shift = -1;
+  for (int shift = 3; shift <= 8; ++shift)
+    if (o.tile_size == 1 << shift) grid.tile_shift = shift;
+  grid.tiles_x = (o.width + o.tile_size - 1) / o.tile_size;
+  grid.tiles_y = (o.height + o.tile_size - 1) / o.tile_size;
+
+  // Plan the jobs: vertex blocks and triangle chunks, numbering triangles across draws.
+  s.vertices.resize(draws.size());
+  s.vertex_jobs.clear();
+  s.chunk_jobs.clear();
+  std::uint64_t next_id = 0;
+  for (std::size_t d = 0; d < draws.size(); ++d) {
+    const DrawCall& draw = draws[d];
+    PBGI_ASSERT(draw.indices.size() % 3 == 0);
+    s.vertices[d].resize(draw.clip_positions.size());
+    for (std::size_t v = 0; v < draw.clip_positions.size(); v += kVertexBlock)
+      s.vertex_jobs.push_back({d, v, std::min(kVertexBlock, draw.clip_positions.size() - v)});
+    std::size_t triangles = draw.indices.size() / 3;
+    for (std::size_t t = 0; t < triangles; t += kChunkTriangles)
+      s.chunk_jobs.push_back({d, t, std::min(kChunkTriangles, triangles - t), static_cast<std::uint32_t>(next_id + t)});
+    next_id += triangles;
+  }
+  PBGI_ASSERT(next_id < kNoTriangle);
+  if (s.chunks.size() < s.chunk_jobs.size()) s.chunks.resize(s.chunk_jobs.size());
+
+  // Project vertices.
+  pool.parallel_for(s.vertex_jobs.size(), [&](std::size_t j, unsigned) {
+    const auto& job = s.vertex_jobs[j];
+    project_vertices(draws[job.draw].clip_positions.subspan(job.first, job.count), viewport,
+                     s.vertices[job.draw].data() + job.first);
+  });
+  // Set up and bin each chunk.
+  pool.parallel_for(s.chunk_jobs.size(), [&](std::size_t j, unsigned) {
+    const auto& job = s.chunk_jobs[j];
+    const DrawCall& draw = draws[job.draw];
+    setup_chunk(draw.indices, s.vertices[job.draw], draw.clip_positions, draw.double_sided, job.first, job.count,
+                job.first_id, viewport, grid, s.chunks[j]);
+  });
+  stats.setup_triangles = 0;
+  for (std::size_t j = 0; j < s.chunk_jobs.size(); ++j) stats.setup_triangles += s.chunks[j].triangles.size();
+  return grid;
+}
+
+void TileRasterizer::render(std::span<const DrawCall> draws, const RasterOptions& options, ThreadPool& pool,
+                            const ShadeTileFn& shade_tile) {
+  Scratch& s = *scratch_;
+  auto t0 = Clock::now();
+  TileGrid grid = run_front_end(s, draws, options, pool, stats_);
+  stats_.setup_seconds = seconds_since(t0);
+
+  auto t1 = Clock::now();
+  const std::size_t pixels = static_cast<std::size_t>(grid.tile_size) * grid.tile_size;
+  s.workers.resize(std::max<std::size_t>(s.workers.size(), pool.size()));
+  for (auto& w : s.workers) {
+    w.depth.resize(pixels + kBufferPadding);
+    w.winner.resize(pixels + kBufferPadding);
+    w.fragments.resize(pixels);
+    w.shade_seconds = 0;
+  }
+  const std::size_t chunk_count = s.chunk_jobs.size();
+  pool.parallel_for(grid.count(), [&](std::size_t tile, unsigned worker) {
+    Scratch::Worker& w = s.workers[worker];
+    DepthTarget target{tile_rect(grid, tile, options), grid.tile_size, w.depth.data(), w.winner.data()};
+    // Clear, replay the bin in submission order, resolve, shade.
+    std::fill(w.depth.begin(), w.depth.end(), 1.0f);
+    std::fill(w.winner.begin(), w.winner.end(), kNoWinner);
+    w.replayed.clear();
+    for (std::size_t c = 0; c < chunk_count; ++c) {
+      const Chunk& chunk = s.chunks[c];
+      for (std::uint32_t i = chunk.offsets[tile]; i < chunk.offsets[tile + 1]; ++i) {
+        const SetupTriangle& t = chunk.triangles[chunk.items[i]];
+        rasterize_depth(t, static_cast<std::uint32_t>(w.replayed.size()), target);
+        w.replayed.push_back(&t);
+      }
+    }
+    resolve_tile(target, w.replayed.data(), w.fragments.data());
+    auto shade_start = Clock::now();
+    const TileRect& r = target.rect;
+    shade_tile(TileView{r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, w.fragments.data(), grid.tile_size}, worker);
+    w.shade_seconds += seconds_since(shade_start);
+  });
+  stats_.tiles_seconds = seconds_since(t1);
+  double shade = 0;
+  for (const auto& w : s.workers) shade += w.shade_seconds;
+  stats_.shade_seconds = shade / pool.size();
+}
+
+std::vector<std::uint32_t> TileRasterizer::count_coverage(std::span<const DrawCall> draws,
+                                                          const RasterOptions& options, ThreadPool& pool) {
+  Scratch& s = *scratch_;
+  TileGrid grid = run_front_end(s, draws, options, pool, stats_);
+  std::vector<std::uint32_t> image(static_cast<std::size_t>(options.width) * options.height, 0);
+  const std::size_t pixels = static_cast<std::size_t>(grid.tile_size) * grid.tile_size;
+  s.workers.resize(std::max<std::size_t>(s.workers.size(), pool.size()));
+  for (auto& w : s.workers) w.count.resize(pixels + kBufferPadding);
+  pool.parallel_for(grid.count(), [&](std::size_t tile, unsigned worker) {
+    Scratch::Worker& w = s.workers[worker];
+    CountTarget target{tile_rect(grid, tile, options), grid.tile_size, w.count.data()};
+    std::fill(w.count.begin(), w.count.end(), 0u);
+    for (std::size_t c = 0; c < s.chunk_jobs.size(); ++c) {
+      const Chunk& chunk = s.chunks[c];
+      for (std::uint32_t i = chunk.offsets[tile]; i < chunk.offsets[tile + 1]; ++i)
+        rasterize_count(chunk.triangles[chunk.items[i]], target);
+    }
+    const TileRect& r = target.rect;
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x)
+        image[static_cast<std::size_t>(y) * options.width + x] = w.count[(y - r.y0) * grid.tile_size + (x - r.x0)];
+  });
+  return image;
+}
+
+}  // namespace pbgi::raster

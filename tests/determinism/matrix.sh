@@ -58,7 +58,8 @@ for config in $configs; do
     clang-*) cmake_args+=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang) ;;
     aarch64-*)
       cmake_args+=("-DCMAKE_TOOLCHAIN_FILE=$root/tests/determinism/aarch64-linux-gnu.cmake")
-      emulator=(qemu-aarch64 -L /usr/aarch64-linux-gnu) ;;
+      # Not -L /usr/aarch64-linux-gnu: its cross loader with the multiarch libc hangs in pthread_create.
+      emulator=(qemu-aarch64) ;;
   esac
   case "$config" in *-native) cmake_args+=("-DCMAKE_CXX_FLAGS=-march=native") ;; esac
   echo "matrix: building $config" >&2

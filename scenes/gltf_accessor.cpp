@@ -11,44 +11,6 @@ namespace {
 
 std::string element(int accessor_index) { return "accessors[" + std::to_string(accessor_index) + "]"; }
 
-// Locates an accessor's bytes and checks that count elements of element_size at stride fit.
-struct AccessorBytes {
-  const unsigned char* data = nullptr;
-  std::size_t stride = 0;
-  std::size_t count = 0;
-};
-
-AccessorBytes locate(const tinygltf::Model& model, int accessor_index, const std::string& file) {
-  auto fail = [&](const std::string& why) { throw InputError(file + ": " + element(accessor_index) + ": " + why); };
-  if (accessor_index < 0 || accessor_index >= static_cast<int>(model.accessors.size()))
-    throw InputError(file + ": accessor index " + std::to_string(accessor_index) + " is out of range");
-  const tinygltf::Accessor& accessor = model.accessors[accessor_index];
-  if (accessor.sparse.isSparse) fail("sparse accessors are not supported yet");
-  int component_size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(accessor.componentType));
-  int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
-  if (component_size <= 0 || components <= 0) fail("unknown component type or element type");
-  std::size_t element_size = static_cast<std::size_t>(component_size) * components;
-  AccessorBytes bytes;
-  bytes.count = accessor.count;
-  if (accessor.count == 0) return bytes;
-  if (accessor.bufferView < 0) fail("has no bufferView (all-zero accessors are not supported)");
-  if (accessor.bufferView >= static_cast<int>(model.bufferViews.size())) fail("bufferView index is out of range");
-  const tinygltf::BufferView& view = model.bufferViews[accessor.bufferView];
-  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size()))
-    fail("bufferViews[" + std::to_string(accessor.bufferView) + "] names a buffer that does not exist");
-  const tinygltf::Buffer& buffer = model.buffers[view.buffer];
-  bytes.stride = view.byteStride ? view.byteStride : element_size;
-  if (bytes.stride < element_size) fail("byteStride is smaller than one element");
-  std::size_t needed = accessor.byteOffset + (accessor.count - 1) * bytes.stride + element_size;
-  if (view.byteOffset + view.byteLength > buffer.data.size())
-    fail("bufferViews[" + std::to_string(accessor.bufferView) + "] runs past the end of its buffer (" +
-         std::to_string(buffer.data.size()) + " bytes)");
-  if (needed > view.byteLength)
-    fail("needs " + std::to_string(needed) + " bytes but its bufferView has " + std::to_string(view.byteLength));
-  bytes.data = buffer.data.data() + view.byteOffset + accessor.byteOffset;
-  return bytes;
-}
-
 template <typename T>
 T load(const unsigned char* p) {
   T value;
@@ -56,57 +18,138 @@ T load(const unsigned char* p) {
   return value;
 }
 
-}  // namespace
+// One component as a double: exact for every glTF component type. With `normalize`, integer
+// types are mapped as glTF 2.0 spec 3.11 says (e.g. unsigned byte c / 255, signed max(c / 127, -1)).
+double component(const unsigned char* p, int type, bool normalize) {
+  switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: return load<float>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalize ? load<std::uint8_t>(p) / 255.0 : load<std::uint8_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_BYTE: return normalize ? std::max(load<std::int8_t>(p) / 127.0, -1.0) : load<std::int8_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return normalize ? load<std::uint16_t>(p) / 65535.0 : load<std::uint16_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_SHORT: return normalize ? std::max(load<std::int16_t>(p) / 32767.0, -1.0) : load<std::int16_t>(p);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return load<std::uint32_t>(p);
+    default: return 0;
+  }
+}
 
-std::vector<float> read_float_accessor(const tinygltf::Model& model, int accessor_index, int components,
-                                       const std::string& file) {
-  AccessorBytes bytes = locate(model, accessor_index, file);
-  const tinygltf::Accessor& accessor = model.accessors[accessor_index];
+// The bytes of `count` elements of `element_size` bytes at `stride` in a buffer view, checked.
+const unsigned char* view_bytes(const tinygltf::Model& model, int view_index, std::size_t offset, std::size_t count,
+                                std::size_t element_size, std::size_t& stride, const std::function<void(const std::string&)>& fail) {
+  if (view_index < 0 || view_index >= static_cast<int>(model.bufferViews.size())) fail("bufferView index is out of range");
+  const tinygltf::BufferView& view = model.bufferViews[view_index];
+  std::string name = "bufferViews[" + std::to_string(view_index) + "]";
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) fail(name + " names a buffer that does not exist");
+  const tinygltf::Buffer& buffer = model.buffers[view.buffer];
+  if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
+    fail(name + " runs past the end of its buffer (" + std::to_string(buffer.data.size()) + " bytes)");
+  if (stride == 0) stride = view.byteStride ? view.byteStride : element_size;
+  if (stride < element_size) fail("byteStride is smaller than one element");
+  if (count == 0) return buffer.data.data() + view.byteOffset;
+  std::size_t needed = offset + (count - 1) * stride + element_size;
+  if (needed > view.byteLength)
+    fail("needs " + std::to_string(needed) + " bytes but " + name + " has " + std::to_string(view.byteLength));
+  return buffer.data.data() + view.byteOffset + offset;
+}
+
+// All components of an accessor as doubles, sparse substitution applied (spec 3.6.2.3).
+std::vector<double> read_values(const tinygltf::Model& model, int accessor_index, bool normalize, const std::string& file) {
   auto fail = [&](const std::string& why) { throw InputError(file + ": " + element(accessor_index) + ": " + why); };
-  if (tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type)) != components)
-    fail("expected " + std::to_string(components) + " components per element");
-  std::vector<float> out(bytes.count * components);
+  if (accessor_index < 0 || accessor_index >= static_cast<int>(model.accessors.size()))
+    throw InputError(file + ": accessor index " + std::to_string(accessor_index) + " is out of range");
+  const tinygltf::Accessor& accessor = model.accessors[accessor_index];
   int type = accessor.componentType;
-  bool normalized = accessor.normalized;
-  if (type != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalized) fail("integer components must be normalized here");
   int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(type));
-  for (std::size_t i = 0; i < bytes.count; ++i) {
-    const unsigned char* element_bytes = bytes.data + i * bytes.stride;
-    for (int c = 0; c < components; ++c) {
-      const unsigned char* p = element_bytes + c * size;
-      float v = 0;
-      // glTF 2.0 spec, "Animations"/"Meshes": normalised integer to float conversions.
-      switch (type) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: v = load<float>(p); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = load<std::uint8_t>(p) / 255.0f; break;
-        case TINYGLTF_COMPONENT_TYPE_BYTE: v = std::max(load<std::int8_t>(p) / 127.0f, -1.0f); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: v = load<std::uint16_t>(p) / 65535.0f; break;
-        case TINYGLTF_COMPONENT_TYPE_SHORT: v = std::max(load<std::int16_t>(p) / 32767.0f, -1.0f); break;
-        default: fail("component type " + std::to_string(type) + " is not allowed for this attribute");
-      }
-      if (!std::isfinite(v)) fail("element " + std::to_string(i) + " is not a finite number");
-      out[i * components + c] = v;
+  int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
+  if (size <= 0 || components <= 0) fail("unknown component type or element type");
+  if (accessor.count > (1u << 28)) fail("count " + std::to_string(accessor.count) + " is absurdly large");
+  std::size_t element_size = static_cast<std::size_t>(size) * components;
+  std::vector<double> out(accessor.count * components, 0.0);
+  // Matrix columns are 4-byte aligned (spec 3.6.2.4); only mat2/mat3 of 1- or 2-byte types differ.
+  if (accessor.type == TINYGLTF_TYPE_MAT2 || accessor.type == TINYGLTF_TYPE_MAT3)
+    if (size < 4) fail("matrices of byte or short components are not supported");
+
+  // Dense part: zeros when there is no bufferView.
+  if (accessor.bufferView >= 0 && accessor.count > 0) {
+    std::size_t stride = 0;
+    const unsigned char* data = view_bytes(model, accessor.bufferView, accessor.byteOffset, accessor.count, element_size, stride, fail);
+    for (std::size_t i = 0; i < accessor.count; ++i)
+      for (int c = 0; c < components; ++c) out[i * components + c] = component(data + i * stride + c * size, type, normalize);
+  }
+  // Sparse part: replace the listed elements.
+  if (accessor.sparse.isSparse) {
+    std::size_t n = static_cast<std::size_t>(std::max(accessor.sparse.count, 0));
+    int index_type = accessor.sparse.indices.componentType;
+    int index_size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(index_type));
+    if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      fail("sparse indices must be unsigned bytes, shorts or ints");
+    std::size_t index_stride = static_cast<std::size_t>(index_size), value_stride = element_size;
+    const unsigned char* indices = view_bytes(model, accessor.sparse.indices.bufferView, accessor.sparse.indices.byteOffset,
+                                              n, index_stride, index_stride, fail);
+    const unsigned char* values = view_bytes(model, accessor.sparse.values.bufferView, accessor.sparse.values.byteOffset,
+                                             n, element_size, value_stride, fail);
+    for (std::size_t s = 0; s < n; ++s) {
+      double target = component(indices + s * index_size, index_type, false);
+      if (target >= static_cast<double>(accessor.count))
+        fail("sparse index " + std::to_string(static_cast<long long>(target)) + " is out of range");
+      std::size_t t = static_cast<std::size_t>(target);
+      for (int c = 0; c < components; ++c)
+        out[t * components + c] = component(values + s * element_size + c * size, type, normalize);
     }
   }
   return out;
 }
 
+void check_components(const tinygltf::Model& model, int accessor_index, int components, const std::string& file) {
+  if (accessor_index < 0 || accessor_index >= static_cast<int>(model.accessors.size()))
+    throw InputError(file + ": accessor index " + std::to_string(accessor_index) + " is out of range");
+  int have = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(model.accessors[accessor_index].type));
+  if (have != components)
+    throw InputError(file + ": " + element(accessor_index) + ": expected " + std::to_string(components) +
+                     " components per element, found " + std::to_string(have));
+}
+
+}  // namespace
+
+std::vector<float> read_float_accessor(const tinygltf::Model& model, int accessor_index, int components,
+                                       const std::string& file) {
+  check_components(model, accessor_index, components, file);
+  const tinygltf::Accessor& accessor = model.accessors[accessor_index];
+  if (accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !accessor.normalized)
+    throw InputError(file + ": " + element(accessor_index) + ": integer components must be normalized here");
+  std::vector<double> values = read_values(model, accessor_index, true, file);
+  std::vector<float> out(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    out[i] = static_cast<float>(values[i]);
+    if (!std::isfinite(out[i]))
+      throw InputError(file + ": " + element(accessor_index) + ": element " + std::to_string(i / components) +
+                       " is not a finite number");
+  }
+  return out;
+}
+
+std::vector<std::uint32_t> read_uint_accessor(const tinygltf::Model& model, int accessor_index, int components,
+                                              const std::string& file) {
+  check_components(model, accessor_index, components, file);
+  int type = model.accessors[accessor_index].componentType;
+  if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+      type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+    throw InputError(file + ": " + element(accessor_index) + ": must have unsigned byte, short or int components");
+  std::vector<double> values = read_values(model, accessor_index, false, file);
+  std::vector<std::uint32_t> out(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) out[i] = static_cast<std::uint32_t>(values[i]);
+  return out;
+}
+
 std::vector<std::uint32_t> read_index_accessor(const tinygltf::Model& model, int accessor_index,
                                                const std::string& file) {
-  AccessorBytes bytes = locate(model, accessor_index, file);
-  const tinygltf::Accessor& accessor = model.accessors[accessor_index];
-  auto fail = [&](const std::string& why) { throw InputError(file + ": " + element(accessor_index) + ": " + why); };
-  if (accessor.type != TINYGLTF_TYPE_SCALAR) fail("indices must be scalars");
-  std::vector<std::uint32_t> out(bytes.count);
-  for (std::size_t i = 0; i < bytes.count; ++i) {
-    const unsigned char* p = bytes.data + i * bytes.stride;
-    switch (accessor.componentType) {
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[i] = load<std::uint8_t>(p); break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: out[i] = load<std::uint16_t>(p); break;
-      case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: out[i] = load<std::uint32_t>(p); break;
-      default: fail("index component type must be an unsigned byte, short or int");
-    }
-  }
+  return read_uint_accessor(model, accessor_index, 1, file);
+}
+
+std::vector<vec2> to_vec2(const std::vector<float>& v) {
+  std::vector<vec2> out(v.size() / 2);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = vec2(v[2 * i], v[2 * i + 1]);
   return out;
 }
 

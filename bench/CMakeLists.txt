@@ -4,3 +4,7 @@
 # optional PNG of the last frame.
 add_executable(raster_bench raster_bench.cpp)
 target_link_libraries(raster_bench PRIVATE pbgi_raster pbgi_core pbgi_image_io)
+
+# solve_bench: PBGI solve time per iteration (synthetic scenes and the default scene).
+add_executable(solve_bench solve_bench.cpp)
+target_link_libraries(solve_bench PRIVATE pbgi_gi pbgi_core)

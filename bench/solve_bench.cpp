@@ -70,7 +70,7 @@ void default_scene_solves() {
   for (unsigned threads : {1u, 2u}) {
     pbgi::ThreadPool pool(threads);
     for (std::size_t target : {1000u, 2000u, 4096u, 8000u}) {
-      const pbgi::gi::SampledScene sampled = pbgi::gi::place_samples(scene, target);
+      const pbgi::gi::SampledScene sampled = pbgi::gi::place_samples(scene, target, scene.lights);
       pbgi::gi::SolveOptions options;
       const auto t0 = std::chrono::steady_clock::now();
       const auto result = pbgi::gi::solve(sampled.samples, options, pool);

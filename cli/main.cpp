@@ -40,8 +40,9 @@ int run(int argc, char** argv) {
   std::string fp_problem = pbgi::floating_point_environment_problem();
   if (!fp_problem.empty()) throw std::runtime_error("floating-point environment: " + fp_problem + "; images would not be reproducible");
 
-  pbgi::scenes::Scene scene = options.scene.empty() ? pbgi::scenes::load_default_scene(warn)
-                                                    : pbgi::scenes::load_gltf_file(options.scene, warn);
+  pbgi::scenes::SceneSelection selection{options.scene_selector, options.camera_selector};
+  pbgi::scenes::Scene scene = options.scene.empty() ? pbgi::scenes::load_default_scene(warn, selection)
+                                                    : pbgi::scenes::load_gltf_file(options.scene, warn, selection);
   if (scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
   float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
   pbgi::scenes::Camera camera;
@@ -64,6 +65,8 @@ int run(int argc, char** argv) {
   settings.solve.tolerance = options.tolerance;
   pbgi::ThreadPool pool(options.threads);
   pbgi::shading::RenderResult result = pbgi::shading::render(scene, camera, settings, pool);
+  if (result.stats.used_default_light)
+    warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light straight down)");
   pbgi::write_image(options.output, result.image);
 
   const auto& s = result.stats;

@@ -31,6 +31,8 @@ std::string usage_text() {
          "With no SCENE, renders the built-in Cornell box.\n"
          "\n"
          "  -o, --output FILE     output image, .png (sRGB, 8-bit) or .exr (linear float) [render.png]\n"
+         "  --scene NAME|INDEX    which of the file's scenes to render [the file's default scene]\n"
+         "  --camera NAME|INDEX   which camera to render from [the first one met]\n"
          "  --width N             image width in pixels, 1..16384 [512]\n"
          "  --height N            image height in pixels, 1..16384 [512]\n"
          "  --threads N           worker threads, 1..256; 0 = one per hardware thread [0]\n"
@@ -58,6 +60,8 @@ Options parse_options(int argc, const char* const* argv) {
       o.output = value();
       if (o.output.empty()) throw InputError(arg + ": the output path is empty");
     }
+    else if (arg == "--scene") o.scene_selector = value();
+    else if (arg == "--camera") o.camera_selector = value();
     else if (arg == "--width") o.width = parse_number<int>(arg, value(), 1, kMaxImageSide);
     else if (arg == "--height") o.height = parse_number<int>(arg, value(), 1, kMaxImageSide);
     else if (arg == "--threads") o.threads = parse_number<unsigned>(arg, value(), 0, 256);

@@ -12,6 +12,8 @@ inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
 struct Options {
   std::string scene;                // empty: the embedded default scene
   std::string output = "render.png";
+  std::string scene_selector;       // --scene: a glTF scene by index or name
+  std::string camera_selector;      // --camera: a camera by index or name
   int width = 512;
   int height = 512;
   unsigned threads = 0;             // 0: one per hardware thread

@@ -29,7 +29,11 @@ double atan2(double y, double x);
 double acos(double x);
 double asin(double x);
 
-inline float powf(float x, float y) { return static_cast<float>(pow(x, y)); }
+// x^y in float. Whole exponents 1..1024 (the shader's usual smoothness) take exponentiation by
+// squaring in double -- at most 20 roundings of 2^-53, far below float precision, and about 10x
+// faster than the general path; other exponents take pow(double, double). Both are pure IEEE
+// arithmetic, so the choice changes speed, not reproducibility.
+float powf(float x, float y);
 inline float expf(float x) { return static_cast<float>(exp(x)); }
 inline float sinf(float x) { return static_cast<float>(sin(x)); }
 inline float cosf(float x) { return static_cast<float>(cos(x)); }

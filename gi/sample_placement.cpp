@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "gi/light_samples.h"
 #include "scenes/tangent_frame.h"
 
 namespace pbgi::gi {
@@ -136,7 +137,8 @@ scenes::Primitive refine_primitive(const scenes::Primitive& in, int n) {
   return out;
 }
 
-SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples) {
+SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples,
+                           const std::vector<scenes::Light>& lights) {
   SampledScene out;
   // Choose the spacing: bisect on h for the largest sample count not above the target.
   std::vector<PrimitiveStats> stats;
@@ -182,6 +184,14 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
       for (int k = 0; k < 3; ++k) out.samples[first + refined.indices[t + k]].area += third_area;
     }
     out.primitives.push_back(std::move(refined));
+  }
+
+  // Punctual lights become emissive samples after the surfaces' samples.
+  out.light_sample_begin = out.samples.size();
+  const scenes::Bounds bounds = scene.bounds();
+  for (const auto& light : lights) {
+    std::vector<Sample> emitters = light_samples(light, bounds);
+    out.samples.insert(out.samples.end(), emitters.begin(), emitters.end());
   }
   return out;
 }

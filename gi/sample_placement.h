@@ -26,14 +26,18 @@ namespace pbgi::gi {
 
 struct SampledScene {
   // Refined copies of the scene's primitives, in the scene's order. Vertex v of primitive p is
-  // sample first_sample[p] + v.
+  // sample first_sample[p] + v. After the primitives' samples come the samples of the scene's
+  // punctual lights (gi/light_samples.h), from light_sample_begin on; they are not drawn.
   std::vector<scenes::Primitive> primitives;
   std::vector<std::uint32_t> first_sample;
   std::vector<Sample> samples;
+  std::size_t light_sample_begin = 0;
   float spacing = 0;  // the target edge length h used
 };
 
-SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples);
+// `lights` are the punctual lights to add as samples (the scene's, or the default light).
+SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples,
+                           const std::vector<scenes::Light>& lights);
 
 // The refinement alone: each triangle split into n x n (n >= 1).
 scenes::Primitive refine_primitive(const scenes::Primitive& primitive, int n);

@@ -6,8 +6,8 @@ namespace pbgi::scenes {
 
 const char* default_scene_gltf() { return kCornellBoxGltf; }
 
-Scene load_default_scene(const WarningFn& warn) {
-  return load_gltf_text(kCornellBoxGltf, kDefaultSceneName, "", warn);
+Scene load_default_scene(const WarningFn& warn, const SceneSelection& selection) {
+  return load_gltf_text(kCornellBoxGltf, kDefaultSceneName, "", warn, selection);
 }
 
 }  // namespace pbgi::scenes

@@ -8,7 +8,7 @@ namespace pbgi::scenes {
 // The name used for the embedded scene in messages and summaries.
 inline constexpr const char* kDefaultSceneName = "(default) scenes/cornell/cornell_box.gltf";
 
-Scene load_default_scene(const WarningFn& warn);
+Scene load_default_scene(const WarningFn& warn, const SceneSelection& selection = {});
 // The glTF text itself.
 const char* default_scene_gltf();
 

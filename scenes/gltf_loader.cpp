@@ -3,6 +3,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +16,26 @@ namespace pbgi::scenes {
 namespace {
 
 // Extensions whose absence changes nothing this loader reads, or that it implements.
-bool extension_supported(const std::string& name) { return name == "KHR_materials_emissive_strength"; }
+bool extension_supported(const std::string& name) {
+  return name == "KHR_materials_emissive_strength" || name == "KHR_lights_punctual";
+}
+
+// Index of the entry a selector names: "" -> fallback, digits -> that index, else the name.
+int select(const std::string& selector, const std::vector<std::string>& names, int fallback, const std::string& what,
+           const std::string& file) {
+  if (selector.empty()) return fallback;
+  bool digits = std::all_of(selector.begin(), selector.end(), [](unsigned char c) { return std::isdigit(c); });
+  if (digits && selector.size() < 9) {
+    int index = std::stoi(selector);
+    if (index < static_cast<int>(names.size())) return index;
+    throw InputError(file + ": " + what + " " + selector + " does not exist (the file has " + std::to_string(names.size()) + ")");
+  }
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == selector) return static_cast<int>(i);
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + (n.empty() ? std::string("(unnamed)") : n);
+  throw InputError(file + ": no " + what + " named '" + selector + "' (the file has: " + (known.empty() ? "none" : known) + ")");
+}
 
 // Textures are decoded by the project itself (later, with stb_image); tinygltf only has to keep
 // going when it meets an image.
@@ -84,8 +104,8 @@ std::vector<std::uint32_t> triangle_list(const std::vector<std::uint32_t>& in, i
 
 class Loader {
  public:
-  Loader(const tinygltf::Model& model, std::string file, const WarningFn& warn)
-      : model_(model), file_(std::move(file)), warn_(warn) {}
+  Loader(const tinygltf::Model& model, std::string file, const WarningFn& warn, const SceneSelection& selection)
+      : model_(model), file_(std::move(file)), warn_(warn), selection_(selection) {}
 
   Scene load() {
     Scene scene;
@@ -100,14 +120,23 @@ class Loader {
 
     std::vector<int> roots;
     if (!model_.scenes.empty()) {
-      int index = model_.defaultScene >= 0 ? model_.defaultScene : 0;
-      if (index >= static_cast<int>(model_.scenes.size()))
-        throw InputError(file_ + ": the default scene " + std::to_string(index) + " does not exist");
-      roots = model_.scenes[index].nodes;
+      std::vector<std::string> names;
+      for (const auto& s : model_.scenes) names.push_back(s.name);
+      int fallback = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+      if (fallback >= static_cast<int>(model_.scenes.size()))
+        throw InputError(file_ + ": the default scene " + std::to_string(fallback) + " does not exist");
+      roots = model_.scenes[select(selection_.scene, names, fallback, "scene", file_)].nodes;
     } else {
+      if (!selection_.scene.empty()) throw InputError(file_ + ": the file has no scenes to choose from");
       for (int i = 0; i < static_cast<int>(model_.nodes.size()); ++i) roots.push_back(i);
     }
     for (int root : roots) visit(root, mat4(1.0f), 0, scene);
+
+    // The camera: the first met, or the one selected among those met.
+    std::vector<std::string> camera_names;
+    for (const auto& c : cameras_) camera_names.push_back(c.name);
+    if (!cameras_.empty()) scene.camera = cameras_[select(selection_.camera, camera_names, 0, "camera", file_)];
+    else if (!selection_.camera.empty()) throw InputError(file_ + ": the scene has no camera to choose from");
     return scene;
   }
 
@@ -120,7 +149,13 @@ class Loader {
     const tinygltf::Node& node = model_.nodes[node_index];
     mat4 world = parent * local_transform(node);
     if (node.mesh >= 0) add_mesh(node.mesh, world, scene);
-    if (node.camera >= 0 && !scene.camera) scene.camera = convert_camera(node.camera, world);
+    if (node.camera >= 0) {
+      cameras_.push_back(convert_camera(node.camera, world));
+      if (cameras_.back().name.empty()) cameras_.back().name = node.name;
+    }
+    auto light = node.extensions.find("KHR_lights_punctual");
+    if (light != node.extensions.end() && light->second.Has("light"))
+      scene.lights.push_back(convert_light(light->second.Get("light").GetNumberAsInt(), world));
     for (int child : node.children) visit(child, world, depth + 1, scene);
   }
 
@@ -155,6 +190,33 @@ class Loader {
     }
     camera.camera_to_world = m;
     return camera;
+  }
+
+  Light convert_light(int index, const mat4& world) {
+    std::string where = file_ + ": KHR_lights_punctual.lights[" + std::to_string(index) + "]";
+    if (index < 0 || index >= static_cast<int>(model_.lights.size())) throw InputError(where + " does not exist");
+    const tinygltf::Light& l = model_.lights[index];
+    Light out;
+    out.name = l.name;
+    if (l.type == "point") out.type = Light::Type::Point;
+    else if (l.type == "spot") out.type = Light::Type::Spot;
+    else if (l.type == "directional") out.type = Light::Type::Directional;
+    else throw InputError(where + ": unknown light type '" + l.type + "'");
+    if (l.color.size() == 3) out.colour = vec3(static_cast<float>(l.color[0]), static_cast<float>(l.color[1]), static_cast<float>(l.color[2]));
+    out.intensity = static_cast<float>(l.intensity);
+    out.range = static_cast<float>(l.range);
+    out.inner_cone = static_cast<float>(l.spot.innerConeAngle);
+    out.outer_cone = static_cast<float>(l.spot.outerConeAngle);
+    if (!(std::isfinite(out.intensity) && out.intensity >= 0 && glm::all(glm::greaterThanEqual(out.colour, vec3(0.0f)))))
+      throw InputError(where + ": colour and intensity must be finite and non-negative");
+    if (out.type == Light::Type::Spot && !(out.inner_cone >= 0 && out.inner_cone < out.outer_cone && out.outer_cone <= 1.5707964f))
+      throw InputError(where + ": spot cone angles must satisfy 0 <= inner < outer <= pi/2");
+    out.position = vec3(world[3]);
+    vec3 d = -vec3(world[2]);
+    float len = std::sqrt(glm::dot(d, d));
+    if (!(len > 0)) throw InputError(where + ": the light's node transform is degenerate");
+    out.direction = d / len;
+    return out;
   }
 
   void add_mesh(int mesh_index, const mat4& world, Scene& scene) {
@@ -251,11 +313,13 @@ class Loader {
   const tinygltf::Model& model_;
   std::string file_;
   const WarningFn& warn_;
+  SceneSelection selection_;
+  std::vector<Camera> cameras_;
   std::uint32_t default_material_ = 0;
 };
 
 Scene load_model(bool ok, const std::string& err, const std::string& warn_text, const tinygltf::Model& model,
-                 const std::string& name, const WarningFn& warn) {
+                 const std::string& name, const WarningFn& warn, const SceneSelection& selection) {
   if (!ok) {
     std::string why = err.empty() ? "not a valid glTF file" : err;
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
@@ -268,12 +332,12 @@ Scene load_model(bool ok, const std::string& err, const std::string& warn_text, 
     std::replace(w.begin(), w.end(), '\n', ' ');
     warn(name + ": " + w);
   }
-  return Loader(model, name, warn).load();
+  return Loader(model, name, warn, selection).load();
 }
 
 }  // namespace
 
-Scene load_gltf_file(const std::string& path, const WarningFn& warn) {
+Scene load_gltf_file(const std::string& path, const WarningFn& warn, const SceneSelection& selection) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
   std::ifstream in(path, std::ios::binary);
@@ -287,17 +351,17 @@ Scene load_gltf_file(const std::string& path, const WarningFn& warn) {
   std::string err, warn_text;
   bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn_text, path)
                    : gltf.LoadASCIIFromFile(&model, &err, &warn_text, path);
-  return load_model(ok, err, warn_text, model, path, warn);
+  return load_model(ok, err, warn_text, model, path, warn, selection);
 }
 
 Scene load_gltf_text(const std::string& text, const std::string& name, const std::string& base_dir,
-                     const WarningFn& warn) {
+                     const WarningFn& warn, const SceneSelection& selection) {
   tinygltf::TinyGLTF gltf;
   gltf.SetImageLoader(skip_image, nullptr);
   tinygltf::Model model;
   std::string err, warn_text;
   bool ok = gltf.LoadASCIIFromString(&model, &err, &warn_text, text.data(), static_cast<unsigned>(text.size()), base_dir);
-  return load_model(ok, err, warn_text, model, name, warn);
+  return load_model(ok, err, warn_text, model, name, warn, selection);
 }
 
 }  // namespace pbgi::scenes

@@ -47,6 +47,22 @@ struct Camera {
   mat4 camera_to_world{1.0f};  // rigid: looks along its local -z with +y up
 };
 
+// A KHR_lights_punctual light placed in world space. Photometric units are taken as radiometric
+// ones of the scene (1 candela = 1 unit of radiant intensity, 1 lux = 1 unit of irradiance),
+// so emissive materials and punctual lights share one scale; --exposure adjusts the image.
+struct Light {
+  enum class Type { Point, Spot, Directional };
+  Type type = Type::Point;
+  std::string name;
+  vec3 colour{1.0f};
+  float intensity = 1.0f;   // candela (point, spot) or lux (directional)
+  float range = 0.0f;       // 0: infinite (not used by the solver yet)
+  float inner_cone = 0.0f;  // radians (spot)
+  float outer_cone = 0.7853981634f;
+  vec3 position{0.0f};
+  vec3 direction{0, 0, -1};  // unit, the direction light travels (the node's -z)
+};
+
 struct Bounds {
   vec3 lo{0.0f}, hi{0.0f};
   bool empty = true;
@@ -58,9 +74,17 @@ struct Scene {
   std::vector<Primitive> primitives;
   std::vector<Material> materials;
   std::optional<Camera> camera;
+  std::vector<Light> lights;
 
   Bounds bounds() const;
   std::size_t triangle_count() const;
+};
+
+// What to take from a file that holds several scenes or cameras. Each selector is empty (the
+// file's default scene, its first camera), a decimal index, or a name.
+struct SceneSelection {
+  std::string scene;
+  std::string camera;
 };
 
 // A camera that frames `bounds` from the +z side looking along -z, with the default scene's

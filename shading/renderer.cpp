@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "gi/light_samples.h"
 #include "gi/sample_placement.h"
 #include "raster/rasterizer.h"
 #include "shading/material_model.h"
@@ -61,7 +62,13 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
 
   // Place samples and solve.
   auto start = std::chrono::steady_clock::now();
-  gi::SampledScene sampled = gi::place_samples(scene, settings.target_samples);
+  // A scene that emits nothing gets the documented default light (gi/light_samples.h).
+  std::vector<scenes::Light> lights = scene.lights;
+  if (!gi::scene_has_light(scene)) {
+    lights.push_back(gi::default_light());
+    stats.used_default_light = true;
+  }
+  gi::SampledScene sampled = gi::place_samples(scene, settings.target_samples, lights);
   stats.placement_seconds = seconds_since(start);
   start = std::chrono::steady_clock::now();
   gi::SolveResult solution = gi::solve(sampled.samples, settings.solve, pool);

@@ -36,6 +36,7 @@ struct RenderStats {
   std::size_t triangles = 0;  // rendered (refined) triangles
   int iterations = 0;
   float residual = 0;
+  bool used_default_light = false;  // the scene emits no light: gi::default_light() lit it
   double placement_seconds = 0;
   double solve_seconds = 0;
   double raster_seconds = 0;  // rasterization and shading

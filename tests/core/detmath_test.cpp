@@ -70,6 +70,26 @@ TEST_CASE("detmath: pow over the shader's and the sRGB encoder's ranges") {
   CHECK(detmath::pow(5.0, 0.0) == 1.0);
 }
 
+TEST_CASE("detmath: powf's whole-exponent path is within 1 float ulp of the system pow") {
+  std::int64_t worst = 0;
+  for (int n : {1, 2, 3, 7, 16, 33, 64, 100, 256, 1000}) {
+    for (int i = 0; i <= 20000; ++i) {
+      float x = static_cast<float>(i) / 20000.0f;
+      float ours = detmath::powf(x, static_cast<float>(n));
+      float ref = static_cast<float>(std::pow(static_cast<double>(x), static_cast<double>(n)));
+      if (ref == 0.0f || ours == 0.0f) {
+        CHECK(float_ulps(ours, ref) <= 1);  // both underflow together (subnormals count as ulps)
+        continue;
+      }
+      worst = std::max(worst, float_ulps(ours, ref));
+    }
+  }
+  std::printf("detmath powf (whole exponents 1..1000) on [0, 1]: max error %lld float ulp\n", static_cast<long long>(worst));
+  CHECK(worst <= 1);
+  CHECK(detmath::powf(0.5f, 2.5f) == static_cast<float>(detmath::pow(0.5, 2.5)));
+  CHECK(detmath::powf(3.0f, 0.0f) == 1.0f);
+}
+
 TEST_CASE("detmath: atan2 covers all four quadrants and the axes") {
   for (double a = -3.1; a <= 3.1; a += 0.01) {
     double y = std::sin(a) * 3.0, x = std::cos(a) * 3.0;

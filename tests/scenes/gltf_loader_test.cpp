@@ -129,3 +129,44 @@ TEST_CASE("glTF loader: a truncated GLB file is an error, not a crash") {
   CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore), doctest::Contains("truncated_box.glb"), InputError);
   std::remove(path.c_str());
 }
+
+TEST_CASE("glTF loader: cameras are chosen by index or name; a bad choice names what exists") {
+  const std::string path = kAssets + "/khronos/Cameras/glTF/Cameras.gltf";
+  scenes::Scene first = scenes::load_gltf_file(path, ignore);
+  REQUIRE(first.camera);
+  CHECK(first.camera->type == scenes::Camera::Type::Perspective);
+  CHECK(first.camera->yfov == doctest::Approx(0.7f));
+  scenes::Scene second = scenes::load_gltf_file(path, ignore, {"", "1"});
+  REQUIRE(second.camera);
+  CHECK(second.camera->type == scenes::Camera::Type::Orthographic);
+  CHECK(second.camera->ymag == doctest::Approx(1.0f));
+  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore, {"", "7"}), doctest::Contains("camera 7 does not exist"), InputError);
+  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore, {"", "wide"}), doctest::Contains("no camera named 'wide'"), InputError);
+  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore, {"3", ""}), doctest::Contains("scene 3 does not exist"), InputError);
+  CHECK(scenes::load_gltf_file(path, ignore, {"0", ""}).triangle_count() == first.triangle_count());
+}
+
+TEST_CASE("glTF loader: KHR_lights_punctual lights are placed by their nodes") {
+  std::string text = triangle_gltf("AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA",
+                                   "\"extensionsUsed\":[\"KHR_lights_punctual\"],\"extensions\":{\"KHR_lights_punctual\":{\"lights\":["
+                                   "{\"type\":\"spot\",\"name\":\"lamp\",\"color\":[1,0.5,0.25],\"intensity\":40,"
+                                   "\"spot\":{\"innerConeAngle\":0.1,\"outerConeAngle\":0.4}}]}},");
+  // A second root node carries the light, 2 units up, turned to point down (-90 degrees about x).
+  text.replace(text.find("\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}]"), 45,
+               "\"scenes\":[{\"nodes\":[0,1]}],\"nodes\":[{\"mesh\":0},{\"translation\":[0,2,0],"
+               "\"rotation\":[-0.70710678,0,0,0.70710678],\"extensions\":{\"KHR_lights_punctual\":{\"light\":0}}}]");
+  scenes::Scene scene = scenes::load_gltf_text(text, "lights.gltf", "", ignore);
+  REQUIRE(scene.lights.size() == 1);
+  const scenes::Light& light = scene.lights[0];
+  CHECK(light.type == scenes::Light::Type::Spot);
+  CHECK(light.name == "lamp");
+  CHECK(light.intensity == 40.0f);
+  CHECK(light.colour.y == 0.5f);
+  CHECK(light.position.y == doctest::Approx(2.0f));
+  CHECK(light.direction.y == doctest::Approx(-1.0f));
+  CHECK(light.outer_cone == doctest::Approx(0.4f));
+  // A light index that does not exist is an error naming it.
+  std::string bad = text;
+  bad.replace(bad.find("{\"light\":0}"), 11, "{\"light\":5}");
+  CHECK(error_of(bad).find("lights[5]") != std::string::npos);
+}

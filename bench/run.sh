@@ -1,24 +1,25 @@
 #!/usr/bin/env bash
-# Compares raster_bench with Mesa llvmpipe (through OSMesa) on the same workload
-# (/work/shared/tools/llvmpipe-bench), alternating runs so both see the same machine state.
+# The benchmarks in one command: raster_bench against Mesa llvmpipe (through OSMesa) on the same
+# workload (../shared/tools/llvmpipe-bench), alternating runs so both see the same machine state,
+# then solve_bench (PBGI solve time per iteration and per sample count).
 #
-# Usage: bench/run_llvmpipe.sh [BUILD_DIR] [WIDTH HEIGHT GRID FRAMES] [ROUNDS]
-#   defaults: build-raster 1920 1080 317 20 3; THREADS (env) defaults to 2.
+# Usage: bench/run.sh [BUILD_DIR] [WIDTH HEIGHT GRID FRAMES] [ROUNDS]
+#   defaults: build 1920 1080 317 20 3; THREADS (env) defaults to 2.
 # Writes BUILD_DIR/bench/{pbgi.png,llvmpipe.ppm,llvmpipe.png} from the first round and prints
 # both medians (median over rounds of each run's median frame time) and llvmpipe_ms / pbgi_ms.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$here")"
-build="${1:-$root/build-raster}"
+build="${1:-$root/build}"
 W="${2:-1920}" H="${3:-1080}" G="${4:-317}" F="${5:-20}" rounds="${6:-3}"
 threads="${THREADS:-2}"
-peer_src="${LLVMPIPE_BENCH_DIR:-/work/shared/tools/llvmpipe-bench}/bench.c"
+peer_src="${LLVMPIPE_BENCH_DIR:-$root/../shared/tools/llvmpipe-bench}/bench.c"
 out="$build/bench"
 ours="$out/raster_bench"
 
 if [[ ! -x "$ours" ]]; then
-  echo "run_llvmpipe.sh: $ours not built (cmake --build $build --target raster_bench)" >&2
+  echo "run.sh: $ours not built (cmake --build $build --target raster_bench)" >&2
   exit 1
 fi
 
@@ -65,3 +66,7 @@ if [[ -n "$peer" ]]; then
     echo "images: $out/pbgi.png $out/llvmpipe.png"
   fi
 fi
+
+echo
+echo "PBGI solve (bench/solve_bench.cpp):"
+"$out/solve_bench"

@@ -40,7 +40,9 @@ int run(int argc, char** argv) {
   std::string fp_problem = pbgi::floating_point_environment_problem();
   if (!fp_problem.empty()) throw std::runtime_error("floating-point environment: " + fp_problem + "; images would not be reproducible");
 
-  pbgi::scenes::SceneSelection selection{options.scene_selector, options.camera_selector};
+  pbgi::scenes::SceneSelection selection;
+  selection.scene = options.scene_selector;
+  selection.camera = options.camera_selector;
   pbgi::scenes::Scene scene = options.scene.empty() ? pbgi::scenes::load_default_scene(warn, selection)
                                                     : pbgi::scenes::load_gltf_file(options.scene, warn, selection);
   if (scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
@@ -63,6 +65,7 @@ int run(int argc, char** argv) {
   settings.solve.fixed_iterations = options.iterations;
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;
+  settings.solve.damping = options.damping;
   pbgi::ThreadPool pool(options.threads);
   pbgi::shading::RenderResult result = pbgi::shading::render(scene, camera, settings, pool);
   if (result.stats.used_default_light)

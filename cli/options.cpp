@@ -40,6 +40,7 @@ std::string usage_text() {
          "  --iterations N        run exactly N solver iterations (1 = direct light only) [until converged]\n"
          "  --max-iterations N    cap on iterations when converging [200]\n"
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
+         "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
          "  -h, --help            show this help\n"
          "\n"
@@ -69,6 +70,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--iterations") o.iterations = parse_number<int>(arg, value(), 1, 100000);
     else if (arg == "--max-iterations") o.max_iterations = parse_number<int>(arg, value(), 1, 100000);
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
+    else if (arg == "--damping") o.damping = parse_number<float>(arg, value(), 0.01f, 1.0f);
     else if (arg == "--exposure") o.exposure = parse_number<float>(arg, value(), 0.0f, 1e9f);
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");

@@ -20,6 +20,7 @@ struct Options {
   int iterations = 0;               // 0: iterate until converged
   int max_iterations = 200;
   float tolerance = 1e-4f;
+  float damping = 1.0f;
   std::size_t samples = 4096;
   float exposure = 1.0f;
   bool help = false;

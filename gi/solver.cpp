@@ -71,6 +71,18 @@ struct Emitters {
     }
   }
 
+  // Unit radiance forward and its shadow backward (B+ = 1, B- = -s): a gather then yields each
+  // receiver's net form-factor sum, the light it would get from surroundings of radiosity 1.
+  void set_unit_radiance(std::span<const Sample> samples) {
+    for (std::size_t j = 0; j < samples.size(); ++j) {
+      const std::size_t b = j / kLanes, l = j % kLanes;
+      for (int c = 0; c < 3; ++c) {
+        front[c][b].v[l] = a[b].v[l];
+        back[c][b].v[l] = -samples[j].shadow * a[b].v[l];
+      }
+    }
+  }
+
   // B+_j = E_j + rho_j R_j, B-_j = -s_j R_j, each scaled by a_j.
   void set_radiance(std::span<const Sample> samples, std::span<const SampleIrradiance> current) {
     for (std::size_t j = 0; j < samples.size(); ++j) {
@@ -275,6 +287,19 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
   const float w = options.damping;
   const GatherKernel kernel = pick_kernel(options.vector_width);
 
+  // Net form-factor sums: where the disk approximation lets a receiver see more than its whole
+  // hemisphere (disks larger than their distance to it), scale its gather down to a sum of 1
+  std::vector<float> gather_scale(n, 1.0f);
+  emitters.set_unit_radiance(samples);
+  pool.parallel_for(receiver_blocks, [&](std::size_t block, unsigned) {
+    const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
+    for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
+      const float form_factor_sum = received_along_normal(gather(samples[i], emitters, kernel)).x;
+      // (NaN-safe: only a sum known to exceed 1 rescales.)
+      if (form_factor_sum > 1.0f) gather_scale[i] = 1.0f / form_factor_sum;
+    }
+  });
+
   for (int iteration = 1; iteration <= iterations; ++iteration) {
     // Emitted light from the previous iteration's irradiance
     std::vector<SampleIrradiance>& current = result.irradiance;
@@ -286,6 +311,8 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
       const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
       for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
         gathered[i] = gather(samples[i], emitters, kernel);
+        if (gather_scale[i] != 1.0f)
+          for (int k = 0; k < 3; ++k) gathered[i].ir[k] *= gather_scale[i];
         for (int k = 0; k < 3; ++k)
           for (int c = 0; c < 3; ++c) {
             const float value = gathered[i].ir[k][c];

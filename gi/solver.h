@@ -19,6 +19,16 @@
 //        (ir_1 + ir_2 + ir_3) / 3 = E_n exactly (up to rounding), and what a sample re-emits is
 //        R_j = received_along_normal(ir_j) = that average.
 //    ir_k may be negative (negative light, or an unclamped cosine at a grazing emitter).
+//  - Net form-factor sums. With every emitter at B+ = 1 and B- = -s (surroundings of radiosity
+//    1 and their shadows), a receiver gathers N_i = sum_j g_ij c_i (+1 for fronts, -s_j for
+//    backs): an occluder's back cancels what its front hides, so N_i is at most 1 for real
+//    geometry (the gross sum is not: the floor of the Cornell box sees 1.7 counting the blocks'
+//    fronts and backs). The disk approximation overshoots where disks are larger than their
+//    distance to the receiver (two surfaces in contact, a small gap between large samples):
+//    two facing grids of unit disks 0.05 apart reach N > 3 and light grows at every bounce
+//    (tests/gi/solver_test.cpp "Form-factor sums"). So each
+//    receiver's gather is scaled by 1 / max(1, N_i), measured once per solve. This changes
+//    nothing where N_i <= 1 (the furnace, most of the Cornell box).
 //  - Iteration: Jacobi. R starts at 0, or at a caller-supplied previous result (frame-to-frame
 //    coherence, slide 22). Iteration n computes every receiver's new values from B computed
 //    from iteration n-1's values, so iteration 1 from R = 0 is direct light from emitters only,

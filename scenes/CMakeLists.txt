@@ -11,11 +11,20 @@ add_custom_command(
   COMMENT "Embedding the default scene")
 
 add_library(pbgi_scenes
+  animation.cpp
   default_scene.cpp
   gltf_accessor.cpp
+  gltf_asset.cpp
+  gltf_instance.cpp
   gltf_loader.cpp
   scene.cpp
+  skinning.cpp
   tangent_frame.cpp
+  tangent_generation.cpp
+  texture.cpp
   ${cornell_header})
 target_include_directories(pbgi_scenes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# stb_image (header only, compiled into texture.cpp): Debian's libstb-dev puts it in include/stb.
+find_path(STB_IMAGE_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+target_include_directories(pbgi_scenes PRIVATE ${STB_IMAGE_INCLUDE_DIR})
 target_link_libraries(pbgi_scenes PUBLIC pbgi_core TinyGLTF::TinyGLTF)

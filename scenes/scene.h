@@ -80,11 +80,14 @@ struct Scene {
   std::size_t triangle_count() const;
 };
 
-// What to take from a file that holds several scenes or cameras. Each selector is empty (the
-// file's default scene, its first camera), a decimal index, or a name.
+// What to take from a file that holds several scenes, cameras or animations. Each selector is
+// empty (the file's default scene, its first camera, its first animation), a decimal index, or a
+// name; animation "none" renders the rest pose. `time` is in seconds.
 struct SceneSelection {
   std::string scene;
   std::string camera;
+  std::string animation;
+  float time = 0.0f;
 };
 
 // A camera that frames `bounds` from the +z side looking along -z, with the default scene's

@@ -252,5 +252,36 @@ TEST_CASE("Solver: degenerate inputs") {
     for (const vec3& v : s.ir) CHECK(v == vec3(0));
 }
 
+TEST_CASE("Form-factor sums: disks larger than their distance are scaled to a sum of 1, so the solve converges") {
+  // Two facing 6 x 6 grids of unit disks 0.05 apart: each receiver's disk-approximation sum is
+  // far above 1 (the disk opposite alone gives 1 / (1 + pi 0.0025)), which made plain Jacobi
+  // diverge before the scaling. Both grids reflect 0.9 and emit 1.
+  std::vector<Sample> samples;
+  for (int side = 0; side < 2; ++side)
+    for (int y = 0; y < 6; ++y)
+      for (int x = 0; x < 6; ++x) {
+        Sample s;
+        s.position = vec3(x * 0.3f, y * 0.3f, side * 0.05f);
+        s.normal = vec3(0, 0, side ? -1.0f : 1.0f);
+        s.tangent = vec3(1, 0, 0);
+        s.bitangent = glm::cross(s.normal, s.tangent);
+        s.area = 1.0f;
+        s.reflectance = vec3(0.9f);
+        s.emission = vec3(1.0f);
+        samples.push_back(s);
+      }
+  ThreadPool pool(2);
+  SolveOptions options;
+  options.max_iterations = 400;
+  const SolveResult result = solve(samples, options, pool);
+  CHECK(result.stats.iterations < 400);
+  CHECK(result.stats.residual < options.tolerance);
+  // With every form-factor sum at most 1, nothing can exceed the closed-enclosure value E / (1 - rho).
+  for (const auto& s : result.irradiance) {
+    CHECK(received_along_normal(s).x <= 1.0f / (1.0f - 0.9f) * 1.0001f);
+    CHECK(received_along_normal(s).x > 0.0f);
+  }
+}
+
 }  // namespace
 }  // namespace pbgi::gi

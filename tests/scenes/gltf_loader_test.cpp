@@ -132,18 +132,28 @@ TEST_CASE("glTF loader: a truncated GLB file is an error, not a crash") {
 
 TEST_CASE("glTF loader: cameras are chosen by index or name; a bad choice names what exists") {
   const std::string path = kAssets + "/khronos/Cameras/glTF/Cameras.gltf";
+  auto camera = [](const char* c) {
+    scenes::SceneSelection s;
+    s.camera = c;
+    return s;
+  };
+  auto scene_named = [](const char* name) {
+    scenes::SceneSelection s;
+    s.scene = name;
+    return s;
+  };
   scenes::Scene first = scenes::load_gltf_file(path, ignore);
   REQUIRE(first.camera);
   CHECK(first.camera->type == scenes::Camera::Type::Perspective);
   CHECK(first.camera->yfov == doctest::Approx(0.7f));
-  scenes::Scene second = scenes::load_gltf_file(path, ignore, {"", "1"});
+  scenes::Scene second = scenes::load_gltf_file(path, ignore, camera("1"));
   REQUIRE(second.camera);
   CHECK(second.camera->type == scenes::Camera::Type::Orthographic);
   CHECK(second.camera->ymag == doctest::Approx(1.0f));
-  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore, {"", "7"}), doctest::Contains("camera 7 does not exist"), InputError);
-  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore, {"", "wide"}), doctest::Contains("no camera named 'wide'"), InputError);
-  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore, {"3", ""}), doctest::Contains("scene 3 does not exist"), InputError);
-  CHECK(scenes::load_gltf_file(path, ignore, {"0", ""}).triangle_count() == first.triangle_count());
+  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore, camera("7")), doctest::Contains("camera 7 does not exist"), InputError);
+  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore, camera("wide")), doctest::Contains("no camera named 'wide'"), InputError);
+  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore, scene_named("3")), doctest::Contains("scene 3 does not exist"), InputError);
+  CHECK(scenes::load_gltf_file(path, ignore, scene_named("0")).triangle_count() == first.triangle_count());
 }
 
 TEST_CASE("glTF loader: KHR_lights_punctual lights are placed by their nodes") {

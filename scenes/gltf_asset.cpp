@@ -1,0 +1,413 @@
+// Reading a glTF file into a GltfAsset: every accessor read and checked once, here.
+#include "scenes/gltf_asset.h"
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "scenes/gltf_accessor.h"
+#include "scenes/tangent_frame.h"
+
+namespace pbgi::scenes {
+namespace {
+
+// Extensions whose absence changes nothing this loader reads, or that it implements.
+bool extension_supported(const std::string& name) {
+  return name == "KHR_materials_emissive_strength" || name == "KHR_lights_punctual";
+}
+
+// Textures are decoded by the project itself (with stb_image); tinygltf only has to keep going
+// when it meets an image.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;
+}
+
+std::string indexed(const char* what, std::size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
+
+Material convert_material(const tinygltf::Material& m) {
+  Material out;
+  out.name = m.name;
+  const auto& pbr = m.pbrMetallicRoughness;
+  if (pbr.baseColorFactor.size() >= 3)
+    out.base_colour = vec3(static_cast<float>(pbr.baseColorFactor[0]), static_cast<float>(pbr.baseColorFactor[1]),
+                           static_cast<float>(pbr.baseColorFactor[2]));
+  out.metallic = std::clamp(static_cast<float>(pbr.metallicFactor), 0.0f, 1.0f);
+  out.roughness = std::clamp(static_cast<float>(pbr.roughnessFactor), 0.0f, 1.0f);
+  float strength = 1.0f;
+  auto ext = m.extensions.find("KHR_materials_emissive_strength");
+  if (ext != m.extensions.end() && ext->second.Has("emissiveStrength"))
+    strength = static_cast<float>(ext->second.Get("emissiveStrength").GetNumberAsDouble());
+  if (m.emissiveFactor.size() == 3)
+    out.emission = vec3(static_cast<float>(m.emissiveFactor[0]), static_cast<float>(m.emissiveFactor[1]),
+                        static_cast<float>(m.emissiveFactor[2])) * std::max(strength, 0.0f);
+  out.double_sided = m.doubleSided;
+  return out;
+}
+
+NodePose rest_pose(const tinygltf::Node& node, const tinygltf::Model& model) {
+  NodePose p;
+  if (node.matrix.size() == 16) {
+    p.has_matrix = true;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) p.matrix[c][r] = static_cast<float>(node.matrix[c * 4 + r]);
+  }
+  if (node.translation.size() == 3)
+    p.translation = vec3(static_cast<float>(node.translation[0]), static_cast<float>(node.translation[1]),
+                         static_cast<float>(node.translation[2]));
+  if (node.rotation.size() == 4)
+    p.rotation = glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                           static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]));
+  if (node.scale.size() == 3)
+    p.scale = vec3(static_cast<float>(node.scale[0]), static_cast<float>(node.scale[1]), static_cast<float>(node.scale[2]));
+  // Morph weights: the node's, else the mesh's, else zeros (spec 3.7.2.2).
+  if (node.mesh >= 0 && node.mesh < static_cast<int>(model.meshes.size())) {
+    const tinygltf::Mesh& mesh = model.meshes[node.mesh];
+    const std::vector<double>& w = !node.weights.empty() ? node.weights : mesh.weights;
+    for (double x : w) p.weights.push_back(static_cast<float>(x));
+    std::size_t targets = mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
+    if (p.weights.size() < targets) p.weights.resize(targets, 0.0f);
+  }
+  return p;
+}
+
+// Triangle list indices for a primitive in mode 4 (list), 5 (strip) or 6 (fan).
+std::vector<std::uint32_t> triangle_list(const std::vector<std::uint32_t>& in, int mode) {
+  if (mode == TINYGLTF_MODE_TRIANGLES) return {in.begin(), in.begin() + (in.size() / 3) * 3};
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 2; i < in.size(); ++i) {
+    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      // glTF spec 3.7.2.1: odd triangles swap their first two vertices to keep the winding.
+      if (i % 2 == 0) out.insert(out.end(), {in[i - 2], in[i - 1], in[i]});
+      else out.insert(out.end(), {in[i - 1], in[i - 2], in[i]});
+    } else {
+      out.insert(out.end(), {in[0], in[i - 1], in[i]});
+    }
+  }
+  return out;
+}
+
+// Gives every triangle corner its own vertex (for flat normals), carrying every per-vertex array.
+template <typename T>
+void deindex(std::vector<T>& values, const std::vector<std::uint32_t>& indices) {
+  if (values.empty()) return;
+  std::vector<T> out;
+  out.reserve(indices.size());
+  for (std::uint32_t i : indices) out.push_back(values[i]);
+  values = std::move(out);
+}
+
+class AssetReader {
+ public:
+  AssetReader(const tinygltf::Model& model, std::string file, const WarningFn& warn)
+      : model_(model), file_(std::move(file)), warn_(warn) {}
+
+  GltfAsset read() {
+    GltfAsset a;
+    a.source = file_;
+    for (const auto& required : model_.extensionsRequired)
+      if (!extension_supported(required))
+        throw InputError(file_ + ": requires extension " + required + ", which pbgi does not support");
+    for (const auto& m : model_.materials) a.materials.push_back(convert_material(m));
+    // The glTF default material (spec 3.9.1) for primitives that name none.
+    a.materials.push_back(Material{"(default)", vec3(1.0f), 1.0f, 1.0f, vec3(0.0f), false});
+    const std::uint32_t default_material = static_cast<std::uint32_t>(a.materials.size() - 1);
+
+    for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
+      std::vector<PrimitiveAsset> primitives;
+      for (std::size_t p = 0; p < model_.meshes[m].primitives.size(); ++p) {
+        std::string where = indexed("meshes", m) + "." + indexed("primitives", p);
+        PrimitiveAsset prim;
+        if (read_primitive(model_.meshes[m].primitives[p], where, default_material, prim))
+          primitives.push_back(std::move(prim));
+      }
+      a.meshes.push_back(std::move(primitives));
+    }
+    read_nodes(a);
+    for (std::size_t s = 0; s < model_.skins.size(); ++s) a.skins.push_back(read_skin(s, a));
+    for (std::size_t i = 0; i < model_.animations.size(); ++i) a.animations.push_back(read_animation(i, a));
+    for (std::size_t c = 0; c < model_.cameras.size(); ++c) a.cameras.push_back(read_camera(c));
+    for (std::size_t l = 0; l < model_.lights.size(); ++l) a.lights.push_back(read_light(l));
+    for (const auto& s : model_.scenes) {
+      for (int n : s.nodes)
+        if (n < 0 || n >= static_cast<int>(model_.nodes.size()))
+          throw InputError(file_ + ": scene '" + s.name + "' names node " + std::to_string(n) + ", which does not exist");
+      a.scenes.push_back(SceneRoots{s.name, s.nodes});
+    }
+    a.default_scene = model_.defaultScene >= 0 ? model_.defaultScene : 0;
+    if (!a.scenes.empty() && a.default_scene >= static_cast<int>(a.scenes.size()))
+      throw InputError(file_ + ": the default scene " + std::to_string(a.default_scene) + " does not exist");
+    return a;
+  }
+
+ private:
+  void fail(const std::string& where, const std::string& why) const { throw InputError(file_ + ": " + where + ": " + why); }
+
+  bool read_primitive(const tinygltf::Primitive& prim, const std::string& where, std::uint32_t default_material,
+                      PrimitiveAsset& out) {
+    int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+      warn_(file_ + ": " + where + ": points and lines are not rendered; skipped");
+      return false;
+    }
+    auto position_it = prim.attributes.find("POSITION");
+    if (position_it == prim.attributes.end()) fail(where, "has no POSITION attribute");
+    Primitive& mesh = out.mesh;
+    mesh.name = where;
+    mesh.positions = to_vec3(read_float_accessor(model_, position_it->second, 3, file_));
+    const std::size_t vertex_count = mesh.positions.size();
+    auto attribute = [&](const std::map<std::string, int>& attributes, const std::string& name, int components) {
+      auto it = attributes.find(name);
+      if (it == attributes.end()) return std::vector<float>{};
+      std::vector<float> values = read_float_accessor(model_, it->second, components, file_);
+      if (values.size() != vertex_count * components) fail(where, name + " has a different count than POSITION");
+      return values;
+    };
+    mesh.normals = to_vec3(attribute(prim.attributes, "NORMAL", 3));
+    mesh.tangents = to_vec4(attribute(prim.attributes, "TANGENT", 4));
+    for (int set = 0;; ++set) {
+      auto joints = prim.attributes.find("JOINTS_" + std::to_string(set));
+      auto weights = prim.attributes.find("WEIGHTS_" + std::to_string(set));
+      if (joints == prim.attributes.end() || weights == prim.attributes.end()) break;
+      std::vector<std::uint32_t> j = read_uint_accessor(model_, joints->second, 4, file_);
+      std::vector<vec4> w = to_vec4(attribute(prim.attributes, weights->first, 4));
+      if (j.size() != vertex_count * 4) fail(where, joints->first + " has a different count than POSITION");
+      SkinWeights sw;
+      sw.weights = std::move(w);
+      sw.joints.resize(vertex_count);
+      for (std::size_t v = 0; v < vertex_count; ++v) sw.joints[v] = {j[4 * v], j[4 * v + 1], j[4 * v + 2], j[4 * v + 3]};
+      out.skin.push_back(std::move(sw));
+    }
+    for (std::size_t t = 0; t < prim.targets.size(); ++t) {
+      MorphTarget target;
+      target.positions = to_vec3(attribute(prim.targets[t], "POSITION", 3));
+      target.normals = to_vec3(attribute(prim.targets[t], "NORMAL", 3));
+      std::vector<vec3> tangent_deltas = to_vec3(attribute(prim.targets[t], "TANGENT", 3));
+      target.tangents = std::move(tangent_deltas);
+      out.targets.push_back(std::move(target));
+    }
+
+    std::vector<std::uint32_t> indices;
+    if (prim.indices >= 0) {
+      indices = read_index_accessor(model_, prim.indices, file_);
+      for (std::size_t i = 0; i < indices.size(); ++i)
+        if (indices[i] >= vertex_count)
+          fail(where, "index " + std::to_string(indices[i]) + " at position " + std::to_string(i) + " is out of range (" +
+                          std::to_string(vertex_count) + " vertices)");
+    } else {
+      indices.resize(vertex_count);
+      for (std::size_t i = 0; i < vertex_count; ++i) indices[i] = static_cast<std::uint32_t>(i);
+    }
+    mesh.indices = triangle_list(indices, mode);
+    if (prim.material >= static_cast<int>(model_.materials.size())) fail(where, "material index is out of range");
+    mesh.material = prim.material >= 0 ? static_cast<std::uint32_t>(prim.material) : default_material;
+
+    if (mesh.normals.empty()) {
+      // Flat normals (spec 3.7.2.1): every corner its own vertex, normals from the (deformed)
+      // triangle at instantiation.
+      out.flat_normals = true;
+      deindex(mesh.positions, mesh.indices);
+      deindex(mesh.tangents, mesh.indices);
+      for (auto& target : out.targets) {
+        deindex(target.positions, mesh.indices);
+        deindex(target.tangents, mesh.indices);
+        target.normals.clear();
+      }
+      for (auto& set : out.skin) {
+        deindex(set.joints, mesh.indices);
+        deindex(set.weights, mesh.indices);
+      }
+      for (std::size_t i = 0; i < mesh.indices.size(); ++i) mesh.indices[i] = static_cast<std::uint32_t>(i);
+      mesh.normals.assign(mesh.positions.size(), vec3(0, 0, 1));
+    }
+    if (mesh.tangents.empty()) mesh.tangents = tangents_from_normals(mesh.normals);
+    return !mesh.indices.empty();
+  }
+
+  void read_nodes(GltfAsset& a) {
+    const std::size_t n = model_.nodes.size();
+    a.nodes.resize(n);
+    a.parents.assign(n, -1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const tinygltf::Node& node = model_.nodes[i];
+      std::string where = indexed("nodes", i);
+      NodeAsset& out = a.nodes[i];
+      out.name = node.name;
+      auto check = [&](int index, std::size_t count, const char* what) {
+        if (index >= static_cast<int>(count)) fail(where, std::string(what) + " index " + std::to_string(index) + " is out of range");
+        return index;
+      };
+      out.mesh = check(node.mesh, model_.meshes.size(), "mesh");
+      out.skin = check(node.skin, model_.skins.size(), "skin");
+      out.camera = check(node.camera, model_.cameras.size(), "camera");
+      auto light = node.extensions.find("KHR_lights_punctual");
+      if (light != node.extensions.end() && light->second.Has("light")) {
+        out.light = light->second.Get("light").GetNumberAsInt();
+        if (out.light < 0 || out.light >= static_cast<int>(model_.lights.size()))
+          fail(where, "KHR_lights_punctual.lights[" + std::to_string(out.light) + "] does not exist");
+      }
+      out.children = node.children;
+      for (int c : node.children) {
+        if (c < 0 || c >= static_cast<int>(n)) fail(where, "child " + std::to_string(c) + " does not exist");
+        if (a.parents[c] != -1) fail(indexed("nodes", c), "has two parents");
+        a.parents[c] = static_cast<int>(i);
+      }
+      a.rest_poses.push_back(rest_pose(node, model_));
+    }
+    // Rejects cycles now rather than at every frame.
+    node_world_matrices(a.rest_poses, a.parents, file_);
+  }
+
+  Skin read_skin(std::size_t index, const GltfAsset& a) {
+    const tinygltf::Skin& s = model_.skins[index];
+    std::string where = indexed("skins", index);
+    Skin skin;
+    skin.joints = s.joints;
+    skin.skeleton = s.skeleton;
+    if (s.inverseBindMatrices >= 0) {
+      std::vector<float> m = read_float_accessor(model_, s.inverseBindMatrices, 16, file_);
+      if (m.size() != 16 * s.joints.size()) fail(where, "inverseBindMatrices has a different count than joints");
+      for (std::size_t j = 0; j < s.joints.size(); ++j) {
+        mat4 matrix;
+        for (int k = 0; k < 16; ++k) matrix[k / 4][k % 4] = m[16 * j + k];
+        skin.inverse_bind.push_back(matrix);
+      }
+    }
+    validate_skin(skin, a.nodes.size(), file_ + ": " + where);
+    return skin;
+  }
+
+  Animation read_animation(std::size_t index, const GltfAsset& a) {
+    const tinygltf::Animation& in = model_.animations[index];
+    std::string where = file_ + ": " + indexed("animations", index);
+    Animation out;
+    out.name = in.name;
+    for (std::size_t s = 0; s < in.samplers.size(); ++s) {
+      const tinygltf::AnimationSampler& sampler = in.samplers[s];
+      AnimationSampler o;
+      o.times = read_float_accessor(model_, sampler.input, 1, file_);
+      if (sampler.output < 0 || sampler.output >= static_cast<int>(model_.accessors.size()))
+        throw InputError(where + "." + indexed("samplers", s) + ": the output accessor does not exist");
+      int per_element = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(model_.accessors[sampler.output].type));
+      if (per_element <= 0) throw InputError(where + "." + indexed("samplers", s) + ": bad output accessor type");
+      o.values = read_float_accessor(model_, sampler.output, per_element, file_);
+      if (sampler.interpolation == "STEP") o.interpolation = Interpolation::Step;
+      else if (sampler.interpolation == "CUBICSPLINE") o.interpolation = Interpolation::CubicSpline;
+      else o.interpolation = Interpolation::Linear;
+      // Weights samplers are scalar accessors holding all targets per key: components from the count.
+      std::size_t keys = o.times.size() * (o.interpolation == Interpolation::CubicSpline ? 3 : 1);
+      o.components = per_element == 1 && keys > 0 ? static_cast<int>(o.values.size() / keys) : per_element;
+      out.samplers.push_back(std::move(o));
+    }
+    for (const auto& c : in.channels) {
+      AnimationChannel ch;
+      ch.node = c.target_node;
+      ch.sampler = c.sampler;
+      if (c.target_path == "translation") ch.path = AnimatedPath::Translation;
+      else if (c.target_path == "rotation") ch.path = AnimatedPath::Rotation;
+      else if (c.target_path == "scale") ch.path = AnimatedPath::Scale;
+      else if (c.target_path == "weights") ch.path = AnimatedPath::Weights;
+      else {
+        warn_(where + ": animated path '" + c.target_path + "' is not supported; channel ignored");
+        continue;
+      }
+      out.channels.push_back(ch);
+    }
+    finalise_animation(out, a.rest_poses, where);
+    return out;
+  }
+
+  Camera read_camera(std::size_t index) {
+    std::string where = file_ + ": " + indexed("cameras", index);
+    const tinygltf::Camera& c = model_.cameras[index];
+    Camera camera;
+    camera.name = c.name;
+    if (c.type == "orthographic") {
+      camera.type = Camera::Type::Orthographic;
+      camera.xmag = static_cast<float>(c.orthographic.xmag);
+      camera.ymag = static_cast<float>(c.orthographic.ymag);
+      camera.znear = static_cast<float>(c.orthographic.znear);
+      camera.zfar = static_cast<float>(c.orthographic.zfar);
+      if (!(camera.xmag != 0 && camera.ymag != 0 && camera.zfar > camera.znear))
+        throw InputError(where + ": orthographic camera needs non-zero xmag, ymag and zfar > znear");
+    } else {
+      camera.yfov = static_cast<float>(c.perspective.yfov);
+      camera.znear = static_cast<float>(c.perspective.znear);
+      camera.zfar = static_cast<float>(c.perspective.zfar);
+      if (!(camera.yfov > 0 && camera.yfov < 3.14f && camera.znear > 0 && (camera.zfar == 0 || camera.zfar > camera.znear)))
+        throw InputError(where + ": perspective camera needs 0 < yfov < pi, znear > 0 and zfar > znear");
+    }
+    return camera;
+  }
+
+  Light read_light(std::size_t index) {
+    std::string where = file_ + ": KHR_lights_punctual." + indexed("lights", index);
+    const tinygltf::Light& l = model_.lights[index];
+    Light out;
+    out.name = l.name;
+    if (l.type == "point") out.type = Light::Type::Point;
+    else if (l.type == "spot") out.type = Light::Type::Spot;
+    else if (l.type == "directional") out.type = Light::Type::Directional;
+    else throw InputError(where + ": unknown light type '" + l.type + "'");
+    if (l.color.size() == 3) out.colour = vec3(static_cast<float>(l.color[0]), static_cast<float>(l.color[1]), static_cast<float>(l.color[2]));
+    out.intensity = static_cast<float>(l.intensity);
+    out.range = static_cast<float>(l.range);
+    out.inner_cone = static_cast<float>(l.spot.innerConeAngle);
+    out.outer_cone = static_cast<float>(l.spot.outerConeAngle);
+    if (!(std::isfinite(out.intensity) && out.intensity >= 0 && glm::all(glm::greaterThanEqual(out.colour, vec3(0.0f)))))
+      throw InputError(where + ": colour and intensity must be finite and non-negative");
+    if (out.type == Light::Type::Spot && !(out.inner_cone >= 0 && out.inner_cone < out.outer_cone && out.outer_cone <= 1.5707964f))
+      throw InputError(where + ": spot cone angles must satisfy 0 <= inner < outer <= pi/2");
+    return out;
+  }
+
+  const tinygltf::Model& model_;
+  std::string file_;
+  const WarningFn& warn_;
+};
+
+GltfAsset read_model(bool ok, const std::string& err, const std::string& warn_text, const tinygltf::Model& model,
+                     const std::string& name, const WarningFn& warn) {
+  auto one_line = [](std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    std::replace(s.begin(), s.end(), '\n', ' ');
+    return s;
+  };
+  if (!ok) throw InputError(name + ": " + (err.empty() ? std::string("not a valid glTF file") : one_line(err)));
+  if (!warn_text.empty()) warn(name + ": " + one_line(warn_text));
+  return AssetReader(model, name, warn).read();
+}
+
+}  // namespace
+
+GltfAsset load_gltf_asset_file(const std::string& path, const WarningFn& warn) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": no such file");
+  std::ifstream in(path, std::ios::binary);
+  char magic[4] = {0, 0, 0, 0};
+  in.read(magic, 4);
+  if (!in) throw InputError(path + ": cannot read the file (empty or unreadable)");
+  bool binary = magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
+  tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(skip_image, nullptr);
+  tinygltf::Model model;
+  std::string err, warn_text;
+  bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn_text, path)
+                   : gltf.LoadASCIIFromFile(&model, &err, &warn_text, path);
+  return read_model(ok, err, warn_text, model, path, warn);
+}
+
+GltfAsset load_gltf_asset_text(const std::string& text, const std::string& name, const std::string& base_dir,
+                               const WarningFn& warn) {
+  tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(skip_image, nullptr);
+  tinygltf::Model model;
+  std::string err, warn_text;
+  bool ok = gltf.LoadASCIIFromString(&model, &err, &warn_text, text.data(), static_cast<unsigned>(text.size()), base_dir);
+  return read_model(ok, err, warn_text, model, name, warn);
+}
+
+}  // namespace pbgi::scenes

@@ -1,0 +1,71 @@
+// A glTF 2.0 file read once, ready to be posed at any time: the parsed, validated contents in
+// plain structures (no tinygltf types), with meshes in their own space. `instantiate` (below)
+// evaluates an animation at a time, morphs, skins and flattens the chosen scene into a Scene.
+//
+// What is read: the scenes and the node hierarchy (TRS or matrix); every mesh primitive in
+// triangle, strip or fan mode (points and lines are skipped with a warning); POSITION, NORMAL
+// (flat normals when absent, as the spec asks), TANGENT (when absent, a frame from the normal),
+// JOINTS_n/WEIGHTS_n, morph targets (POSITION, NORMAL, TANGENT); skins; animations (node TRS and
+// morph weights, STEP/LINEAR/CUBICSPLINE); materials' base colour, metallic, roughness, emissive
+// factor with KHR_materials_emissive_strength, doubleSided; cameras; KHR_lights_punctual.
+// Every problem throws InputError naming the file and the element ("meshes[3].primitives[0]").
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "scenes/animation.h"
+#include "scenes/scene.h"
+#include "scenes/skinning.h"
+
+namespace pbgi::scenes {
+
+using WarningFn = std::function<void(const std::string&)>;
+
+struct PrimitiveAsset {
+  Primitive mesh;  // in the mesh's own space; name is "meshes[i].primitives[j]"
+  std::vector<MorphTarget> targets;
+  std::vector<SkinWeights> skin;
+  bool flat_normals = false;  // NORMAL was absent: normals are recomputed after deformation
+};
+
+struct NodeAsset {
+  std::string name;
+  int mesh = -1, skin = -1, camera = -1, light = -1;
+  std::vector<int> children;
+};
+
+struct SceneRoots {
+  std::string name;
+  std::vector<int> nodes;
+};
+
+struct GltfAsset {
+  std::string source;
+  std::vector<Material> materials;  // the file's, then the glTF default material
+  std::vector<std::vector<PrimitiveAsset>> meshes;
+  std::vector<NodeAsset> nodes;
+  std::vector<NodePose> rest_poses;  // per node
+  std::vector<int> parents;          // per node, -1 for roots
+  std::vector<Skin> skins;
+  std::vector<Animation> animations;
+  std::vector<Camera> cameras;       // camera_to_world is identity here; nodes place them
+  std::vector<Light> lights;         // position and direction are set by nodes
+  std::vector<SceneRoots> scenes;    // empty: every root node
+  int default_scene = 0;
+};
+
+GltfAsset load_gltf_asset_file(const std::string& path, const WarningFn& warn);
+// `name` is used in messages in place of a file name; `base_dir` resolves relative URIs.
+GltfAsset load_gltf_asset_text(const std::string& text, const std::string& name, const std::string& base_dir,
+                               const WarningFn& warn);
+
+// The chosen scene posed at selection.time with the chosen animation (by default the first, if
+// the file has any), flattened to world space; the camera and lights placed by their nodes.
+Scene instantiate(const GltfAsset& asset, const SceneSelection& selection);
+
+// The time range [start, end] of the animation `selection` picks, or {0, 0} without animations.
+std::pair<float, float> animation_range(const GltfAsset& asset, const SceneSelection& selection);
+
+}  // namespace pbgi::scenes

@@ -1,0 +1,163 @@
+// Posing a GltfAsset: animation -> node world matrices -> morph targets -> skinning or the node
+// transform -> one world-space Scene (glTF 2.0 spec 3.7.2.2, 3.7.3, 3.11).
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "core/error.h"
+#include "scenes/gltf_asset.h"
+#include "scenes/tangent_frame.h"
+
+namespace pbgi::scenes {
+namespace {
+
+// Index of the entry a selector names: "" -> fallback, digits -> that index, else the name.
+int select(const std::string& selector, const std::vector<std::string>& names, int fallback, const std::string& what,
+           const std::string& file) {
+  if (selector.empty()) return fallback;
+  bool digits = std::all_of(selector.begin(), selector.end(), [](unsigned char c) { return std::isdigit(c); });
+  if (digits && selector.size() < 9) {
+    int index = std::stoi(selector);
+    if (index < static_cast<int>(names.size())) return index;
+    throw InputError(file + ": " + what + " " + selector + " does not exist (the file has " + std::to_string(names.size()) + ")");
+  }
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == selector) return static_cast<int>(i);
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + (n.empty() ? std::string("(unnamed)") : n);
+  throw InputError(file + ": no " + what + " named '" + selector + "' (the file has: " + (known.empty() ? "none" : known) + ")");
+}
+
+// -1: no animation (none in the file, or "none" asked for).
+int selected_animation(const GltfAsset& a, const SceneSelection& selection) {
+  if (selection.animation == "none" || (a.animations.empty() && selection.animation.empty())) return -1;
+  std::vector<std::string> names;
+  for (const auto& anim : a.animations) names.push_back(anim.name);
+  return select(selection.animation, names, 0, "animation", a.source);
+}
+
+vec3 normalized_or(const vec3& v, const vec3& fallback) {
+  float len = std::sqrt(glm::dot(v, v));
+  return len > 0 ? v / len : fallback;
+}
+
+void transform_to_world(Primitive& p, const mat4& world) {
+  mat3 linear(world);
+  mat3 normal_matrix = glm::transpose(glm::inverse(linear));
+  for (auto& v : p.positions) v = vec3(world * vec4(v, 1.0f));
+  for (std::size_t i = 0; i < p.normals.size(); ++i) {
+    p.normals[i] = normalized_or(normal_matrix * p.normals[i], vec3(0, 0, 1));
+    p.tangents[i] = vec4(orthonormal_tangent(p.normals[i], linear * vec3(p.tangents[i])), p.tangents[i].w < 0 ? -1.0f : 1.0f);
+  }
+  // A mirroring transform turns counter-clockwise triangles clockwise (glTF spec 3.5.3).
+  if (glm::determinant(linear) < 0)
+    for (std::size_t t = 0; t + 2 < p.indices.size(); t += 3) std::swap(p.indices[t + 1], p.indices[t + 2]);
+}
+
+// Flat normals of the (posed) triangles, for primitives that came without NORMAL.
+void recompute_flat_normals(Primitive& p) {
+  for (std::size_t t = 0; t + 2 < p.indices.size(); t += 3) {
+    const std::uint32_t* v = &p.indices[t];
+    vec3 n = normalized_or(glm::cross(p.positions[v[1]] - p.positions[v[0]], p.positions[v[2]] - p.positions[v[0]]), vec3(0, 0, 1));
+    for (int k = 0; k < 3; ++k) {
+      p.normals[v[k]] = n;
+      p.tangents[v[k]] = vec4(orthonormal_tangent(n, vec3(p.tangents[v[k]])), p.tangents[v[k]].w < 0 ? -1.0f : 1.0f);
+    }
+  }
+}
+
+class Instancer {
+ public:
+  Instancer(const GltfAsset& asset, const SceneSelection& selection) : a_(asset), selection_(selection) {}
+
+  Scene run() {
+    Scene scene;
+    scene.source = a_.source;
+    scene.materials = a_.materials;
+    // Pose the nodes.
+    poses_ = a_.rest_poses;
+    int animation = selected_animation(a_, selection_);
+    if (animation >= 0) apply_animation(a_.animations[animation], selection_.time, poses_);
+    world_ = node_world_matrices(poses_, a_.parents, a_.source);
+
+    // The chosen scene's nodes, depth first in file order.
+    std::vector<int> roots;
+    if (!a_.scenes.empty()) {
+      std::vector<std::string> names;
+      for (const auto& s : a_.scenes) names.push_back(s.name);
+      roots = a_.scenes[select(selection_.scene, names, a_.default_scene, "scene", a_.source)].nodes;
+    } else {
+      if (!selection_.scene.empty()) throw InputError(a_.source + ": the file has no scenes to choose from");
+      for (std::size_t i = 0; i < a_.nodes.size(); ++i)
+        if (a_.parents[i] < 0) roots.push_back(static_cast<int>(i));
+    }
+    for (int root : roots) visit(root, scene);
+
+    std::vector<std::string> camera_names;
+    for (const auto& c : cameras_) camera_names.push_back(c.name);
+    if (!cameras_.empty()) scene.camera = cameras_[select(selection_.camera, camera_names, 0, "camera", a_.source)];
+    else if (!selection_.camera.empty()) throw InputError(a_.source + ": the scene has no camera to choose from");
+    return scene;
+  }
+
+ private:
+  void visit(int index, Scene& scene) {
+    const NodeAsset& node = a_.nodes[index];
+    const mat4& world = world_[index];
+    if (node.mesh >= 0)
+      for (const PrimitiveAsset& prim : a_.meshes[node.mesh]) scene.primitives.push_back(pose(prim, node, index));
+    if (node.camera >= 0) {
+      Camera camera = a_.cameras[node.camera];
+      if (camera.name.empty()) camera.name = node.name;
+      // Keep the rigid part of the node transform: the axes normalised, the translation.
+      mat4 m = world;
+      for (int axis = 0; axis < 3; ++axis) {
+        vec3 v(m[axis]);
+        float len = std::sqrt(glm::dot(v, v));
+        if (!(len > 0)) throw InputError(a_.source + ": nodes[" + std::to_string(index) + "]: the camera's node transform is degenerate");
+        m[axis] = vec4(v / len, 0.0f);
+      }
+      camera.camera_to_world = m;
+      cameras_.push_back(camera);
+    }
+    if (node.light >= 0) {
+      Light light = a_.lights[node.light];
+      light.position = vec3(world[3]);
+      light.direction = normalized_or(-vec3(world[2]), vec3(0, 0, -1));
+      scene.lights.push_back(light);
+    }
+    for (int child : node.children) visit(child, scene);
+  }
+
+  Primitive pose(const PrimitiveAsset& prim, const NodeAsset& node, int node_index) const {
+    Primitive p = prim.mesh;
+    const std::string where = a_.source + ": " + p.name;
+    if (!prim.targets.empty()) apply_morph_targets(prim.targets, poses_[node_index].weights, p.positions, p.normals, p.tangents, where);
+    if (node.skin >= 0 && !prim.skin.empty()) {
+      // Skinned vertices land in world space; the mesh node's own transform is ignored (spec 3.7.3).
+      skin_vertices(joint_matrices(a_.skins[node.skin], world_), prim.skin, p.positions, p.normals, p.tangents, where);
+    } else {
+      transform_to_world(p, world_[node_index]);
+    }
+    if (prim.flat_normals) recompute_flat_normals(p);
+    return p;
+  }
+
+  const GltfAsset& a_;
+  const SceneSelection& selection_;
+  std::vector<NodePose> poses_;
+  std::vector<mat4> world_;
+  std::vector<Camera> cameras_;
+};
+
+}  // namespace
+
+Scene instantiate(const GltfAsset& asset, const SceneSelection& selection) { return Instancer(asset, selection).run(); }
+
+std::pair<float, float> animation_range(const GltfAsset& asset, const SceneSelection& selection) {
+  int animation = selected_animation(asset, selection);
+  if (animation < 0) return {0.0f, 0.0f};
+  return {asset.animations[animation].start, asset.animations[animation].end};
+}
+
+}  // namespace pbgi::scenes

@@ -3,14 +3,16 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "cli/options.h"
+#include "cli/sequence.h"
 #include "core/error.h"
 #include "core/fp_environment.h"
 #include "core/image_io.h"
 #include "core/thread_pool.h"
 #include "scenes/default_scene.h"
-#include "scenes/gltf_loader.h"
+#include "scenes/gltf_asset.h"
 #include "shading/renderer.h"
 
 namespace {
@@ -30,6 +32,17 @@ void check_output_path(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throw pbgi::InputError(path + ": cannot write: it is a folder");
 }
 
+// One JSON line of per-frame statistics (--stats-json).
+std::string stats_json_line(int frame, float time, const std::string& output, const pbgi::shading::RenderStats& s) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "{\"frame\":%d,\"time\":%.6g,\"output\":\"%s\",\"samples\":%zu,\"triangles\":%zu,\"iterations\":%d,"
+                "\"residual\":%.6g,\"placement_s\":%.6f,\"solve_s\":%.6f,\"raster_s\":%.6f}\n",
+                frame, time, output.c_str(), s.samples, s.triangles, s.iterations, s.residual, s.placement_seconds,
+                s.solve_seconds, s.raster_seconds);
+  return line;
+}
+
 int run(int argc, char** argv) {
   pbgi::cli::Options options = pbgi::cli::parse_options(argc, argv);
   if (options.help) {
@@ -37,25 +50,17 @@ int run(int argc, char** argv) {
     return 0;
   }
   check_output_path(options.output);
+  if (!options.stats_json.empty()) check_output_path(options.stats_json + ".png");  // its folder must be writable
   std::string fp_problem = pbgi::floating_point_environment_problem();
   if (!fp_problem.empty()) throw std::runtime_error("floating-point environment: " + fp_problem + "; images would not be reproducible");
 
+  // Read the file once; pose it per frame.
+  const pbgi::scenes::GltfAsset asset = options.scene.empty() ? pbgi::scenes::load_default_asset(warn)
+                                                              : pbgi::scenes::load_gltf_asset_file(options.scene, warn);
   pbgi::scenes::SceneSelection selection;
   selection.scene = options.scene_selector;
   selection.camera = options.camera_selector;
-  pbgi::scenes::Scene scene = options.scene.empty() ? pbgi::scenes::load_default_scene(warn, selection)
-                                                    : pbgi::scenes::load_gltf_file(options.scene, warn, selection);
-  if (scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
-  float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
-  pbgi::scenes::Camera camera;
-  if (scene.camera) {
-    camera = *scene.camera;
-  } else {
-    camera = pbgi::scenes::framing_camera(scene.bounds(), aspect);
-    pbgi::vec3 eye(camera.camera_to_world[3]);
-    std::fprintf(stderr, "pbgi: %s has no camera: using a default camera at (%g, %g, %g) looking along -z that frames the scene's bounds\n",
-                 scene.source.c_str(), eye.x, eye.y, eye.z);
-  }
+  selection.animation = options.animation_selector;
 
   pbgi::shading::RenderSettings settings;
   settings.width = options.width;
@@ -67,17 +72,59 @@ int run(int argc, char** argv) {
   settings.solve.tolerance = options.tolerance;
   settings.solve.damping = options.damping;
   pbgi::ThreadPool pool(options.threads);
-  pbgi::shading::RenderResult result = pbgi::shading::render(scene, camera, settings, pool);
-  if (result.stats.used_default_light)
-    warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light straight down)");
-  pbgi::write_image(options.output, result.image);
+  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
 
-  const auto& s = result.stats;
-  std::fprintf(stderr,
-               "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
-               "solve=%.3fs raster=%.3fs\n",
-               scene.source.c_str(), options.output.c_str(), options.width, options.height, pool.size(), s.samples,
-               s.triangles, s.iterations, s.residual, s.solve_seconds, s.raster_seconds);
+  std::FILE* stats = nullptr;
+  if (!options.stats_json.empty()) {
+    stats = std::fopen(options.stats_json.c_str(), "a");
+    if (!stats) throw pbgi::InputError(options.stats_json + ": cannot open for appending");
+  }
+  const int first = options.sequence ? options.first_frame : 0;
+  const int last = options.sequence ? options.last_frame : 0;
+  pbgi::cli::Progress progress(last - first + 1, options.quiet || !options.sequence);
+  std::optional<pbgi::scenes::Camera> framing;  // the default camera, fixed for a whole sequence
+  for (int frame = first; frame <= last; ++frame) {
+    selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
+    pbgi::scenes::Scene scene = pbgi::scenes::instantiate(asset, selection);
+    if (frame == first && scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
+    pbgi::scenes::Camera camera;
+    if (scene.camera) {
+      camera = *scene.camera;
+    } else {
+      if (!framing) {
+        // Framed on the scene at time 0, whatever the frame, so a still and the same frame of a
+        // sequence see the same camera.
+        pbgi::scenes::SceneSelection at_zero = selection;
+        at_zero.time = 0.0f;
+        framing = pbgi::scenes::framing_camera(pbgi::scenes::instantiate(asset, at_zero).bounds(), aspect);
+        pbgi::vec3 eye(framing->camera_to_world[3]);
+        if (!options.quiet)
+          std::fprintf(stderr, "pbgi: %s has no camera: using a default camera at (%g, %g, %g) looking along -z that frames the scene's bounds\n",
+                       scene.source.c_str(), eye.x, eye.y, eye.z);
+      }
+      camera = *framing;
+    }
+    pbgi::shading::RenderResult result = pbgi::shading::render(scene, camera, settings, pool);
+    if (frame == first && result.stats.used_default_light && !options.quiet)
+      warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");
+    const std::string output = options.sequence ? pbgi::cli::frame_output_name(options.output, frame) : options.output;
+    pbgi::write_image(output, result.image);
+    if (stats) {
+      std::fputs(stats_json_line(frame, selection.time, output, result.stats).c_str(), stats);
+      std::fflush(stats);
+    }
+    progress.frame_done(frame - first + 1, frame, selection.time, output);
+    if (!options.sequence && !options.quiet) {
+      const auto& s = result.stats;
+      std::fprintf(stderr,
+                   "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
+                   "solve=%.3fs raster=%.3fs\n",
+                   scene.source.c_str(), output.c_str(), options.width, options.height, pool.size(), s.samples,
+                   s.triangles, s.iterations, s.residual, s.solve_seconds, s.raster_seconds);
+    }
+  }
+  progress.finish();
+  if (stats) std::fclose(stats);
   return 0;
 }
 

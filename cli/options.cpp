@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "cli/sequence.h"
 #include "core/error.h"
 
 namespace pbgi::cli {
@@ -33,6 +34,13 @@ std::string usage_text() {
          "  -o, --output FILE     output image, .png (sRGB, 8-bit) or .exr (linear float) [render.png]\n"
          "  --scene NAME|INDEX    which of the file's scenes to render [the file's default scene]\n"
          "  --camera NAME|INDEX   which camera to render from [the first one met]\n"
+         "  --animation NAME|INDEX|none  which animation poses the scene [the first, if any]\n"
+         "  --time T              render the scene posed at T seconds [0]\n"
+         "  --frames A:B          render frames A..B (inclusive) to numbered files: -o out.png gives\n"
+         "                        out_0000.png ...; a pattern like -o shot_%03d.exr sets the numbering\n"
+         "  --fps F               frames per second of --frames: frame n is at n / F seconds [24]\n"
+         "  --stats-json FILE     append one JSON line of statistics per frame to FILE\n"
+         "  --quiet               no progress or summary, only errors\n"
          "  --width N             image width in pixels, 1..16384 [512]\n"
          "  --height N            image height in pixels, 1..16384 [512]\n"
          "  --threads N           worker threads, 1..256; 0 = one per hardware thread [0]\n"
@@ -44,7 +52,8 @@ std::string usage_text() {
          "  --exposure X          multiply the image by X before encoding [1]\n"
          "  -h, --help            show this help\n"
          "\n"
-         "The image is bit-identical for any --threads value. Ends with one summary line on stderr.\n";
+         "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
+         "the same frame rendered alone. A still ends with one summary line on stderr.\n";
 }
 
 Options parse_options(int argc, const char* const* argv) {
@@ -63,6 +72,17 @@ Options parse_options(int argc, const char* const* argv) {
     }
     else if (arg == "--scene") o.scene_selector = value();
     else if (arg == "--camera") o.camera_selector = value();
+    else if (arg == "--animation") o.animation_selector = value();
+    else if (arg == "--time") o.time = parse_number<float>(arg, value(), -1e6f, 1e6f);
+    else if (arg == "--frames") {
+      FrameRange r = parse_frame_range(arg, value());
+      o.sequence = true;
+      o.first_frame = r.first;
+      o.last_frame = r.last;
+    }
+    else if (arg == "--fps") o.fps = parse_number<float>(arg, value(), 0.001f, 10000.0f);
+    else if (arg == "--stats-json") o.stats_json = value();
+    else if (arg == "--quiet") o.quiet = true;
     else if (arg == "--width") o.width = parse_number<int>(arg, value(), 1, kMaxImageSide);
     else if (arg == "--height") o.height = parse_number<int>(arg, value(), 1, kMaxImageSide);
     else if (arg == "--threads") o.threads = parse_number<unsigned>(arg, value(), 0, 256);
@@ -79,6 +99,9 @@ Options parse_options(int argc, const char* const* argv) {
       have_scene = true;
     }
   }
+  check_frame_pattern(o.output);
+  if (!o.sequence && o.output.find('%') != std::string::npos)
+    throw InputError(o.output + ": a numbered output pattern needs --frames");
   if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)
     throw InputError(std::to_string(o.width) + "x" + std::to_string(o.height) + ": more than " +
                      std::to_string(kMaxImagePixels) + " pixels");

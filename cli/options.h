@@ -14,6 +14,13 @@ struct Options {
   std::string output = "render.png";
   std::string scene_selector;       // --scene: a glTF scene by index or name
   std::string camera_selector;      // --camera: a camera by index or name
+  std::string animation_selector;   // --animation: by index or name, or "none"
+  float time = 0.0f;                // --time, seconds (single frames)
+  bool sequence = false;            // --frames given
+  int first_frame = 0, last_frame = 0;
+  float fps = 24.0f;
+  bool quiet = false;
+  std::string stats_json;           // --stats-json: per-frame statistics as JSON lines
   int width = 512;
   int height = 512;
   unsigned threads = 0;             // 0: one per hardware thread

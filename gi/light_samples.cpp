@@ -100,7 +100,9 @@ scenes::Light default_light() {
   light.type = scenes::Light::Type::Directional;
   light.name = "default light";
   light.intensity = kPi;
-  light.direction = vec3(0.0f, -1.0f, 0.0f);
+  // From above, over the left shoulder of a camera looking along -z (the default camera):
+  // (-0.3, -0.8, -0.5) normalised, so floors and faces turned to the camera are both lit.
+  light.direction = glm::normalize(vec3(-0.3f, -0.8f, -0.5f));
   return light;
 }
 

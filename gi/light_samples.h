@@ -14,7 +14,8 @@
 // `range` is not applied yet (lights reach the whole scene).
 //
 // The default light, used when a scene has no emissive material and no light: a directional
-// light straight down with illuminance pi (a white floor shows radiance 1).
+// light of illuminance pi (a white surface facing it shows radiance 1) travelling along
+// (-0.3, -0.8, -0.5) normalised: from above, over the left shoulder of a camera looking along -z.
 #pragma once
 
 #include <vector>

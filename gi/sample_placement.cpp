@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "gi/light_samples.h"
+#include "scenes/material_textures.h"
 #include "scenes/tangent_frame.h"
 
 namespace pbgi::gi {
@@ -76,6 +77,12 @@ scenes::Primitive refine_primitive(const scenes::Primitive& in, int n) {
     out.tangents.push_back(vec4(scenes::orthonormal_tangent(normal, vec3(tangent)), tangent.w < 0 ? -1.0f : 1.0f));
     return static_cast<std::uint32_t>(out.positions.size() - 1);
   };
+  // Texture coordinates and colours follow the same interpolation as the positions.
+  out.uvs.resize(in.uvs.size());
+  auto add_extras = [&](const auto& interpolate) {
+    for (std::size_t set = 0; set < in.uvs.size(); ++set) out.uvs[set].push_back(interpolate(in.uvs[set]));
+    if (!in.colours.empty()) out.colours.push_back(interpolate(in.colours));
+  };
   // Original vertices keep their attributes; they are added when first used.
   std::unordered_map<std::uint32_t, std::uint32_t> corner;
   // Edge points by (edge, step from the edge's lower vertex index).
@@ -86,6 +93,7 @@ scenes::Primitive refine_primitive(const scenes::Primitive& in, int n) {
     auto it = corner.find(v);
     if (it != corner.end()) return it->second;
     std::uint32_t id = add_vertex(in.positions[v], in.normals[v], in.tangents[v]);
+    add_extras([&](const auto& a) { return a[v]; });
     corner.emplace(v, id);
     return id;
   };
@@ -104,6 +112,7 @@ scenes::Primitive refine_primitive(const scenes::Primitive& in, int n) {
         points[s] = add_vertex(in.positions[lo] + (in.positions[hi] - in.positions[lo]) * t,
                                in.normals[lo] + (in.normals[hi] - in.normals[lo]) * t,
                                in.tangents[lo] + (in.tangents[hi] - in.tangents[lo]) * t);
+        add_extras([&](const auto& a) { return a[lo] + (a[hi] - a[lo]) * t; });
       }
     }
     return points[k];
@@ -125,6 +134,7 @@ scenes::Primitive refine_primitive(const scenes::Primitive& in, int n) {
           at(a, b) = add_vertex(in.positions[i0] * w0 + in.positions[i1] * w1 + in.positions[i2] * w2,
                                 in.normals[i0] * w0 + in.normals[i1] * w1 + in.normals[i2] * w2,
                                 in.tangents[i0] * w0 + in.tangents[i1] * w1 + in.tangents[i2] * w2);
+          add_extras([&](const auto& x) { return x[i0] * w0 + x[i1] * w1 + x[i2] * w2; });
         }
       }
     // Emit the n^2 small triangles with the original winding.
@@ -172,8 +182,13 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
       s.normal = refined.normals[v];
       s.tangent = vec3(refined.tangents[v]);
       s.bitangent = glm::cross(s.normal, s.tangent) * refined.tangents[v].w;
-      s.reflectance = material.base_colour * (1.0f - material.metallic);
-      s.emission = material.emission * kPi;
+      // Colours at the vertex: factor x texture (bilinear at the vertex's uv) x vertex colour.
+      vec2 uvs[4];
+      std::size_t uv_count = std::min<std::size_t>(refined.uvs.size(), 4);
+      for (std::size_t set = 0; set < uv_count; ++set) uvs[set] = refined.uvs[set][v];
+      vec4 colour = refined.colours.empty() ? vec4(1.0f) : refined.colours[v];
+      s.reflectance = scenes::base_colour_at(scene, material, uvs, uv_count, colour) * (1.0f - material.metallic);
+      s.emission = scenes::emission_at(scene, material, uvs, uv_count) * kPi;
       s.shadow = 1.0f;
     }
     for (std::size_t t = 0; t + 2 < refined.indices.size(); t += 3) {

@@ -12,8 +12,10 @@
 //
 // Per sample (pbgi.md section 1): position and frame from the interpolated vertex attributes;
 // area = sum over adjacent refined triangles of area / 3; reflectance = the material's diffuse
-// albedo base_colour * (1 - metallic); emission = pi * emitted radiance (radiant exitance of a
-// Lambertian emitter); shadow intensity 1.
+// albedo, base colour (factor x texture at the vertex's uv x vertex colour) * (1 - metallic);
+// emission = pi * emitted radiance (factor x emissive texture; the radiant exitance of a
+// Lambertian emitter); shadow intensity 1. Textures are read at the vertex, not averaged over
+// its area: a texture finer than the sample spacing is point-sampled.
 #pragma once
 
 #include <cstddef>

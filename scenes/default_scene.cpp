@@ -6,6 +6,10 @@ namespace pbgi::scenes {
 
 const char* default_scene_gltf() { return kCornellBoxGltf; }
 
+GltfAsset load_default_asset(const WarningFn& warn) {
+  return load_gltf_asset_text(kCornellBoxGltf, kDefaultSceneName, "", warn);
+}
+
 Scene load_default_scene(const WarningFn& warn, const SceneSelection& selection) {
   return load_gltf_text(kCornellBoxGltf, kDefaultSceneName, "", warn, selection);
 }

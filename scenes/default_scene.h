@@ -9,6 +9,7 @@ namespace pbgi::scenes {
 inline constexpr const char* kDefaultSceneName = "(default) scenes/cornell/cornell_box.gltf";
 
 Scene load_default_scene(const WarningFn& warn, const SceneSelection& selection = {});
+GltfAsset load_default_asset(const WarningFn& warn);
 // The glTF text itself.
 const char* default_scene_gltf();
 

@@ -17,13 +17,48 @@ namespace {
 
 // Extensions whose absence changes nothing this loader reads, or that it implements.
 bool extension_supported(const std::string& name) {
-  return name == "KHR_materials_emissive_strength" || name == "KHR_lights_punctual";
+  return name == "KHR_materials_emissive_strength" || name == "KHR_lights_punctual" ||
+         name == "KHR_texture_transform";
 }
 
-// Textures are decoded by the project itself (with stb_image); tinygltf only has to keep going
-// when it meets an image.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+// Images are decoded by the project itself (scenes/texture.h, stb_image) as tinygltf meets them;
+// a failure is kept as a message, reported as a warning, and the image left empty.
+struct DecodedImages {
+  std::vector<std::shared_ptr<const TextureImage>> images;
+  std::vector<std::string> failures;
+};
+
+bool decode_image(tinygltf::Image*, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
+                  int size, void* user) {
+  auto* decoded = static_cast<DecodedImages*>(user);
+  if (index < 0) return true;
+  if (decoded->images.size() <= static_cast<std::size_t>(index)) decoded->images.resize(index + 1);
+  try {
+    decoded->images[index] = std::make_shared<TextureImage>(
+        decode_texture(bytes, size > 0 ? static_cast<std::size_t>(size) : 0, "images[" + std::to_string(index) + "]"));
+  } catch (const InputError& e) {
+    decoded->failures.push_back(e.what());
+  }
   return true;
+}
+
+TextureRef texture_ref(int index, int tex_coord, const tinygltf::ExtensionMap& extensions) {
+  TextureRef ref;
+  ref.texture = index;
+  ref.tex_coord = std::max(tex_coord, 0);
+  auto ext = extensions.find("KHR_texture_transform");
+  if (index >= 0 && ext != extensions.end()) {
+    const tinygltf::Value& v = ext->second;
+    auto pair = [&](const char* key, vec2 fallback) {
+      if (!v.Has(key) || v.Get(key).ArrayLen() != 2) return fallback;
+      return vec2(static_cast<float>(v.Get(key).Get(0).GetNumberAsDouble()), static_cast<float>(v.Get(key).Get(1).GetNumberAsDouble()));
+    };
+    ref.transform.offset = pair("offset", vec2(0.0f));
+    ref.transform.scale = pair("scale", vec2(1.0f));
+    if (v.Has("rotation")) ref.transform.rotation = static_cast<float>(v.Get("rotation").GetNumberAsDouble());
+    if (v.Has("texCoord")) ref.transform.tex_coord = v.Get("texCoord").GetNumberAsInt();
+  }
+  return ref;
 }
 
 std::string indexed(const char* what, std::size_t i) { return std::string(what) + "[" + std::to_string(i) + "]"; }
@@ -45,6 +80,8 @@ Material convert_material(const tinygltf::Material& m) {
     out.emission = vec3(static_cast<float>(m.emissiveFactor[0]), static_cast<float>(m.emissiveFactor[1]),
                         static_cast<float>(m.emissiveFactor[2])) * std::max(strength, 0.0f);
   out.double_sided = m.doubleSided;
+  out.base_colour_texture = texture_ref(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions);
+  out.emissive_texture = texture_ref(m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions);
   return out;
 }
 
@@ -102,8 +139,8 @@ void deindex(std::vector<T>& values, const std::vector<std::uint32_t>& indices) 
 
 class AssetReader {
  public:
-  AssetReader(const tinygltf::Model& model, std::string file, const WarningFn& warn)
-      : model_(model), file_(std::move(file)), warn_(warn) {}
+  AssetReader(const tinygltf::Model& model, std::string file, const WarningFn& warn, const DecodedImages& images)
+      : model_(model), file_(std::move(file)), warn_(warn), images_(images) {}
 
   GltfAsset read() {
     GltfAsset a;
@@ -111,9 +148,16 @@ class AssetReader {
     for (const auto& required : model_.extensionsRequired)
       if (!extension_supported(required))
         throw InputError(file_ + ": requires extension " + required + ", which pbgi does not support");
-    for (const auto& m : model_.materials) a.materials.push_back(convert_material(m));
+    for (const auto& failure : images_.failures) warn_(file_ + ": " + failure + "; materials using it use their factors only");
+    read_textures(a);
+    for (std::size_t m = 0; m < model_.materials.size(); ++m) {
+      a.materials.push_back(convert_material(model_.materials[m]));
+      for (const TextureRef* ref : {&a.materials.back().base_colour_texture, &a.materials.back().emissive_texture})
+        if (ref->texture >= static_cast<int>(a.textures.size()))
+          fail(indexed("materials", m), "texture " + std::to_string(ref->texture) + " does not exist");
+    }
     // The glTF default material (spec 3.9.1) for primitives that name none.
-    a.materials.push_back(Material{"(default)", vec3(1.0f), 1.0f, 1.0f, vec3(0.0f), false});
+    a.materials.push_back(Material{"(default)", vec3(1.0f), 1.0f, 1.0f, vec3(0.0f), false, {}, {}});
     const std::uint32_t default_material = static_cast<std::uint32_t>(a.materials.size() - 1);
 
     for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
@@ -146,6 +190,23 @@ class AssetReader {
  private:
   void fail(const std::string& where, const std::string& why) const { throw InputError(file_ + ": " + where + ": " + why); }
 
+  void read_textures(GltfAsset& a) {
+    for (std::size_t t = 0; t < model_.textures.size(); ++t) {
+      const tinygltf::Texture& in = model_.textures[t];
+      std::string where = indexed("textures", t);
+      Texture out;
+      out.name = in.name;
+      if (in.source >= static_cast<int>(model_.images.size())) fail(where, "image " + std::to_string(in.source) + " does not exist");
+      if (in.source >= 0 && static_cast<std::size_t>(in.source) < images_.images.size()) out.image = images_.images[in.source];
+      if (in.sampler >= static_cast<int>(model_.samplers.size())) fail(where, "sampler " + std::to_string(in.sampler) + " does not exist");
+      if (in.sampler >= 0) {
+        const tinygltf::Sampler& s = model_.samplers[in.sampler];
+        out.sampler = sampler_from_gltf(s.magFilter, s.minFilter, s.wrapS, s.wrapT, file_ + ": " + indexed("samplers", in.sampler));
+      }
+      a.textures.push_back(std::move(out));
+    }
+  }
+
   bool read_primitive(const tinygltf::Primitive& prim, const std::string& where, std::uint32_t default_material,
                       PrimitiveAsset& out) {
     int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
@@ -168,6 +229,17 @@ class AssetReader {
     };
     mesh.normals = to_vec3(attribute(prim.attributes, "NORMAL", 3));
     mesh.tangents = to_vec4(attribute(prim.attributes, "TANGENT", 4));
+    for (int set = 0; prim.attributes.count("TEXCOORD_" + std::to_string(set)); ++set)
+      mesh.uvs.push_back(to_vec2(attribute(prim.attributes, "TEXCOORD_" + std::to_string(set), 2)));
+    if (auto colour = prim.attributes.find("COLOR_0"); colour != prim.attributes.end()) {
+      const auto& accessor = model_.accessors.at(static_cast<std::size_t>(std::max(colour->second, 0)));
+      int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
+      if (components != 3 && components != 4) fail(where, "COLOR_0 must be VEC3 or VEC4");
+      std::vector<float> c = attribute(prim.attributes, "COLOR_0", components);
+      for (std::size_t v = 0; v < vertex_count; ++v)
+        mesh.colours.push_back(vec4(c[v * components], c[v * components + 1], c[v * components + 2],
+                                    components == 4 ? c[v * components + 3] : 1.0f));
+    }
     for (int set = 0;; ++set) {
       auto joints = prim.attributes.find("JOINTS_" + std::to_string(set));
       auto weights = prim.attributes.find("WEIGHTS_" + std::to_string(set));
@@ -211,6 +283,8 @@ class AssetReader {
       out.flat_normals = true;
       deindex(mesh.positions, mesh.indices);
       deindex(mesh.tangents, mesh.indices);
+      for (auto& set : mesh.uvs) deindex(set, mesh.indices);
+      deindex(mesh.colours, mesh.indices);
       for (auto& target : out.targets) {
         deindex(target.positions, mesh.indices);
         deindex(target.tangents, mesh.indices);
@@ -367,10 +441,11 @@ class AssetReader {
   const tinygltf::Model& model_;
   std::string file_;
   const WarningFn& warn_;
+  const DecodedImages& images_;
 };
 
 GltfAsset read_model(bool ok, const std::string& err, const std::string& warn_text, const tinygltf::Model& model,
-                     const std::string& name, const WarningFn& warn) {
+                     const std::string& name, const WarningFn& warn, const DecodedImages& images) {
   auto one_line = [](std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
     std::replace(s.begin(), s.end(), '\n', ' ');
@@ -378,7 +453,7 @@ GltfAsset read_model(bool ok, const std::string& err, const std::string& warn_te
   };
   if (!ok) throw InputError(name + ": " + (err.empty() ? std::string("not a valid glTF file") : one_line(err)));
   if (!warn_text.empty()) warn(name + ": " + one_line(warn_text));
-  return AssetReader(model, name, warn).read();
+  return AssetReader(model, name, warn, images).read();
 }
 
 }  // namespace
@@ -392,22 +467,24 @@ GltfAsset load_gltf_asset_file(const std::string& path, const WarningFn& warn) {
   if (!in) throw InputError(path + ": cannot read the file (empty or unreadable)");
   bool binary = magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
   tinygltf::TinyGLTF gltf;
-  gltf.SetImageLoader(skip_image, nullptr);
+  DecodedImages images;
+  gltf.SetImageLoader(decode_image, &images);
   tinygltf::Model model;
   std::string err, warn_text;
   bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn_text, path)
                    : gltf.LoadASCIIFromFile(&model, &err, &warn_text, path);
-  return read_model(ok, err, warn_text, model, path, warn);
+  return read_model(ok, err, warn_text, model, path, warn, images);
 }
 
 GltfAsset load_gltf_asset_text(const std::string& text, const std::string& name, const std::string& base_dir,
                                const WarningFn& warn) {
   tinygltf::TinyGLTF gltf;
-  gltf.SetImageLoader(skip_image, nullptr);
+  DecodedImages images;
+  gltf.SetImageLoader(decode_image, &images);
   tinygltf::Model model;
   std::string err, warn_text;
   bool ok = gltf.LoadASCIIFromString(&model, &err, &warn_text, text.data(), static_cast<unsigned>(text.size()), base_dir);
-  return read_model(ok, err, warn_text, model, name, warn);
+  return read_model(ok, err, warn_text, model, name, warn, images);
 }
 
 }  // namespace pbgi::scenes

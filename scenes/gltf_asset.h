@@ -7,7 +7,10 @@
 // (flat normals when absent, as the spec asks), TANGENT (when absent, a frame from the normal),
 // JOINTS_n/WEIGHTS_n, morph targets (POSITION, NORMAL, TANGENT); skins; animations (node TRS and
 // morph weights, STEP/LINEAR/CUBICSPLINE); materials' base colour, metallic, roughness, emissive
-// factor with KHR_materials_emissive_strength, doubleSided; cameras; KHR_lights_punctual.
+// factor with KHR_materials_emissive_strength, base colour and emissive textures (decoded with
+// stb_image, samplers, KHR_texture_transform), TEXCOORD_n and COLOR_0, doubleSided; cameras;
+// KHR_lights_punctual. An image that fails to decode is a warning: materials using it fall back
+// to their factors.
 // Every problem throws InputError naming the file and the element ("meshes[3].primitives[0]").
 #pragma once
 
@@ -44,6 +47,7 @@ struct SceneRoots {
 struct GltfAsset {
   std::string source;
   std::vector<Material> materials;  // the file's, then the glTF default material
+  std::vector<Texture> textures;    // glTF textures; a texture whose image failed to decode has no image
   std::vector<std::vector<PrimitiveAsset>> meshes;
   std::vector<NodeAsset> nodes;
   std::vector<NodePose> rest_poses;  // per node

@@ -74,6 +74,7 @@ class Instancer {
     Scene scene;
     scene.source = a_.source;
     scene.materials = a_.materials;
+    scene.textures = a_.textures;
     // Pose the nodes.
     poses_ = a_.rest_poses;
     int animation = selected_animation(a_, selection_);

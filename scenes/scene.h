@@ -10,13 +10,31 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/math.h"
+#include "scenes/texture.h"
+#include "scenes/texture_transform.h"
 
 namespace pbgi::scenes {
+
+// A texture as a material uses it (glTF textureInfo): which texture, which uv set, the
+// KHR_texture_transform. texture == -1: none.
+struct TextureRef {
+  int texture = -1;  // index into Scene::textures
+  int tex_coord = 0;
+  TextureTransform transform;
+  int uv_set() const { return transform.uv_set(tex_coord); }
+};
+
+struct Texture {
+  std::string name;
+  std::shared_ptr<const TextureImage> image;  // shared: posing a scene per frame copies no texels
+  Sampler sampler;
+};
 
 struct Material {
   std::string name;
@@ -25,6 +43,8 @@ struct Material {
   float roughness = 1.0f;
   vec3 emission{0.0f};     // radiance
   bool double_sided = false;
+  TextureRef base_colour_texture;  // sRGB, multiplies base_colour
+  TextureRef emissive_texture;     // sRGB, multiplies emission
 };
 
 struct Primitive {
@@ -32,6 +52,8 @@ struct Primitive {
   std::vector<vec3> positions;
   std::vector<vec3> normals;
   std::vector<vec4> tangents;
+  std::vector<std::vector<vec2>> uvs;  // TEXCOORD_0, TEXCOORD_1, ... (each vertex-count long)
+  std::vector<vec4> colours;           // COLOR_0 as linear RGBA, or empty (white)
   std::vector<std::uint32_t> indices;  // three per triangle
   std::uint32_t material = 0;          // index into Scene::materials
 };
@@ -73,6 +95,7 @@ struct Scene {
   std::string source;  // the file it came from, for messages
   std::vector<Primitive> primitives;
   std::vector<Material> materials;
+  std::vector<Texture> textures;
   std::optional<Camera> camera;
   std::vector<Light> lights;
 

@@ -16,10 +16,11 @@
 
 namespace pbgi::shading {
 
-inline ShadingMaterial shading_material(const scenes::Material& m) {
+// `base_colour` is the material's base colour at the point (factor x texture x vertex colour).
+inline ShadingMaterial shading_material(const scenes::Material& m, const vec3& base_colour) {
   ShadingMaterial out;
-  out.diffuse = m.base_colour * (1.0f - m.metallic);
-  out.specular = vec3(0.04f) * (1.0f - m.metallic) + m.base_colour * m.metallic;
+  out.diffuse = base_colour * (1.0f - m.metallic);
+  out.specular = vec3(0.04f) * (1.0f - m.metallic) + base_colour * m.metallic;
   float alpha = m.roughness * m.roughness;
   float alpha2 = alpha * alpha;
   out.smoothness = alpha2 > 0 ? std::min(2.0f / alpha2 - 2.0f, 1.0e4f) : 1.0e4f;
@@ -29,5 +30,7 @@ inline ShadingMaterial shading_material(const scenes::Material& m) {
   }
   return out;
 }
+
+inline ShadingMaterial shading_material(const scenes::Material& m) { return shading_material(m, m.base_colour); }
 
 }  // namespace pbgi::shading

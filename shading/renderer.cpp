@@ -1,11 +1,13 @@
 #include "shading/renderer.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "gi/light_samples.h"
 #include "gi/sample_placement.h"
 #include "raster/rasterizer.h"
+#include "scenes/material_textures.h"
 #include "shading/material_model.h"
 #include "shading/projection.h"
 #include "shading/shader.h"
@@ -27,7 +29,12 @@ struct VertexStream {
   std::vector<std::uint32_t> indices;             // global vertex ids, three per triangle
   std::vector<std::uint32_t> triangle_material;
   std::vector<vec4> clip;
+  std::size_t uv_sets = 0;             // the most any primitive has (at most kMaxUvSets)
+  std::vector<vec2> uvs[4];            // per set, zero where a primitive lacks the set
+  std::vector<vec4> colours;           // COLOR_0, white where absent
 };
+
+constexpr std::size_t kMaxUvSets = 4;
 
 VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult& solution, const mat4& world_to_clip) {
   VertexStream s;
@@ -39,6 +46,17 @@ VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult
     s.tangents.insert(s.tangents.end(), prim.tangents.begin(), prim.tangents.end());
     for (std::uint32_t index : prim.indices) s.indices.push_back(base + index);
     s.triangle_material.insert(s.triangle_material.end(), prim.indices.size() / 3, prim.material);
+    s.uv_sets = std::max(s.uv_sets, std::min(prim.uvs.size(), kMaxUvSets));
+  }
+  // Texture coordinates and colours, padded so every vertex has every set.
+  for (std::size_t set = 0; set < s.uv_sets; ++set)
+    for (const auto& prim : sampled.primitives) {
+      if (set < prim.uvs.size()) s.uvs[set].insert(s.uvs[set].end(), prim.uvs[set].begin(), prim.uvs[set].end());
+      else s.uvs[set].resize(s.uvs[set].size() + prim.positions.size(), vec2(0.0f));
+    }
+  for (const auto& prim : sampled.primitives) {
+    if (!prim.colours.empty()) s.colours.insert(s.colours.end(), prim.colours.begin(), prim.colours.end());
+    else s.colours.resize(s.colours.size() + prim.positions.size(), vec4(1.0f));
   }
   s.irradiance.resize(solution.irradiance.size());
   for (std::size_t i = 0; i < s.irradiance.size(); ++i)
@@ -125,8 +143,17 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
           ir[k] = stream.irradiance[v[0]].ir[k] * f.b[0] + stream.irradiance[v[1]].ir[k] * f.b[1] +
                   stream.irradiance[v[2]].ir[k] * f.b[2];
         vec3 view = projection.orthographic ? -projection.forward : normalized(projection.eye - position);
-        std::uint32_t material = stream.triangle_material[f.triangle];
-        vec3 radiance = shade(frame, view, ir, ic, materials[material]) + scene.materials[material].emission;
+        const std::uint32_t material = stream.triangle_material[f.triangle];
+        const scenes::Material& m = scene.materials[material];
+        // Textured colours at the pixel: factor x texture x vertex colour.
+        vec2 uvs[kMaxUvSets];
+        for (std::size_t set = 0; set < stream.uv_sets; ++set)
+          uvs[set] = stream.uvs[set][v[0]] * f.b[0] + stream.uvs[set][v[1]] * f.b[1] + stream.uvs[set][v[2]] * f.b[2];
+        vec4 colour = stream.colours[v[0]] * f.b[0] + stream.colours[v[1]] * f.b[1] + stream.colours[v[2]] * f.b[2];
+        const bool varies = m.base_colour_texture.texture >= 0 || colour != vec4(1.0f);
+        const ShadingMaterial shading =
+            varies ? shading_material(m, scenes::base_colour_at(scene, m, uvs, stream.uv_sets, colour)) : materials[material];
+        vec3 radiance = shade(frame, view, ir, ic, shading) + scenes::emission_at(scene, m, uvs, stream.uv_sets);
         pixel = radiance * settings.exposure;
       }
   };

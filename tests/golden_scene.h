@@ -23,6 +23,7 @@ struct GoldenScene {
   std::string scene;  // path relative to the project root, or empty for the default scene
   int width = 0, height = 0;
   std::size_t samples = 0;
+  float time = 0.0f;  // seconds into the file's first animation (optional sixth column)
 };
 
 inline std::vector<GoldenScene> read_golden_manifest(const std::string& source_dir) {
@@ -37,6 +38,7 @@ inline std::vector<GoldenScene> read_golden_manifest(const std::string& source_d
     GoldenScene g;
     fields >> g.name >> g.scene >> g.width >> g.height >> g.samples;
     if (!fields) throw InputError(path + ": malformed line: " + line);
+    if (!(fields >> g.time)) g.time = 0.0f;
     g.scene = g.scene == "-" ? "" : source_dir + "/" + g.scene;
     out.push_back(g);
   }
@@ -45,9 +47,21 @@ inline std::vector<GoldenScene> read_golden_manifest(const std::string& source_d
 
 inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
   auto quiet = [](const std::string&) {};
-  scenes::Scene scene = g.scene.empty() ? scenes::load_default_scene(quiet) : scenes::load_gltf_file(g.scene, quiet);
+  scenes::SceneSelection selection;
+  selection.time = g.time;
+  scenes::Scene scene = g.scene.empty() ? scenes::load_default_scene(quiet, selection)
+                                        : scenes::load_gltf_file(g.scene, quiet, selection);
   float aspect = static_cast<float>(g.width) / static_cast<float>(g.height);
-  scenes::Camera camera = scene.camera ? *scene.camera : scenes::framing_camera(scene.bounds(), aspect);
+  // As the program does: a missing camera frames the scene posed at time 0.
+  scenes::Camera camera;
+  if (scene.camera) {
+    camera = *scene.camera;
+  } else {
+    scenes::SceneSelection at_zero = selection;
+    at_zero.time = 0.0f;
+    scenes::Scene rest = g.scene.empty() ? scenes::load_default_scene(quiet, at_zero) : scenes::load_gltf_file(g.scene, quiet, at_zero);
+    camera = scenes::framing_camera(rest.bounds(), aspect);
+  }
   shading::RenderSettings settings;
   settings.width = g.width;
   settings.height = g.height;

@@ -7,6 +7,7 @@
 #include <unordered_set>
 
 #include "gi/light_samples.h"
+#include "scenes/material_model.h"
 #include "scenes/material_textures.h"
 #include "scenes/tangent_frame.h"
 
@@ -187,7 +188,8 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
       std::size_t uv_count = std::min<std::size_t>(refined.uvs.size(), 4);
       for (std::size_t set = 0; set < uv_count; ++set) uvs[set] = refined.uvs[set][v];
       vec4 colour = refined.colours.empty() ? vec4(1.0f) : refined.colours[v];
-      s.reflectance = scenes::base_colour_at(scene, material, uvs, uv_count, colour) * (1.0f - material.metallic);
+      const vec2 mr = scenes::metallic_roughness_at(scene, material, uvs, uv_count);
+      s.reflectance = scenes::lobe_model(scenes::base_colour_at(scene, material, uvs, uv_count, colour), mr.x, mr.y).diffuse;
       s.emission = scenes::emission_at(scene, material, uvs, uv_count) * kPi;
       s.shadow = 1.0f;
     }
@@ -207,6 +209,24 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
   for (const auto& light : lights) {
     std::vector<Sample> emitters = light_samples(light, bounds);
     out.samples.insert(out.samples.end(), emitters.begin(), emitters.end());
+  }
+
+  // Too many vertices for the target: solve on every k-th surface sample (standing for k
+  // samples' area), every emitting one, and the lights.
+  const std::size_t surface = out.light_sample_begin;
+  if (target_samples > 0 && surface > target_samples + target_samples / 4) {
+    const std::size_t k = (surface + target_samples - 1) / target_samples;
+    out.subset_stride = k;
+    for (std::size_t i = 0; i < out.samples.size(); ++i) {
+      const Sample& s = out.samples[i];
+      const bool emits = s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0;
+      if (i >= surface || emits) {
+        out.solve_samples.push_back(s);
+      } else if (i % k == 0) {
+        out.solve_samples.push_back(s);
+        out.solve_samples.back().area *= static_cast<float>(k);
+      }
+    }
   }
   return out;
 }

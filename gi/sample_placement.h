@@ -12,7 +12,8 @@
 //
 // Per sample (pbgi.md section 1): position and frame from the interpolated vertex attributes;
 // area = sum over adjacent refined triangles of area / 3; reflectance = the material's diffuse
-// albedo, base colour (factor x texture at the vertex's uv x vertex colour) * (1 - metallic);
+// colour (scenes/material_model.h) from its base colour (factor x texture at the vertex's uv x
+// vertex colour), metallic and roughness;
 // emission = pi * emitted radiance (factor x emissive texture; the radiant exitance of a
 // Lambertian emitter); shadow intensity 1. Textures are read at the vertex, not averaged over
 // its area: a texture finer than the sample spacing is point-sampled.
@@ -35,6 +36,12 @@ struct SampledScene {
   std::vector<Sample> samples;
   std::size_t light_sample_begin = 0;
   float spacing = 0;  // the target edge length h used
+  // When the scene has more vertices than the target (no refinement can reduce them), the solve
+  // runs on a subset instead: every k-th surface sample (area x k) plus every emissive one and
+  // the lights; the render vertices then gather from the solved subset (gi::gather_at). Empty
+  // when every sample takes part in the solve.
+  std::vector<Sample> solve_samples;
+  std::size_t subset_stride = 1;
 };
 
 // `lights` are the punctual lights to add as samples (the scene's, or the default light).

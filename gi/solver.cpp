@@ -263,7 +263,45 @@ struct BlockStats {
   float max_value = 0;
 };
 
+// 1 / max(1, net form-factor sum) per receiver (gi/solver.h "Net form-factor sums").
+std::vector<float> net_sum_scales(std::span<const Sample> receivers, std::span<const Sample> emitter_samples,
+                                  Emitters& emitters, GatherKernel kernel, ThreadPool& pool) {
+  const std::size_t n = receivers.size();
+  std::vector<float> scale(n, 1.0f);
+  emitters.set_unit_radiance(emitter_samples);
+  pool.parallel_for((n + kReceiverBlock - 1) / kReceiverBlock, [&](std::size_t block, unsigned) {
+    const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
+    for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
+      const float form_factor_sum = received_along_normal(gather(receivers[i], emitters, kernel)).x;
+      // NaN-safe: only a sum known to exceed 1 rescales.
+      if (form_factor_sum > 1.0f) scale[i] = 1.0f / form_factor_sum;
+    }
+  });
+  return scale;
+}
+
 }  // namespace
+
+std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::span<const Sample> samples,
+                                        std::span<const SampleIrradiance> solved, ThreadPool& pool, int vector_width) {
+  PBGI_ASSERT(solved.size() == samples.size());
+  std::vector<SampleIrradiance> out(receivers.size());
+  if (samples.empty()) return out;
+  Emitters emitters(samples);
+  const GatherKernel kernel = pick_kernel(vector_width);
+  const std::vector<float> scale = net_sum_scales(receivers, samples, emitters, kernel, pool);
+  emitters.set_radiance(samples, solved);
+  const std::size_t n = receivers.size();
+  pool.parallel_for((n + kReceiverBlock - 1) / kReceiverBlock, [&](std::size_t block, unsigned) {
+    const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
+    for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
+      out[i] = gather(receivers[i], emitters, kernel);
+      if (scale[i] != 1.0f)
+        for (int k = 0; k < 3; ++k) out[i].ir[k] *= scale[i];
+    }
+  });
+  return out;
+}
 
 SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, ThreadPool& pool,
                   const IterationCallback& on_iteration, std::span<const SampleIrradiance> initial) {
@@ -289,16 +327,7 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
 
   // Net form-factor sums: where the disk approximation lets a receiver see more than its whole
   // hemisphere (disks larger than their distance to it), scale its gather down to a sum of 1
-  std::vector<float> gather_scale(n, 1.0f);
-  emitters.set_unit_radiance(samples);
-  pool.parallel_for(receiver_blocks, [&](std::size_t block, unsigned) {
-    const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
-    for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
-      const float form_factor_sum = received_along_normal(gather(samples[i], emitters, kernel)).x;
-      // (NaN-safe: only a sum known to exceed 1 rescales.)
-      if (form_factor_sum > 1.0f) gather_scale[i] = 1.0f / form_factor_sum;
-    }
-  });
+  const std::vector<float> gather_scale = net_sum_scales(samples, samples, emitters, kernel, pool);
 
   for (int iteration = 1; iteration <= iterations; ++iteration) {
     // Emitted light from the previous iteration's irradiance

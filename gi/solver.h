@@ -94,6 +94,14 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
                   const IterationCallback& on_iteration = {},
                   std::span<const SampleIrradiance> initial = {});
 
+// The irradiance a solved sample cloud sends to other receivers (points that did not take part in
+// the solve, e.g. render vertices when a scene has more vertices than samples): one gather of
+// the converged B+ and B- of `samples` (`solved` their irradiance), with the same transfer and
+// net form-factor scaling as the solve. Deterministic like the solve.
+std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::span<const Sample> samples,
+                                        std::span<const SampleIrradiance> solved, ThreadPool& pool,
+                                        int vector_width = 0);
+
 // Irradiance along the sample's normal: the average of the three values (slide 23).
 inline vec3 received_along_normal(const SampleIrradiance& s) {
   return (s.ir[0] + s.ir[1] + s.ir[2]) / 3.0f;

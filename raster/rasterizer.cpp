@@ -138,9 +138,14 @@ void TileRasterizer::render(std::span<const DrawCall> draws, const RasterOptions
     w.replayed.clear();
     for (std::size_t c = 0; c < chunk_count; ++c) {
       const Chunk& chunk = s.chunks[c];
+      const DrawCall& draw = draws[s.chunk_jobs[c].draw];
       for (std::uint32_t i = chunk.offsets[tile]; i < chunk.offsets[tile + 1]; ++i) {
         const SetupTriangle& t = chunk.triangles[chunk.items[i]];
-        rasterize_depth(t, static_cast<std::uint32_t>(w.replayed.size()), target);
+        const auto id = static_cast<std::uint32_t>(w.replayed.size());
+        if (draw.keep)
+          rasterize_depth(t, id, target, draw.keep, draw.keep_context);
+        else
+          rasterize_depth(t, id, target);
         w.replayed.push_back(&t);
       }
     }

@@ -33,6 +33,15 @@
 //    polygon with a vertex that cannot be projected (only for triangles through the eye point).
 //  - Barycentrics are perspective-correct: b_k/w and 1/w are linear in screen space; Fragment::b
 //    refers to the original triangle's vertices 0, 1, 2 as given by the index buffer.
+//  - Alpha test (DrawCall::keep, for glTF alphaMode MASK) is part of visibility, since shading
+//    comes after it: for each pixel of a draw with keep that passes coverage and the depth test,
+//    keep(keep_context, triangle, b) is called with the triangle's global id and the bits
+//    Fragment::b would hold there; false discards the fragment (no depth or winner write), so
+//    triangles behind it show through. Called only for such pixels, in no particular order across
+//    tiles and concurrently from worker threads; it must be a pure function of its
+//    arguments and the data keep_context points to (read-only for the whole render), and must not
+//    throw. count_coverage() ignores keep. The renderer (shading/renderer.cpp) treats alphaMode
+//    BLEND as MASK with cutoff 0.5: PBGI needs opaque surfaces, there is no sorted transparency.
 //  - Size limits: width and height in [1, kMaxImageSize]; with the guard band, snapped coordinates
 //    stay within +-2^23 and edge functions within 2^50, so 64-bit arithmetic is exact.
 //    tile_size must be a multiple of 8 in [8, 256].
@@ -57,10 +66,19 @@ inline constexpr int kMaxImageSize = 16384;
 inline constexpr int kGuardBandPixels = 8192;
 inline constexpr double kMinClipW = 1e-20;
 
+// Alpha test of a draw (see the conventions): true keeps the fragment of global triangle id
+// `triangle` with barycentrics b of the original triangle, false discards it.
+using KeepFn = bool (*)(const void* context, std::uint32_t triangle, const float b[3]);
+
 struct DrawCall {
   std::span<const vec4> clip_positions;    // per vertex, homogeneous clip space
   std::span<const std::uint32_t> indices;  // three per triangle
   bool double_sided = false;               // false: back faces are culled (glTF doubleSided)
+  // Optional alpha test; nullptr keeps every fragment. Cost: the draw's triangles take a scalar
+  // path with one call and a barycentric evaluation per pixel that passes depth; draws without it
+  // run the unchanged vectorised path.
+  KeepFn keep = nullptr;
+  const void* keep_context = nullptr;      // passed to keep
 };
 
 struct Fragment {                        // the visible surface at one pixel after the depth test

@@ -13,6 +13,39 @@ inline std::int64_t edge_at(const SetupTriangle& t, int k, int x, int y) {
   return t.a[k] * (x * kPixel + kHalfPixel) + t.b[k] * (y * kPixel + kHalfPixel) + t.c[k];
 }
 
+// Fragment::b of triangle t at the centre of pixel (x, y): a fixed function of (t, x, y), shared
+// by the resolve and the alpha test so both see the same bits.
+inline void barycentrics_at(const SetupTriangle& t, int x, int y, float b[3]) {
+  // Unbiased edge functions; the third from the identity E0 + E1 + E2 = area2.
+  std::int64_t e[3];
+  e[0] = edge_at(t, 0, x, y) + (t.bias_mask & 1);
+  e[1] = edge_at(t, 1, x, y) + ((t.bias_mask >> 1) & 1);
+  e[2] = t.area2 - e[0] - e[1];
+  const std::uint8_t flags = t.flags;
+  if ((flags & (kPermutedIdentity | kAffine)) == (kPermutedIdentity | kAffine)) {
+    // Equal w at the vertices: the screen-space barycentrics lambda_k = E_k / area2.
+    const bool swapped = (flags & kSwapped) != 0;
+    b[0] = static_cast<float>(static_cast<double>(e[0]) * t.inv_area2);
+    b[1] = static_cast<float>(static_cast<double>(swapped ? e[2] : e[1]) * t.inv_area2);
+    b[2] = static_cast<float>(static_cast<double>(swapped ? e[1] : e[2]) * t.inv_area2);
+  } else {
+    // Perspective-correct barycentrics: lambda_k / w_k is linear in screen space.
+    double q[3];
+    for (int k = 0; k < 3; ++k) q[k] = static_cast<double>(e[k]) * static_cast<double>(t.inv_w[k]);
+    double inv_sum = 1.0 / (q[0] + q[1] + q[2]);
+    if (flags & kPermutedIdentity) {
+      const bool swapped = (flags & kSwapped) != 0;
+      b[0] = static_cast<float>(q[0] * inv_sum);
+      b[1] = static_cast<float>((swapped ? q[2] : q[1]) * inv_sum);
+      b[2] = static_cast<float>((swapped ? q[1] : q[2]) * inv_sum);
+    } else {
+      // A clipped piece: map to the original triangle's vertices.
+      for (int j = 0; j < 3; ++j)
+        b[j] = static_cast<float>((q[0] * t.bary[0][j] + q[1] * t.bary[1][j] + q[2] * t.bary[2][j]) * inv_sum);
+    }
+  }
+}
+
 // The scans call op.lane(i, covered, float(x - px0), float(y - py0)) for local pixel index i and
 // pixel (x, y): a fixed function of the pixel, whichever scan runs. Ops are branch-free on
 // `covered`: small triangles cover about half of their box in no predictable pattern.
@@ -135,6 +168,29 @@ struct DepthOp {
   }
 };
 
+// DepthOp with an alpha test: a pixel that passes coverage and depth is written only if
+// keep(context, triangle, b) accepts it. Branches per pixel, so only alpha-tested draws use it.
+struct KeepDepthOp {
+  float* depth;
+  std::uint32_t* winner;
+  int stride, ox, oy;
+  std::uint32_t id;
+  const SetupTriangle* t;
+  KeepFn keep;
+  const void* context;
+  int index(int x, int y) const { return (y - oy) * stride + (x - ox); }
+  void lane(int i, bool covered, float fx, float fy) {
+    float z = t->z_ref + fx * t->dz_dx + fy * t->dz_dy;
+    if (!(covered && z < depth[i])) return;
+    // fx, fy are the exact integer offsets from (px0, py0) (pixel counts below 2^24).
+    float b[3];
+    barycentrics_at(*t, t->px0 + static_cast<int>(fx), t->py0 + static_cast<int>(fy), b);
+    if (!keep(context, t->triangle, b)) return;
+    depth[i] = z;
+    winner[i] = id;
+  }
+};
+
 struct CountOp {
   std::uint32_t* count;
   int stride, ox, oy;
@@ -147,6 +203,12 @@ struct CountOp {
 void rasterize_depth(const SetupTriangle& t, std::uint32_t id, const DepthTarget& target) {
   DepthOp op{target.depth, target.winner, target.stride, target.rect.x0, target.rect.y0,
              id,           t.z_ref,       t.dz_dx,       t.dz_dy};
+  rasterize(t, target.rect, op);
+}
+
+void rasterize_depth(const SetupTriangle& t, std::uint32_t id, const DepthTarget& target, KeepFn keep,
+                     const void* keep_context) {
+  KeepDepthOp op{target.depth, target.winner, target.stride, target.rect.x0, target.rect.y0, id, &t, keep, keep_context};
   rasterize(t, target.rect, op);
 }
 
@@ -166,34 +228,8 @@ void resolve_tile(const DepthTarget& target, const SetupTriangle* const* replaye
         continue;
       }
       const SetupTriangle* t = replayed[target.winner[i]];
-      // Unbiased edge functions; the third from the identity E0 + E1 + E2 = area2.
-      std::int64_t e[3];
-      e[0] = edge_at(*t, 0, x, y) + (t->bias_mask & 1);
-      e[1] = edge_at(*t, 1, x, y) + ((t->bias_mask >> 1) & 1);
-      e[2] = t->area2 - e[0] - e[1];
       const std::uint8_t flags = t->flags;
-      if ((flags & (kPermutedIdentity | kAffine)) == (kPermutedIdentity | kAffine)) {
-        // Equal w at the vertices: the screen-space barycentrics lambda_k = E_k / area2.
-        const bool swapped = (flags & kSwapped) != 0;
-        f.b[0] = static_cast<float>(static_cast<double>(e[0]) * t->inv_area2);
-        f.b[1] = static_cast<float>(static_cast<double>(swapped ? e[2] : e[1]) * t->inv_area2);
-        f.b[2] = static_cast<float>(static_cast<double>(swapped ? e[1] : e[2]) * t->inv_area2);
-      } else {
-        // Perspective-correct barycentrics: lambda_k / w_k is linear in screen space.
-        double q[3];
-        for (int k = 0; k < 3; ++k) q[k] = static_cast<double>(e[k]) * static_cast<double>(t->inv_w[k]);
-        double inv_sum = 1.0 / (q[0] + q[1] + q[2]);
-        if (flags & kPermutedIdentity) {
-          const bool swapped = (flags & kSwapped) != 0;
-          f.b[0] = static_cast<float>(q[0] * inv_sum);
-          f.b[1] = static_cast<float>((swapped ? q[2] : q[1]) * inv_sum);
-          f.b[2] = static_cast<float>((swapped ? q[1] : q[2]) * inv_sum);
-        } else {
-          for (int j = 0; j < 3; ++j)
-            f.b[j] =
-                static_cast<float>((q[0] * t->bary[0][j] + q[1] * t->bary[1][j] + q[2] * t->bary[2][j]) * inv_sum);
-        }
-      }
+      barycentrics_at(*t, x, y, f.b);
       f.triangle = t->triangle;
       f.depth = std::max(target.depth[i], 0.0f);
       f.front_facing = (flags & kFrontFacing) != 0;

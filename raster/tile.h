@@ -44,7 +44,11 @@ struct CountTarget {
 // Depth test LESS; on pass the pixel's depth is replaced and its winner set to `id` (the
 // triangle's position in the tile's replay order).
 void rasterize_depth(const SetupTriangle& t, std::uint32_t id, const DepthTarget& target);
-// No depth test: every covered pixel's count is incremented (test support).
+// The same with an alpha test (DrawCall::keep): a pixel that passes coverage and the depth test is
+// written only if keep(keep_context, t.triangle, b) returns true, b being the pixel's Fragment::b.
+void rasterize_depth(const SetupTriangle& t, std::uint32_t id, const DepthTarget& target, KeepFn keep,
+                     const void* keep_context);
+// No depth test and no alpha test: every covered pixel's count is incremented (test support).
 void rasterize_count(const SetupTriangle& t, const CountTarget& target);
 
 // Fragments for the tile from its final depth and winners (perspective-correct barycentrics);

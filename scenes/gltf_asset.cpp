@@ -7,10 +7,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <type_traits>
 
 #include "core/error.h"
 #include "scenes/gltf_accessor.h"
 #include "scenes/tangent_frame.h"
+#include "scenes/tangent_generation.h"
 
 namespace pbgi::scenes {
 namespace {
@@ -80,8 +82,18 @@ Material convert_material(const tinygltf::Material& m) {
     out.emission = vec3(static_cast<float>(m.emissiveFactor[0]), static_cast<float>(m.emissiveFactor[1]),
                         static_cast<float>(m.emissiveFactor[2])) * std::max(strength, 0.0f);
   out.double_sided = m.doubleSided;
+  if (pbr.baseColorFactor.size() == 4) out.base_alpha = static_cast<float>(pbr.baseColorFactor[3]);
+  if (m.alphaMode == "MASK") out.alpha_mode = Material::AlphaMode::Mask;
+  else if (m.alphaMode == "BLEND") out.alpha_mode = Material::AlphaMode::Blend;
+  out.alpha_cutoff = m.alphaMode == "MASK" ? static_cast<float>(m.alphaCutoff) : 0.5f;
   out.base_colour_texture = texture_ref(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions);
   out.emissive_texture = texture_ref(m.emissiveTexture.index, m.emissiveTexture.texCoord, m.emissiveTexture.extensions);
+  out.metallic_roughness_texture = texture_ref(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                               pbr.metallicRoughnessTexture.extensions);
+  out.normal_texture = texture_ref(m.normalTexture.index, m.normalTexture.texCoord, m.normalTexture.extensions);
+  out.normal_scale = static_cast<float>(m.normalTexture.scale);
+  out.occlusion_texture = texture_ref(m.occlusionTexture.index, m.occlusionTexture.texCoord, m.occlusionTexture.extensions);
+  out.occlusion_strength = std::clamp(static_cast<float>(m.occlusionTexture.strength), 0.0f, 1.0f);
   return out;
 }
 
@@ -152,12 +164,14 @@ class AssetReader {
     read_textures(a);
     for (std::size_t m = 0; m < model_.materials.size(); ++m) {
       a.materials.push_back(convert_material(model_.materials[m]));
-      for (const TextureRef* ref : {&a.materials.back().base_colour_texture, &a.materials.back().emissive_texture})
+      const Material& mat = a.materials.back();
+      for (const TextureRef* ref : {&mat.base_colour_texture, &mat.emissive_texture, &mat.metallic_roughness_texture,
+                                    &mat.normal_texture, &mat.occlusion_texture})
         if (ref->texture >= static_cast<int>(a.textures.size()))
           fail(indexed("materials", m), "texture " + std::to_string(ref->texture) + " does not exist");
     }
     // The glTF default material (spec 3.9.1) for primitives that name none.
-    a.materials.push_back(Material{"(default)", vec3(1.0f), 1.0f, 1.0f, vec3(0.0f), false, {}, {}});
+    a.materials.push_back(plain_material("(default)", vec3(1.0f), 1.0f, 1.0f));
     const std::uint32_t default_material = static_cast<std::uint32_t>(a.materials.size() - 1);
 
     for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
@@ -296,6 +310,35 @@ class AssetReader {
       }
       for (std::size_t i = 0; i < mesh.indices.size(); ++i) mesh.indices[i] = static_cast<std::uint32_t>(i);
       mesh.normals.assign(mesh.positions.size(), vec3(0, 0, 1));
+    }
+    if (mesh.tangents.empty() && !out.flat_normals && !mesh.uvs.empty() && !mesh.indices.empty()) {
+      // MikkTSpace tangents from the first uv set (the glTF spec's recommendation); vertices
+      // whose corners disagree (mirrored uvs) are split, every per-vertex array following.
+      std::vector<vec4> corners = generate_corner_tangents(mesh.positions, mesh.normals, mesh.uvs[0], mesh.indices);
+      std::vector<vec4> per_vertex = generate_tangents(mesh.positions, mesh.normals, mesh.uvs[0], mesh.indices);
+      TangentSplit split = split_vertices_by_tangent(mesh.indices, corners, per_vertex);
+      auto remap = [&](auto& values) {
+        if (values.empty()) return;
+        std::remove_reference_t<decltype(values)> out_values;
+        out_values.reserve(split.source.size());
+        for (std::uint32_t v : split.source) out_values.push_back(values[v]);
+        values = std::move(out_values);
+      };
+      remap(mesh.positions);
+      remap(mesh.normals);
+      for (auto& set : mesh.uvs) remap(set);
+      remap(mesh.colours);
+      for (auto& target : out.targets) {
+        remap(target.positions);
+        remap(target.normals);
+        remap(target.tangents);
+      }
+      for (auto& set : out.skin) {
+        remap(set.joints);
+        remap(set.weights);
+      }
+      mesh.indices = std::move(split.indices);
+      mesh.tangents = std::move(split.tangents);
     }
     if (mesh.tangents.empty()) mesh.tangents = tangents_from_normals(mesh.normals);
     return !mesh.indices.empty();

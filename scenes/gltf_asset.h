@@ -4,12 +4,14 @@
 //
 // What is read: the scenes and the node hierarchy (TRS or matrix); every mesh primitive in
 // triangle, strip or fan mode (points and lines are skipped with a warning); POSITION, NORMAL
-// (flat normals when absent, as the spec asks), TANGENT (when absent, a frame from the normal),
+// (flat normals when absent, as the spec asks), TANGENT (when absent: MikkTSpace tangents from
+// TEXCOORD_0, splitting vertices where mirrored uvs need it; without uvs a frame from the normal),
 // JOINTS_n/WEIGHTS_n, morph targets (POSITION, NORMAL, TANGENT); skins; animations (node TRS and
 // morph weights, STEP/LINEAR/CUBICSPLINE); materials' base colour, metallic, roughness, emissive
-// factor with KHR_materials_emissive_strength, base colour and emissive textures (decoded with
+// factor with KHR_materials_emissive_strength, base colour, emissive, metallic-roughness, normal
+// and occlusion textures (decoded with
 // stb_image, samplers, KHR_texture_transform), TEXCOORD_n and COLOR_0, doubleSided; cameras;
-// KHR_lights_punctual. An image that fails to decode is a warning: materials using it fall back
+// KHR_lights_punctual; alphaMode and alphaCutoff. An image that fails to decode is a warning: materials using it fall back
 // to their factors.
 // Every problem throws InputError naming the file and the element ("meshes[3].primitives[0]").
 #pragma once

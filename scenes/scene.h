@@ -37,6 +37,7 @@ struct Texture {
 };
 
 struct Material {
+  enum class AlphaMode { Opaque, Mask, Blend };
   std::string name;
   vec3 base_colour{1.0f};  // glTF baseColorFactor (rgb)
   float metallic = 1.0f;   // glTF defaults
@@ -45,7 +46,29 @@ struct Material {
   bool double_sided = false;
   TextureRef base_colour_texture;  // sRGB, multiplies base_colour
   TextureRef emissive_texture;     // sRGB, multiplies emission
+  TextureRef metallic_roughness_texture;  // linear: B multiplies metallic, G roughness
+  TextureRef normal_texture;              // linear tangent-space normal, xy scaled by normal_scale
+  float normal_scale = 1.0f;
+  TextureRef occlusion_texture;           // linear R: baked occlusion (slide 35)
+  float occlusion_strength = 1.0f;
+  // glTF alphaMode: MASK discards fragments with alpha < alpha_cutoff; BLEND is rendered as MASK
+  // with cutoff 0.5 (PBGI samples are opaque disks; see README "glTF support").
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  float alpha_cutoff = 0.5f;
+  float base_alpha = 1.0f;  // baseColorFactor's alpha
 };
+
+// A material from its factors alone (no textures), for code and tests that build scenes.
+inline Material plain_material(std::string name, vec3 base_colour, float metallic, float roughness,
+                               vec3 emission = vec3(0.0f)) {
+  Material m;
+  m.name = std::move(name);
+  m.base_colour = base_colour;
+  m.metallic = metallic;
+  m.roughness = roughness;
+  m.emission = emission;
+  return m;
+}
 
 struct Primitive {
   std::string name;  // where it came from, for messages: "meshes[3].primitives[0]"

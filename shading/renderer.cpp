@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gi/irradiance_basis.h"
 #include "gi/light_samples.h"
 #include "gi/sample_placement.h"
 #include "raster/rasterizer.h"
@@ -89,9 +90,20 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
   gi::SampledScene sampled = gi::place_samples(scene, settings.target_samples, lights);
   stats.placement_seconds = seconds_since(start);
   start = std::chrono::steady_clock::now();
-  gi::SolveResult solution = gi::solve(sampled.samples, settings.solve, pool);
+  gi::SolveResult solution;
+  if (sampled.solve_samples.empty()) {
+    solution = gi::solve(sampled.samples, settings.solve, pool);
+    stats.samples = sampled.samples.size();
+  } else {
+    // More vertices than samples: solve the subset, then every render vertex gathers from it.
+    gi::SolveResult subset = gi::solve(sampled.solve_samples, settings.solve, pool);
+    std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
+    solution.irradiance = gi::gather_at(receivers, sampled.solve_samples, subset.irradiance, pool);
+    solution.irradiance.resize(sampled.samples.size());
+    solution.stats = subset.stats;
+    stats.samples = sampled.solve_samples.size();
+  }
   stats.solve_seconds = seconds_since(start);
-  stats.samples = sampled.samples.size();
   stats.iterations = solution.stats.iterations;
   stats.residual = solution.stats.residual;
 
@@ -102,12 +114,40 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
   VertexStream stream = build_stream(sampled, solution, projection.world_to_clip);
   stats.triangles = stream.indices.size() / 3;
   std::vector<raster::DrawCall> draws;
+  // glTF alphaMode MASK: the rasterizer's alpha test keeps a fragment iff base colour factor alpha
+  // x texture alpha x vertex colour alpha >= alphaCutoff, from the same interpolated uvs the
+  // shader uses. BLEND is treated as MASK with cutoff 0.5 (PBGI samples are opaque).
+  struct AlphaMask {
+    const VertexStream* stream;
+    const scenes::Scene* scene;
+    const scenes::Material* material;
+    float cutoff;
+    static bool keep(const void* context, std::uint32_t triangle, const float b[3]) {
+      const AlphaMask& a = *static_cast<const AlphaMask*>(context);
+      const VertexStream& s = *a.stream;
+      const std::uint32_t* v = &s.indices[3 * static_cast<std::size_t>(triangle)];
+      vec2 uvs[kMaxUvSets];
+      for (std::size_t set = 0; set < s.uv_sets; ++set)
+        uvs[set] = s.uvs[set][v[0]] * b[0] + s.uvs[set][v[1]] * b[1] + s.uvs[set][v[2]] * b[2];
+      const float vertex_alpha = s.colours[v[0]].w * b[0] + s.colours[v[1]].w * b[1] + s.colours[v[2]].w * b[2];
+      const float alpha = a.material->base_alpha *
+                          scenes::sample_ref(*a.scene, a.material->base_colour_texture, uvs, s.uv_sets).w * vertex_alpha;
+      return alpha >= a.cutoff;
+    }
+  };
+  std::vector<AlphaMask> masks;  // per material; draws point into it
+  for (const auto& m : scene.materials)
+    masks.push_back({&stream, &scene, &m, m.alpha_mode == scenes::Material::AlphaMode::Blend ? 0.5f : m.alpha_cutoff});
   std::size_t offset = 0;
   for (const auto& prim : sampled.primitives) {
     raster::DrawCall draw;
     draw.clip_positions = stream.clip;
     draw.indices = std::span<const std::uint32_t>(stream.indices).subspan(offset, prim.indices.size());
     draw.double_sided = scene.materials[prim.material].double_sided;
+    if (scene.materials[prim.material].alpha_mode != scenes::Material::AlphaMode::Opaque) {
+      draw.keep = AlphaMask::keep;
+      draw.keep_context = &masks[prim.material];
+    }
     draws.push_back(draw);
     offset += prim.indices.size();
   }
@@ -150,10 +190,24 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
         for (std::size_t set = 0; set < stream.uv_sets; ++set)
           uvs[set] = stream.uvs[set][v[0]] * f.b[0] + stream.uvs[set][v[1]] * f.b[1] + stream.uvs[set][v[2]] * f.b[2];
         vec4 colour = stream.colours[v[0]] * f.b[0] + stream.colours[v[1]] * f.b[1] + stream.colours[v[2]] * f.b[2];
-        const bool varies = m.base_colour_texture.texture >= 0 || colour != vec4(1.0f);
-        const ShadingMaterial shading =
-            varies ? shading_material(m, scenes::base_colour_at(scene, m, uvs, stream.uv_sets, colour)) : materials[material];
-        vec3 radiance = shade(frame, view, ir, ic, shading) + scenes::emission_at(scene, m, uvs, stream.uv_sets);
+        const std::size_t n_uv = stream.uv_sets;
+        const bool varies = m.base_colour_texture.texture >= 0 || m.metallic_roughness_texture.texture >= 0 ||
+                            colour != vec4(1.0f);
+        ShadingMaterial shading = materials[material];
+        if (varies) {
+          vec2 mr = scenes::metallic_roughness_at(scene, m, uvs, n_uv);
+          shading = shading_material(scenes::base_colour_at(scene, m, uvs, n_uv, colour), mr.x, mr.y);
+        }
+        // Normal map: its tangent-space normal picks the irradiance coefficients (slide 23).
+        const vec3 coefficients = m.normal_texture.texture >= 0
+                                      ? gi::irradiance_coefficients(scenes::tangent_space_normal_at(scene, m, uvs, n_uv))
+                                      : ic;
+        // Baked occlusion scales the light the surface receives (slide 35).
+        if (m.occlusion_texture.texture >= 0) {
+          const float occlusion = scenes::occlusion_at(scene, m, uvs, n_uv);
+          for (auto& value : ir) value *= occlusion;
+        }
+        vec3 radiance = shade(frame, view, ir, coefficients, shading) + scenes::emission_at(scene, m, uvs, n_uv);
         pixel = radiance * settings.exposure;
       }
   };

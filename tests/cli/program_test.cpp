@@ -117,3 +117,48 @@ TEST_CASE("Program: a scene without a camera is framed by a default camera, anno
   CHECK(r.err.find("has no camera") != std::string::npos);
   CHECK(fs::exists(dir / "bevy.png"));
 }
+
+TEST_CASE("Program: a sequence writes numbered frames, plain progress lines and JSON statistics") {
+  fs::path dir = scratch("sequence");
+  const std::string scene = "'" PBGI_SOURCE_DIR "/../shared/assets/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb'";
+  Run r = run(scene + " --frames 2:4 --fps 2 -o box.png --width 24 --height 24 --samples 200 --stats-json stats.jsonl", dir);
+  REQUIRE(r.exit_code == 0);
+  for (const char* name : {"box_0002.png", "box_0003.png", "box_0004.png"}) CHECK(fs::exists(dir / name));
+  CHECK(!fs::exists(dir / "box_0001.png"));
+  // Not a terminal: one plain progress line per frame.
+  CHECK(r.err.find("pbgi: frame 4 (3/3, t=2.0000 s)") != std::string::npos);
+  std::string stats = slurp(dir / "stats.jsonl");
+  CHECK(lines(stats) == 3);
+  CHECK(stats.find("{\"frame\":3,\"time\":1.5,") != std::string::npos);
+  CHECK(stats.find("\"iterations\":") != std::string::npos);
+  // A printf-style pattern and --quiet: the files, and nothing on stderr.
+  Run q = run(scene + " --frames 0:1 -o 'shot_%03d.exr' --width 16 --height 16 --samples 100 --quiet", dir);
+  CHECK(q.exit_code == 0);
+  CHECK(q.err.empty());
+  CHECK(fs::exists(dir / "shot_000.exr"));
+  CHECK(fs::exists(dir / "shot_001.exr"));
+}
+
+TEST_CASE("Program: a frame rendered alone is identical to the same frame inside a sequence") {
+  fs::path dir = scratch("alone");
+  const std::string scene = "'" PBGI_SOURCE_DIR "/../shared/assets/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb'";
+  REQUIRE(run(scene + " --frames 0:3 --fps 2 -o seq.png --width 32 --height 32 --samples 300 --quiet", dir).exit_code == 0);
+  REQUIRE(run(scene + " --time 1.5 -o alone.png --width 32 --height 32 --samples 300 --quiet", dir).exit_code == 0);
+  pbgi::Image8 in_sequence = pbgi::read_png8((dir / "seq_0003.png").string());
+  pbgi::Image8 alone = pbgi::read_png8((dir / "alone.png").string());
+  CHECK(in_sequence.rgb == alone.rgb);
+  // And the animation moves: frame 0 differs from frame 3.
+  CHECK(pbgi::read_png8((dir / "seq_0000.png").string()).rgb != alone.rgb);
+}
+
+TEST_CASE("Program: bad sequence options are one-line errors") {
+  fs::path dir = scratch("bad-sequence");
+  for (const char* args : {"--frames 5:2", "--frames 1-3", "--fps 0 --frames 0:1", "-o 'x_%d_%d.png' --frames 0:1",
+                           "-o 'x_%s.png' --frames 0:1", "-o 'x_%04d.png'", "--animation walk"}) {
+    CAPTURE(args);
+    Run r = run(std::string(args) + " --width 8 --height 8 --samples 50", dir);
+    CHECK(r.exit_code == 1);
+    CHECK(lines(r.err) == 1);
+    CHECK(files_in(dir) == 0);
+  }
+}

@@ -23,7 +23,7 @@ namespace {
 
 scenes::Scene inward_cube(float rho, float emitted) {
   scenes::Scene scene;
-  scenes::Material m{"furnace", vec3(rho), 0.0f, 1.0f, vec3(emitted), false, {}, {}};
+  scenes::Material m = scenes::plain_material("furnace", vec3(rho), 0.0f, 1.0f, vec3(emitted));
   scene.materials.push_back(m);
   // For each axis and side: the face at coordinate +-1 whose normal points inwards.
   for (int axis = 0; axis < 3; ++axis)

@@ -57,14 +57,18 @@ TEST_CASE("Shader: the reflection vectors are the three basis directions mirrore
 }
 
 TEST_CASE("Material model: rough dielectrics are Lambertian, metals take their base colour as specular") {
-  scenes::Material rough{"rough", vec3(0.7f), 0.0f, 1.0f, vec3(0.0f), false, {}, {}};
+  scenes::Material rough = scenes::plain_material("rough", vec3(0.7f), 0.0f, 1.0f);
   shading::ShadingMaterial a = shading::shading_material(rough);
   CHECK(a.diffuse.x == doctest::Approx(0.7f));
   CHECK(a.specular.x == 0.0f);
-  scenes::Material metal{"metal", vec3(0.9f, 0.6f, 0.2f), 1.0f, 0.3f, vec3(0.0f), false, {}, {}};
+  scenes::Material metal = scenes::plain_material("metal", vec3(0.9f, 0.6f, 0.2f), 1.0f, 0.3f);
   shading::ShadingMaterial b = shading::shading_material(metal);
   CHECK(b.diffuse.x == 0.0f);
   CHECK(b.specular.y == doctest::Approx(0.6f));
   // alpha = 0.09: exponent 2 / alpha^2 - 2.
   CHECK(b.smoothness == doctest::Approx(2.0f / (0.09f * 0.09f) - 2.0f));
+  // A fully rough metal (the glTF default material) reflects its colour diffusely, not black.
+  shading::ShadingMaterial c = shading::shading_material(scenes::plain_material("default", vec3(1.0f), 1.0f, 1.0f));
+  CHECK(c.diffuse.x == doctest::Approx(1.0f));
+  CHECK(c.specular.x == 0.0f);
 }

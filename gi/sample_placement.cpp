@@ -52,11 +52,13 @@ int split_count(float longest, float spacing) {
 struct PrimitiveStats {
   float longest;
   std::size_t vertices, edges, triangles;
+  std::size_t sides;  // 2 for double-sided materials (a back sample per vertex)
 };
 
 std::size_t total_vertices(const std::vector<PrimitiveStats>& stats, float spacing) {
   std::size_t total = 0;
-  for (const auto& s : stats) total += refined_vertex_count(s.vertices, s.edges, s.triangles, split_count(s.longest, spacing));
+  for (const auto& s : stats)
+    total += s.sides * refined_vertex_count(s.vertices, s.edges, s.triangles, split_count(s.longest, spacing));
   return total;
 }
 
@@ -154,7 +156,8 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
   // Choose the spacing: bisect on h for the largest sample count not above the target.
   std::vector<PrimitiveStats> stats;
   for (const auto& p : scene.primitives)
-    stats.push_back({longest_edge(p), p.positions.size(), unique_edge_count(p), p.indices.size() / 3});
+    stats.push_back({longest_edge(p), p.positions.size(), unique_edge_count(p), p.indices.size() / 3,
+                     scene.materials[p.material].double_sided ? 2u : 1u});
   float hi = 0;
   for (const auto& s : stats) hi = std::max(hi, s.longest);
   float spacing = hi;  // n = 1 everywhere
@@ -201,6 +204,23 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
       for (int k = 0; k < 3; ++k) out.samples[first + refined.indices[t + k]].area += third_area;
     }
     out.primitives.push_back(std::move(refined));
+  }
+
+  // Back samples of double-sided primitives: the front samples turned around.
+  for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+    if (!scene.materials[scene.primitives[p].material].double_sided) {
+      out.back_first_sample.push_back(kNoBackSamples);
+      continue;
+    }
+    const std::uint32_t first = out.first_sample[p];
+    const std::size_t count = out.primitives[p].positions.size();
+    out.back_first_sample.push_back(static_cast<std::uint32_t>(out.samples.size()));
+    for (std::size_t v = 0; v < count; ++v) {
+      Sample back = out.samples[first + v];
+      back.normal = -back.normal;
+      back.bitangent = -back.bitangent;
+      out.samples.push_back(back);
+    }
   }
 
   // Punctual lights become emissive samples after the surfaces' samples.

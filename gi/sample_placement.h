@@ -10,6 +10,10 @@
 // computed once from the edge's end points in a canonical order and welded by topology, so the
 // rasterizer sees shared vertices, not T-junctions. Primitives are refined independently.
 //
+// A double-sided material's surface receives and emits on both sides, so each of its vertices
+// also gets a back sample (coincident, facing the other way); the sample-count target counts
+// both.
+//
 // Per sample (pbgi.md section 1): position and frame from the interpolated vertex attributes;
 // area = sum over adjacent refined triangles of area / 3; reflectance = the material's diffuse
 // colour (scenes/material_model.h) from its base colour (factor x texture at the vertex's uv x
@@ -27,12 +31,18 @@
 
 namespace pbgi::gi {
 
+inline constexpr std::uint32_t kNoBackSamples = 0xffffffffu;
+
 struct SampledScene {
   // Refined copies of the scene's primitives, in the scene's order. Vertex v of primitive p is
   // sample first_sample[p] + v. After the primitives' samples come the samples of the scene's
   // punctual lights (gi/light_samples.h), from light_sample_begin on; they are not drawn.
   std::vector<scenes::Primitive> primitives;
   std::vector<std::uint32_t> first_sample;
+  // Double-sided materials get a second sample per vertex for their back (normal and bitangent
+  // negated), after all the front samples: vertex v's back is back_first_sample[p] + v, or
+  // back_first_sample[p] == kNoBackSamples for single-sided primitives.
+  std::vector<std::uint32_t> back_first_sample;
   std::vector<Sample> samples;
   std::size_t light_sample_begin = 0;
   float spacing = 0;  // the target edge length h used

@@ -26,7 +26,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 struct VertexStream {
   std::vector<vec3> positions, normals;
   std::vector<vec4> tangents;
-  std::vector<gi::SampleIrradiance> irradiance;  // ir / pi: radiance off a white Lambertian surface
+  std::vector<gi::SampleIrradiance> irradiance;       // ir / pi: radiance off a white Lambertian surface
+  std::vector<gi::SampleIrradiance> back_irradiance;  // the same for the back of double-sided surfaces
   std::vector<std::uint32_t> indices;             // global vertex ids, three per triangle
   std::vector<std::uint32_t> triangle_material;
   std::vector<vec4> clip;
@@ -59,9 +60,21 @@ VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult
     if (!prim.colours.empty()) s.colours.insert(s.colours.end(), prim.colours.begin(), prim.colours.end());
     else s.colours.resize(s.colours.size() + prim.positions.size(), vec4(1.0f));
   }
-  s.irradiance.resize(solution.irradiance.size());
-  for (std::size_t i = 0; i < s.irradiance.size(); ++i)
-    for (int k = 0; k < 3; ++k) s.irradiance[i].ir[k] = solution.irradiance[i].ir[k] * kInvPi;
+  // Per vertex: its front sample's values, and its back sample's (or the front's again).
+  for (std::size_t p = 0; p < sampled.primitives.size(); ++p)
+    for (std::size_t v = 0; v < sampled.primitives[p].positions.size(); ++v) {
+      const std::uint32_t front = sampled.first_sample[p] + static_cast<std::uint32_t>(v);
+      const std::uint32_t back = sampled.back_first_sample[p] == gi::kNoBackSamples
+                                     ? front
+                                     : sampled.back_first_sample[p] + static_cast<std::uint32_t>(v);
+      gi::SampleIrradiance f, b;
+      for (int k = 0; k < 3; ++k) {
+        f.ir[k] = solution.irradiance[front].ir[k] * kInvPi;
+        b.ir[k] = solution.irradiance[back].ir[k] * kInvPi;
+      }
+      s.irradiance.push_back(f);
+      s.back_irradiance.push_back(b);
+    }
   s.clip.resize(s.positions.size());
   for (std::size_t i = 0; i < s.positions.size(); ++i) s.clip[i] = world_to_clip * vec4(s.positions[i], 1.0f);
   return s;
@@ -178,10 +191,11 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
         frame.normal = normal;
         frame.tangent = normalized(vec3(t4) - normal * glm::dot(normal, vec3(t4)));
         frame.bitangent = glm::cross(normal, frame.tangent) * handedness;
+        // The back of a double-sided surface shows its back samples' light.
+        const std::vector<gi::SampleIrradiance>& side = f.front_facing ? stream.irradiance : stream.back_irradiance;
         vec3 ir[3];
         for (int k = 0; k < 3; ++k)
-          ir[k] = stream.irradiance[v[0]].ir[k] * f.b[0] + stream.irradiance[v[1]].ir[k] * f.b[1] +
-                  stream.irradiance[v[2]].ir[k] * f.b[2];
+          ir[k] = side[v[0]].ir[k] * f.b[0] + side[v[1]].ir[k] * f.b[1] + side[v[2]].ir[k] * f.b[2];
         vec3 view = projection.orthographic ? -projection.forward : normalized(projection.eye - position);
         const std::uint32_t material = stream.triangle_material[f.triangle];
         const scenes::Material& m = scene.materials[material];

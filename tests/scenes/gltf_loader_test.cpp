@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -179,4 +180,58 @@ TEST_CASE("glTF loader: KHR_lights_punctual lights are placed by their nodes") {
   std::string bad = text;
   bad.replace(bad.find("{\"light\":0}"), 11, "{\"light\":5}");
   CHECK(error_of(bad).find("lights[5]") != std::string::npos);
+}
+
+TEST_CASE("glTF loader: a missing or undecodable image is a warning, and materials keep their factors") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(PBGI_BINARY_DIR) / "broken-image";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path source = fs::path(kAssets) / "khronos/BoxTextured/glTF";
+  fs::copy_file(source / "BoxTextured.gltf", dir / "BoxTextured.gltf");
+  fs::copy_file(source / "BoxTextured0.bin", dir / "BoxTextured0.bin");
+  auto load = [&](std::vector<std::string>& warnings) {
+    return scenes::load_gltf_file((dir / "BoxTextured.gltf").string(), [&](const std::string& w) { warnings.push_back(w); });
+  };
+  SUBCASE("missing") {
+    std::vector<std::string> warnings;
+    scenes::Scene scene = load(warnings);
+    REQUIRE(!warnings.empty());
+    CHECK(warnings[0].find("CesiumLogoFlat.png") != std::string::npos);
+    REQUIRE(scene.textures.size() == 1);
+    CHECK(!scene.textures[0].image);
+  }
+  SUBCASE("undecodable") {
+    std::ofstream(dir / "CesiumLogoFlat.png") << "this is not a PNG";
+    std::vector<std::string> warnings;
+    scenes::Scene scene = load(warnings);
+    REQUIRE(warnings.size() == 1);
+    CHECK(warnings[0].find("images[0]: cannot decode image") != std::string::npos);
+    CHECK(!scene.textures[0].image);
+  }
+  SUBCASE("present") {
+    fs::copy_file(source / "CesiumLogoFlat.png", dir / "CesiumLogoFlat.png");
+    std::vector<std::string> warnings;
+    scenes::Scene scene = load(warnings);
+    CHECK(warnings.empty());
+    REQUIRE(scene.textures[0].image);
+    CHECK(scene.textures[0].image->width > 0);
+    CHECK(scene.materials[0].base_colour_texture.texture == 0);
+    CHECK(scene.primitives[0].uvs.size() == 1);
+  }
+}
+
+TEST_CASE("glTF loader: points are skipped with a warning; degenerate triangles load") {
+  std::string points = triangle_gltf();
+  const std::string primitive = "{\"attributes\":{\"POSITION\":0}}";
+  points.replace(points.find(primitive), primitive.size(), "{\"attributes\":{\"POSITION\":0},\"mode\":0}");
+  std::vector<std::string> warnings;
+  scenes::Scene scene = scenes::load_gltf_text(points, "points.gltf", "", [&](const std::string& w) { warnings.push_back(w); });
+  CHECK(scene.primitives.empty());
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].find("meshes[0].primitives[0]: points and lines are not rendered") != std::string::npos);
+  // Three identical vertices: a zero-area triangle with a fallback normal, no NaN.
+  scenes::Scene degenerate = scenes::load_gltf_text(triangle_gltf("AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"), "d.gltf", "", ignore);
+  REQUIRE(degenerate.primitives.size() == 1);
+  for (const auto& n : degenerate.primitives[0].normals) CHECK(glm::dot(n, n) == doctest::Approx(1.0f));
 }

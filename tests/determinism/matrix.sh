@@ -5,7 +5,8 @@
 #
 #   tests/determinism/matrix.sh           the full matrix: GCC 12 and Clang 14 at -O0, -O2, -O3,
 #                                         baseline x86-64 and -march=native, threads 1 2 3 8 16,
-#                                         and aarch64 (cross-built, run under qemu-user)
+#                                         and aarch64 (cross-built, run under qemu-user, about
+#                                         150x slower: threads 1 and 3 there)
 #   tests/determinism/matrix.sh --quick   the part CI runs on every change: GCC and Clang at
 #                                         -O0 and -O2, threads 1 and 3
 #
@@ -46,6 +47,9 @@ if [ -n "$need" ]; then
   apt-get install -y -q --no-install-recommends $need >&2
 fi
 
+# Thread counts per configuration: emulated aarch64 runs two of them.
+threads_for() { case "$1" in aarch64-*) [ "$mode" = quick ] && echo "$threads" || echo "1 3" ;; *) echo "$threads" ;; esac; }
+
 results=$(mktemp)
 trap 'rm -f "$results"' EXIT
 for config in $configs; do
@@ -68,7 +72,7 @@ for config in $configs; do
     { cat "$build.configure.log" >&2; exit 1; }
   cmake --build "$build" --target render_hash -j2 > "$build.build.log" 2>&1 || { cat "$build.build.log" >&2; exit 1; }
   # shellcheck disable=SC2086
-  "${emulator[@]}" "$build/tests/determinism/render_hash" "$root" $threads | sed "s/^/$config /" >> "$results"
+  "${emulator[@]}" "$build/tests/determinism/render_hash" "$root" $(threads_for "$config") | sed "s/^/$config /" >> "$results"
 done
 
 # One row per configuration and thread count; one column per scene and output.
@@ -77,7 +81,7 @@ printf "%-18s %-8s" "config" "threads"
 for s in $scenes; do printf " %-20s %-20s" "$s.png" "$s.exr"; done
 printf "\n"
 for config in $configs; do
-  for t in $threads; do
+  for t in $(threads_for "$config"); do
     printf "%-18s %-8s" "$config" "$t"
     for s in $scenes; do
       line=$(grep "^$config $s threads=$t " "$results")

@@ -235,3 +235,18 @@ TEST_CASE("glTF loader: points are skipped with a warning; degenerate triangles 
   REQUIRE(degenerate.primitives.size() == 1);
   for (const auto& n : degenerate.primitives[0].normals) CHECK(glm::dot(n, n) == doctest::Approx(1.0f));
 }
+
+TEST_CASE("glTF loader: a missing external buffer is an error naming the file") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(PBGI_BINARY_DIR) / "missing-buffer";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(kAssets) / "khronos/Box/glTF/Box.gltf", dir / "Box.gltf");
+  const std::string path = (dir / "Box.gltf").string();
+  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore), doctest::Contains(path.c_str()), InputError);
+  // Present but too short: cut to half its length.
+  std::ifstream in(fs::path(kAssets) / "khronos/Box/glTF/Box0.bin", std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(dir / "Box0.bin", std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore), doctest::Contains(path.c_str()), InputError);
+}

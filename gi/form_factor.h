@@ -3,9 +3,9 @@
 // Bunnell 2005, GPU Gems 2 ch. 14 ("Dynamic Ambient Occlusion and Indirect Lighting"): a disk of
 // area A whose axis makes angle theta_j with the direction to the receiver, at distance r,
 // delivers to a receiver facing it head-on
-//     g = A cos(theta_j) / (pi r^2 + A),
+//     g = A cos_j / (pi r^2 + A),          cos_j = cos theta_j,
 // which is exact for a point on the axis of a disk of radius R (A = pi R^2): R^2 / (r^2 + R^2),
-// and tends to the differential form factor A cos(theta_j) / (pi r^2) when A << pi r^2.
+// and tends to the differential form factor A cos_j / (pi r^2) when A << pi r^2.
 // The receiver's own cosine is applied by the caller (gi/solver.h).
 //
 // The solver evaluates the same expression in a rearranged form (see gi/solver.cpp); this is the

@@ -6,7 +6,7 @@
 //     g_ij (u_k . v_hat) = a_j (|n_j.v|)(u_k.v) / (r2 (r2 + a_j)),        a_j = A_j / pi,
 // so per pair one division gives the common factor f = |n_j.v| / (r2 (r2 + a_j)), and the
 // receiver accumulates, per colour channel, S0 = sum a_j B_j f (n_i.v), St = sum a_j B_j f (t_i.v)
-// and Sb = sum a_j B_j f (b_i.v). Then ir_k = S0 + cos(phi_k) St + sin(phi_k) Sb.
+// and Sb = sum a_j B_j f (b_i.v). Then ir_k = S0 + cos phi_k St + sin phi_k Sb.
 // a_j B+_j and a_j B-_j are computed once per iteration.
 //
 // Vectorisation and determinism. Emitters are stored as structure-of-arrays blocks of kLanes = 8
@@ -248,7 +248,7 @@ GatherKernel pick_kernel(int vector_width) {
 SampleIrradiance gather(const Sample& receiver, const Emitters& em, GatherKernel kernel) {
   LaneSums sums;
   kernel(receiver, em, sums);
-  // Reduce the lanes in a fixed order and form ir_k = S0 + cos(phi_k) St + sin(phi_k) Sb
+  // Reduce the lanes in a fixed order and form ir_k = S0 + cos phi_k St + sin phi_k Sb
   SampleIrradiance out;
   for (int c = 0; c < 3; ++c) {
     const float e0 = reduce_lanes(sums.s0[c]), et = reduce_lanes(sums.st[c]),

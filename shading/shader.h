@@ -34,7 +34,7 @@ struct SurfaceFrame {
 struct ShadingMaterial {
   vec3 diffuse{0.8f};
   vec3 specular{0.04f};
-  float smoothness = 16.0f;  // the exponent of slide 25's pow(..., smoothness)
+  float smoothness = 16.0f;  // the specular exponent of slide 25
 };
 
 inline vec3 flat_irradiance_coefficients() { return vec3(1.0f / 3.0f); }

@@ -129,4 +129,20 @@ inline OracleSample oracle_sample(const OracleTriangle& t, int px, int py) {
   return s;
 }
 
+// Appends `count` random triangles for a width x height image: mostly small and medium, every
+// 50th huge (guard-band clipping), every 17th with vertices behind the near plane, random w.
+inline void append_random_triangles(Rng& rng, int count, int width, int height, std::vector<vec4>& positions,
+                                    std::vector<std::uint32_t>& indices) {
+  for (int t = 0; t < count; ++t) {
+    double size = t % 50 == 0 ? rng.uniform(100, 3000) : t % 3 == 0 ? rng.uniform(0.2, 4) : rng.uniform(4, 60);
+    double cx = rng.uniform(-30, width + 30), cy = rng.uniform(-30, height + 30);
+    for (int k = 0; k < 3; ++k) {
+      double wk = rng.uniform(0.3, 5.0);
+      double z = t % 17 == 0 ? rng.uniform(-0.8, 1.0) : rng.uniform(0.0, 1.0);
+      indices.push_back(static_cast<std::uint32_t>(positions.size()));
+      positions.push_back(window_to_clip(cx + rng.uniform(-size, size), cy + rng.uniform(-size, size), width, height, z, wk));
+    }
+  }
+}
+
 }  // namespace pbgi::raster::test

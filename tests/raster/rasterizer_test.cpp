@@ -130,16 +130,7 @@ TEST_CASE("Rasterizer: identical fragments for any thread count and tile size") 
   std::vector<vec4> pos[2];
   std::vector<std::uint32_t> idx[2];
   for (int d = 0; d < 2; ++d) {
-    for (int t = 0; t < 2500; ++t) {
-      double size = t % 50 == 0 ? rng.uniform(100, 3000) : t % 3 == 0 ? rng.uniform(0.2, 4) : rng.uniform(4, 60);
-      double cx = rng.uniform(-30, w + 30), cy = rng.uniform(-30, h + 30);
-      for (int k = 0; k < 3; ++k) {
-        double wk = rng.uniform(0.3, 5.0);
-        double z = t % 17 == 0 ? rng.uniform(-0.8, 1.0) : rng.uniform(0.0, 1.0);
-        idx[d].push_back(static_cast<std::uint32_t>(pos[d].size()));
-        pos[d].push_back(window_to_clip(cx + rng.uniform(-size, size), cy + rng.uniform(-size, size), w, h, z, wk));
-      }
-    }
+    append_random_triangles(rng, 2500, w, h, pos[d], idx[d]);
   }
   DrawCall draws[2] = {DrawCall{pos[0], idx[0], false}, DrawCall{pos[1], idx[1], true}};
   auto reference = render_fragments(draws, w, h, 1, 64);

@@ -3,6 +3,7 @@
 // reproduce exactly, slerp against an independent double-precision reference, and which pose
 // fields apply_animation touches. The real Khronos files are in skinning_test.cpp, which reads
 // animations, skins and morph targets together.
+#include "tests/scenes/scenes_test_util.h"
 #include "scenes/animation.h"
 
 #include <doctest/doctest.h>
@@ -22,14 +23,7 @@ using namespace pbgi::scenes;
 
 namespace {
 
-std::string error_of(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 float sample1(const AnimationSampler& s, float t) {
   float v = 0;

@@ -2,6 +2,7 @@
 // whole animation chain (scenes/animation.h + scenes/skinning.h) on Khronos sample files read by a
 // small test-only tinygltf reader: BoxAnimated (node TRS animation), RiggedSimple and CesiumMan
 // (skins), MorphPrimitivesTest (morph targets with static weights).
+#include "tests/scenes/scenes_test_util.h"
 #include "scenes/skinning.h"
 
 #include <doctest/doctest.h>
@@ -28,14 +29,7 @@ namespace {
 
 const std::string kKhronos = PBGI_SOURCE_DIR "/../shared/assets/khronos";
 
-std::string error_of(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 mat4 translation(vec3 t) {
   mat4 m(1.0f);

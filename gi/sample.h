@@ -5,6 +5,8 @@
 // (W/m^2, or power per scene unit^2), `area` is in scene units^2.
 #pragma once
 
+#include <cstdint>
+
 #include "core/math.h"
 
 namespace pbgi::gi {
@@ -16,6 +18,7 @@ struct Sample {
   vec3 reflectance{0};                                        // rho, the "reflection colour"
   float shadow = 1;                                           // s in [0,1], "shadow intensity"
   vec3 emission{0};  // E: radiant exitance of an area light, 0 for other surfaces
+  std::uint32_t group = 0;  // index into gi/group_dependencies.h's table; 0 by default
 };
 
 }  // namespace pbgi::gi

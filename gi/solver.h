@@ -54,6 +54,7 @@
 
 #include "core/math.h"
 #include "core/thread_pool.h"
+#include "gi/group_dependencies.h"
 #include "gi/irradiance_basis.h"
 #include "gi/sample.h"
 
@@ -73,6 +74,8 @@ struct SolveOptions {
   // 8 the AVX2 one (x86 CPUs with AVX2 only). The results are bit-identical for every value;
   // 8 is ~2.2x faster than 4 (0.87 vs 1.9 ns per sample pair per thread, bench/solve_bench.cpp).
   int vector_width = 0;
+  // Who gathers from whom (gi/group_dependencies.h); empty: everyone from everyone.
+  GroupDependencies dependencies;
 };
 
 struct SolveStats {

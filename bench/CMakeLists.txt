@@ -8,3 +8,8 @@ target_link_libraries(raster_bench PRIVATE pbgi_raster pbgi_core pbgi_image_io)
 # solve_bench: PBGI solve time per iteration (synthetic scenes and the default scene).
 add_executable(solve_bench solve_bench.cpp)
 target_link_libraries(solve_bench PRIVATE pbgi_gi pbgi_core)
+
+# hierarchy_bench: the hierarchical solver against brute force (accuracy and speed, 1k-1M samples).
+add_executable(hierarchy_bench hierarchy_bench.cpp)
+target_link_libraries(hierarchy_bench PRIVATE pbgi_gi pbgi_core)
+target_compile_definitions(hierarchy_bench PRIVATE PBGI_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets")

@@ -71,6 +71,8 @@ int run(int argc, char** argv) {
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;
   settings.solve.damping = options.damping;
+  settings.brute_force = options.brute_force;
+  if (options.hierarchy_error >= 0.0f) settings.solve.hierarchy.error = options.hierarchy_error;
   pbgi::ThreadPool pool(options.threads);
   const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
 

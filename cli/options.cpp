@@ -44,11 +44,15 @@ std::string usage_text() {
          "  --width N             image width in pixels, 1..16384 [512]\n"
          "  --height N            image height in pixels, 1..16384 [512]\n"
          "  --threads N           worker threads, 1..256; 0 = one per hardware thread [0]\n"
-         "  --samples N           target number of PBGI samples, 16..200000 [4096]; the solve costs O(N^2)\n"
+         "  --samples N           target number of PBGI samples, 16..200000 [4096]\n"
          "  --iterations N        run exactly N solver iterations (1 = direct light only) [until converged]\n"
          "  --max-iterations N    cap on iterations when converging [200]\n"
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
          "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
+         "  --solver S            hierarchy: the cluster-tree solver; brute: every sample gathers from\n"
+         "                        every other, O(N^2), the reference [hierarchy]\n"
+         "  --hierarchy-error A   largest angle (radians) a cluster may subtend and stand for its\n"
+         "                        samples; smaller is slower and closer to brute force [0.2]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
          "  -h, --help            show this help\n"
          "\n"
@@ -91,6 +95,13 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--max-iterations") o.max_iterations = parse_number<int>(arg, value(), 1, 100000);
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
     else if (arg == "--damping") o.damping = parse_number<float>(arg, value(), 0.01f, 1.0f);
+    else if (arg == "--solver") {
+      const std::string solver = value();
+      if (solver != "hierarchy" && solver != "brute")
+        throw InputError(arg + " " + solver + ": must be hierarchy or brute");
+      o.brute_force = solver == "brute";
+    }
+    else if (arg == "--hierarchy-error") o.hierarchy_error = parse_number<float>(arg, value(), 0.0f, 1.0f);
     else if (arg == "--exposure") o.exposure = parse_number<float>(arg, value(), 0.0f, 1e9f);
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");

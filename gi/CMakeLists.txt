@@ -1,5 +1,8 @@
 # pbgi_gi: PBGI samples, their placement on a scene, and the solver. Depends on core and scenes.
 add_library(pbgi_gi
+  cluster_tree.cpp
+  hierarchical_solver.cpp
+  hierarchy.cpp
   light_samples.cpp
   sample_placement.cpp
   solver.cpp

@@ -55,6 +55,7 @@
 #include "core/math.h"
 #include "core/thread_pool.h"
 #include "gi/group_dependencies.h"
+#include "gi/hierarchy.h"
 #include "gi/irradiance_basis.h"
 #include "gi/sample.h"
 
@@ -76,6 +77,9 @@ struct SolveOptions {
   int vector_width = 0;
   // Who gathers from whom (gi/group_dependencies.h); empty: everyone from everyone.
   GroupDependencies dependencies;
+  // Accuracy of the far-field approximation of gi::HierarchicalSolver (gi/hierarchy.h); the
+  // brute-force solve() ignores it.
+  HierarchyOptions hierarchy;
 };
 
 struct SolveStats {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gi/hierarchical_solver.h"
 #include "gi/irradiance_basis.h"
 #include "gi/light_samples.h"
 #include "gi/sample_placement.h"
@@ -104,14 +105,22 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
   stats.placement_seconds = seconds_since(start);
   start = std::chrono::steady_clock::now();
   gi::SolveResult solution;
+  gi::HierarchicalSolver hierarchical;
+  auto solve = [&](std::span<const gi::Sample> samples) {
+    return settings.brute_force ? gi::solve(samples, settings.solve, pool)
+                                : hierarchical.solve(samples, settings.solve, pool);
+  };
   if (sampled.solve_samples.empty()) {
-    solution = gi::solve(sampled.samples, settings.solve, pool);
+    solution = solve(sampled.samples);
     stats.samples = sampled.samples.size();
   } else {
     // More vertices than samples: solve the subset, then every render vertex gathers from it.
-    gi::SolveResult subset = gi::solve(sampled.solve_samples, settings.solve, pool);
+    gi::SolveResult subset = solve(sampled.solve_samples);
     std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
-    solution.irradiance = gi::gather_at(receivers, sampled.solve_samples, subset.irradiance, pool);
+    solution.irradiance =
+        settings.brute_force
+            ? gi::gather_at(receivers, sampled.solve_samples, subset.irradiance, pool)
+            : hierarchical.gather_at(receivers, sampled.solve_samples, subset.irradiance, settings.solve, pool);
     solution.irradiance.resize(sampled.samples.size());
     solution.stats = subset.stats;
     stats.samples = sampled.solve_samples.size();

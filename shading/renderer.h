@@ -2,7 +2,8 @@
 //
 // The pipeline, and who owns each step:
 //   1. gi/sample_placement.h  refines the scene's triangles; one sample per refined vertex;
-//   2. gi/solver.h            three irradiance values per sample (W/m^2);
+//   2. gi/hierarchical_solver.h three irradiance values per sample (W/m^2), or the brute-force
+//                             gi/solver.h when RenderSettings::brute_force is set;
 //   3. this file              the vertex stream: world position, frame, ir / pi per vertex;
 //                             clip positions from shading/projection.h; one draw per primitive;
 //   4. raster/rasterizer.h    visibility per tile (triangle id and barycentrics per pixel);
@@ -27,6 +28,9 @@ struct RenderSettings {
   int height = 512;
   std::size_t target_samples = 4096;
   gi::SolveOptions solve;
+  // The O(n^2) reference solver (gi/solver.h) instead of the hierarchical one
+  // (gi/hierarchical_solver.h, accuracy set by solve.hierarchy).
+  bool brute_force = false;
   int tile_size = 64;
   float exposure = 1.0f;
 };

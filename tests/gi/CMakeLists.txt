@@ -1,6 +1,7 @@
 pbgi_add_test(NAME gi_tests
   SOURCES
     form_factor_test.cpp
+    hierarchy_test.cpp
     irradiance_basis_test.cpp
     furnace_test.cpp
     light_samples_test.cpp

@@ -1,0 +1,93 @@
+// The cluster tree of the hierarchical solver: a binary tree over the samples whose inner nodes
+// stand for their members when a receiver is far enough away (gi/hierarchy.h).
+//
+// Conventions:
+//  - Sort order. Samples are sorted by (group, emissive, normal bin, Morton code of the position), with the
+//    sample index breaking ties, so the order and the tree are a pure function of the samples.
+//    The normal bin is the dominant axis of the normal with its sign (6 bins), so a node never
+//    mixes normals more than 90 degrees apart below the bin level and its mean normal decides
+//    well which of its sides a receiver sees. The Morton code quantises the position to 10 bits
+//    per axis inside the samples' bounding box.
+//  - Shape. Top-down over runs of the sorted order: a run that spans several groups splits at
+//    the group boundary nearest its middle, one that spans several (emissive, bin) segments of
+//    one group at the segment boundary nearest its middle; a run within one segment is a
+//    leaf if it has at most kLeafSize samples, else it splits at the highest Morton bit in which
+//    its first and last keys differ (an octree cell boundary, which keeps nodes compact: fixed
+//    runs of 8 would let a leaf straddle a jump of the Morton curve), or in the middle if all
+//    its keys are equal. An inner node has exactly two children. Nodes are stored parents first (pre-order), so a reverse
+//    loop visits children before parents. Every group's samples form one subtree
+//    (group_root), so a receiver can weight or skip a whole group (gi/group_dependencies.h).
+//  - Topology vs geometry. build() fixes the order and the topology; refit() recomputes every
+//    node's geometry from the samples' current positions, normals and areas, keeping the
+//    topology. Animated scenes build once and refit every frame: the same clusters stand for the
+//    same samples from frame to frame, so the approximation moves with the geometry instead of
+//    jumping when a rebuild would regroup samples (no popping).
+//  - Node geometry (all from the members' disks): `a` = sum of A/pi, `centre` = the a-weighted
+//    mean position (plain mean if every area is 0), `radius` bounds every member disk (its
+//    centre distance plus its own radius sqrt(A/pi)), `normal` = the normalised a-weighted sum
+//    of member normals, `cone_sin` = sine of the half-angle of a cone around `normal` that holds
+//    every member normal (1 when that angle reaches 90 degrees or the normals cancel),
+//    `thickness` bounds every member's distance from the plane through `centre` normal to
+//    `normal` (0 for coplanar members; parallel walls at different heights are not flat), and
+//    box_centre +- box_half is the axis-aligned box of the member positions.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/math.h"
+#include "gi/sample.h"
+
+namespace pbgi::gi {
+
+inline constexpr std::uint32_t kLeafSize = 8;
+inline constexpr std::uint32_t kNoChild = 0xffffffffu;
+
+struct ClusterNode {
+  vec3 centre{0};
+  float radius = 0;
+  vec3 normal{0, 0, 1};
+  float cone_sin = 1;
+  vec3 box_centre{0};          // axis-aligned box of the member positions (disk centres)
+  vec3 box_half{0};
+  float thickness = 0;         // members' largest distance from the plane through centre along normal
+  float a = 0;                 // sum of member A / pi
+  std::uint32_t first = 0;     // members: order[first .. first + count)
+  std::uint32_t count = 0;
+  std::uint32_t child[2] = {kNoChild, kNoChild};  // both kNoChild for a leaf
+  std::uint32_t group = 0;
+  bool emissive = false;       // some member emits (Sample::emission > 0 in a channel)
+
+  bool leaf() const { return child[0] == kNoChild; }
+};
+
+class ClusterTree {
+ public:
+  ClusterTree() = default;
+
+  // Sorts the samples and builds the topology, then refits. `groups`: one past the highest
+  // Sample::group.
+  void build(std::span<const Sample> samples, std::size_t groups);
+  // Recomputes node geometry from the samples (same count and order as at build()).
+  void refit(std::span<const Sample> samples);
+
+  std::size_t sample_count() const { return order_.size(); }
+  // order()[k] is the index of the k-th sample of the sorted order.
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  const std::vector<ClusterNode>& nodes() const { return nodes_; }
+  // The node whose subtree holds exactly the samples of group g, or kNoChild if g is empty.
+  const std::vector<std::uint32_t>& group_root() const { return group_root_; }
+  // Bytes held by the tree (order and nodes).
+  std::size_t memory_bytes() const;
+
+ private:
+  std::uint32_t build_range(std::uint32_t first, std::uint32_t last);
+
+  std::vector<std::uint32_t> order_;
+  std::vector<std::uint64_t> sorted_key_;  // during build(): the sort key of each sorted position
+  std::vector<ClusterNode> nodes_;
+  std::vector<std::uint32_t> group_root_;
+};
+
+}  // namespace pbgi::gi

@@ -1,0 +1,112 @@
+// The hierarchical gather: what the brute-force solver sums over every emitter (gi/solver.h),
+// summed over a cut of the cluster tree (gi/cluster_tree.h) chosen per receiver.
+//
+// Far field. A cluster C stands for its members j with, per colour channel c,
+//     F_c = sum_j a_j B+_j,c n_j        K_c = sum_j a_j B-_j,c n_j        (a_j = A_j / pi)
+// (vectors, recomputed bottom-up every iteration), and with v = centre_C - p_i it sends
+//     L_c = -(F_c . v)  when the receiver is in front of C (normal_C . v < 0),  K_c . v  behind,
+// into exactly the brute-force sums with f = 1 / (r2 (r2 + a_C)):
+//     S0 += f L ci,  St += f L ti,  Sb += f L bi     (ci = n_i . v, ti = t_i . v, bi = b_i . v).
+// For members that all lie on one side of the receiver (all n_j . v_ij of one sign) and a
+// receiver that sees all of them in its front hemisphere, sum_j a_j B_j |n_j . v_ij| is exactly
+// the dot product above with v_ij replaced by v: the only approximations are the common
+// position (every v_ij taken as v) and the common distance term.
+//
+// Cut. A cluster is used with a weight t = t_distance t_receiver t_emitter in [0, 1], and its
+// children (for a leaf: its members, exactly) with 1 - t, recursively. Each factor is a
+// smoothstep of a ramp, so t is a continuous function of the geometry and nothing pops when
+// samples move across a threshold:
+//   - t_distance: 0 for r <= r_full / 2, 1 for r >= r_full, r_full = radius / error
+//     (HierarchyOptions::error, the largest angle the cluster's bounding sphere may subtend,
+//     in radians, for it to be used alone);
+//   - t_receiver: 0 for |n_i . v| <= radius, 1 for >= 2 radius: the cluster must lie clearly
+//     on one side of the receiver's tangent plane (the receiver's cosine is clamped per member);
+//   - t_emitter: for a cluster whose normals spread in a cone of half-angle theta, the receiver
+//     must be clearly away from the cluster's horizon band: 0 where the cosine between normal_C and v is at most sigma
+//     in magnitude, 1 from 2 sigma on, sigma = sin theta (1 + radius / r); 1 for flat clusters (sigma = 0),
+//     whose members always agree on the side.
+//
+// Groups (gi/group_dependencies.h): the tree holds each group's samples in one subtree, so a
+// receiver weights that whole subtree by its dependency on the group and skips it at weight 0.
+//
+// Receivers are processed in packets of 8, one lane each, with the cut decided per packet node
+// by node: a node is opened when any lane needs its children. A lane's own weights make its
+// result independent of the other lanes of its packet except for added zeros, so it is the
+// same as a single-receiver traversal. Every lane's sums run in the fixed depth-first order of
+// the tree; no thread count or vector width enters the arithmetic.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "gi/cluster_tree.h"
+#include "gi/group_dependencies.h"
+#include "gi/sample.h"
+
+namespace pbgi::gi {
+
+struct SampleIrradiance;
+
+struct HierarchyOptions {
+  // The angle, in radians, below which a cluster's bounding sphere (seen from the receiver) lets
+  // the cluster stand for its members. Smaller is more accurate and slower; 0 is brute force.
+  float error = 0.2f;
+  // Clusters of emitters (area lights: Sample::emission > 0) use error * emitter_error_scale:
+  // direct light is the brightest and sharpest part of the result.
+  float emitter_error_scale = 0.25f;
+};
+
+inline constexpr std::size_t kPacketSize = 8;
+
+// Emitter side of the hierarchical gather for one solve: the tree (built or refit on these
+// samples), the samples' geometry in tree order, and the radiance sums of every node.
+class HierarchicalEmitters {
+ public:
+  // vector_width as SolveOptions::vector_width: 0 picks the AVX2 build when the CPU has it; 1 or 4
+  // force the generic build (the results are the same bits).
+  HierarchicalEmitters(const ClusterTree& tree, std::span<const Sample> samples, const HierarchyOptions& options,
+                       const GroupDependencies& dependencies, int vector_width = 0);
+
+  // B+ = 1, B- = -s for every sample: a gather then gives net form-factor sums (gi/solver.h).
+  void set_unit_radiance();
+  // B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples).
+  void set_radiance(std::span<const SampleIrradiance> current);
+
+  // Gathers, unscaled, for up to kPacketSize receivers.
+  void gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const;
+
+  // Interactions evaluated by the last gathers, summed over calls (not thread-safe: for
+  // benchmarks, with one thread). Counted only when counting is on.
+  struct Counters {
+    std::size_t cluster_evaluations = 0, member_evaluations = 0, node_visits = 0;
+  };
+  void set_counting(bool on) { counting_ = on; }
+  const Counters& counters() const { return counters_; }
+
+  std::size_t memory_bytes() const;
+
+ private:
+  void refit_radiance();
+
+  const ClusterTree& tree_;
+  std::span<const Sample> samples_;
+  float error_, emitter_error_scale_;
+  int vector_width_;
+  const GroupDependencies& dependencies_;
+  // Members in tree order: position, normal, a = A / pi, a B+ and a B- per channel
+  struct Member {
+    float px, py, pz, nx, ny, nz, a;
+    float front[3], back[3];
+  };
+  std::vector<Member> members_;
+  // Per node: F_c and K_c (see above), 3 channels each
+  struct NodeRadiance {
+    vec3 front[3], back[3];
+  };
+  std::vector<NodeRadiance> node_radiance_;
+  bool counting_ = false;
+  mutable Counters counters_;
+};
+
+}  // namespace pbgi::gi

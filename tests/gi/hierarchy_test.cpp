@@ -1,0 +1,199 @@
+// The hierarchical solver (gi/hierarchical_solver.h) against brute force (gi/solver.h), the
+// cluster tree's invariants (gi/cluster_tree.h), and the properties the talk needs: the same bits
+// for any thread count or kernel, and no popping when geometry moves.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/thread_pool.h"
+#include "gi/cluster_tree.h"
+#include "gi/hierarchical_solver.h"
+#include "gi/sample_placement.h"
+#include "gi/solver.h"
+#include "gi_test_util.h"
+#include "scenes/default_scene.h"
+
+namespace pbgi::gi {
+namespace {
+
+std::vector<Sample> cornell_samples(std::size_t target) {
+  const scenes::Scene scene = scenes::load_default_scene([](const std::string&) {});
+  return place_samples(scene, target, scene.lights).samples;
+}
+
+// Error of the irradiance along the normal, per channel, relative to the scene's mean (as
+// bench/hierarchy_bench.cpp reports it).
+struct Error {
+  double rms = 0, max = 0;
+};
+Error error_against(const std::vector<SampleIrradiance>& reference, const std::vector<SampleIrradiance>& approx) {
+  double mean = 0;
+  for (const auto& r : reference) {
+    const vec3 e = received_along_normal(r);
+    mean += (std::fabs(e.x) + std::fabs(e.y) + std::fabs(e.z)) / 3.0;
+  }
+  mean /= static_cast<double>(reference.size());
+  Error out;
+  for (std::size_t i = 0; i < reference.size(); ++i) {
+    const vec3 d = received_along_normal(approx[i]) - received_along_normal(reference[i]);
+    for (int c = 0; c < 3; ++c) {
+      const double e = std::fabs(d[c]) / mean;
+      out.rms += e * e;
+      out.max = std::max(out.max, e);
+    }
+  }
+  out.rms = std::sqrt(out.rms / (3.0 * static_cast<double>(reference.size())));
+  return out;
+}
+
+bool same_bits(const std::vector<SampleIrradiance>& a, const std::vector<SampleIrradiance>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](const auto& x, const auto& y) {
+           for (int k = 0; k < 3; ++k)
+             for (int c = 0; c < 3; ++c)
+               if (std::bit_cast<std::uint32_t>(x.ir[k][c]) != std::bit_cast<std::uint32_t>(y.ir[k][c])) return false;
+           return true;
+         });
+}
+
+TEST_CASE("Hierarchy: with error 0 every cluster is opened and the result is brute force's") {
+  const std::vector<Sample> samples = cornell_samples(1000);
+  ThreadPool pool(2);
+  SolveOptions options;
+  options.fixed_iterations = 4;
+  options.hierarchy.error = 0.0f;
+  const SolveResult brute = solve(samples, options, pool);
+  const SolveResult tree = HierarchicalSolver().solve(samples, options, pool);
+  const Error e = error_against(brute.irradiance, tree.irradiance);
+  MESSAGE("error 0: RMS " << 100 * e.rms << " %, max " << 100 * e.max << " %");
+  CHECK(e.max < 1e-5);  // only the order of the sums differs
+}
+
+TEST_CASE("Hierarchy: at the default setting the RMS error on the default scene is at most 1 %") {
+  const std::vector<Sample> samples = cornell_samples(4096);
+  ThreadPool pool(2);
+  const SolveOptions options;
+  const SolveResult brute = solve(samples, options, pool);
+  HierarchicalSolver solver;
+  const SolveResult tree = solver.solve(samples, options, pool);
+  const Error e = error_against(brute.irradiance, tree.irradiance);
+  MESSAGE("default scene, " << samples.size() << " samples, error " << options.hierarchy.error << ": RMS "
+                            << 100 * e.rms << " %, max " << 100 * e.max << " %");
+  CHECK(e.rms <= 0.01);
+  CHECK(e.max <= 0.08);
+  // A finer setting is closer: the error parameter means what it says
+  SolveOptions finer = options;
+  finer.hierarchy.error = options.hierarchy.error / 2;
+  const Error e_finer = error_against(brute.irradiance, HierarchicalSolver().solve(samples, finer, pool).irradiance);
+  CHECK(e_finer.rms < e.rms / 2);
+}
+
+TEST_CASE("Hierarchy: the same bits for any thread count and either kernel build") {
+  const std::vector<Sample> samples = cornell_samples(1500);
+  SolveOptions options;
+  options.fixed_iterations = 3;
+  ThreadPool one(1), three(3);
+  const SolveResult a = HierarchicalSolver().solve(samples, options, one);
+  const SolveResult b = HierarchicalSolver().solve(samples, options, three);
+  CHECK(same_bits(a.irradiance, b.irradiance));
+  options.vector_width = 4;  // the generic (SSE2) build of the traversal
+  const SolveResult c = HierarchicalSolver().solve(samples, options, three);
+  CHECK(same_bits(a.irradiance, c.irradiance));
+}
+
+TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that hold, one subtree per group") {
+  std::vector<Sample> samples = cornell_samples(2000);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].group = (i * 7 / samples.size()) % 3;
+  ClusterTree tree;
+  tree.build(samples, 3);
+  auto check_tree = [&](const ClusterTree& t) {
+    std::vector<int> seen(samples.size(), 0);
+    for (const ClusterNode& node : t.nodes()) {
+      if (node.leaf()) {
+        CHECK(node.count >= 1);
+        CHECK(node.count <= kLeafSize);
+        for (std::uint32_t k = node.first; k < node.first + node.count; ++k) ++seen[t.order()[k]];
+      } else {
+        const ClusterNode& c0 = t.nodes()[node.child[0]];
+        const ClusterNode& c1 = t.nodes()[node.child[1]];
+        CHECK(c0.first == node.first);
+        CHECK(c1.first == c0.first + c0.count);
+        CHECK(c0.count + c1.count == node.count);
+      }
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+        const Sample& s = samples[t.order()[k]];
+        const float slack = 1e-5f * (1.0f + node.radius);
+        CHECK(glm::length(s.position - node.centre) + std::sqrt(s.area / 3.14159265f) <= node.radius + slack);
+        CHECK(std::fabs(glm::dot(s.position - node.centre, node.normal)) <= node.thickness + slack);
+        for (int axis = 0; axis < 3; ++axis)
+          CHECK(std::fabs(s.position[axis] - node.box_centre[axis]) <= node.box_half[axis] + slack);
+        if (node.cone_sin < 1.0f) {
+          const float c = glm::dot(s.normal, node.normal);
+          CHECK(c >= std::sqrt(1.0f - node.cone_sin * node.cone_sin) - 1e-4f);
+        }
+      }
+    }
+    CHECK(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+    for (std::uint32_t g = 0; g < 3; ++g) {
+      const ClusterNode& root = t.nodes()[t.group_root()[g]];
+      std::size_t in_group = 0;
+      for (const Sample& s : samples) in_group += s.group == g;
+      CHECK(root.count == in_group);
+      for (std::uint32_t k = root.first; k < root.first + root.count; ++k) CHECK(samples[t.order()[k]].group == g);
+    }
+  };
+  check_tree(tree);
+  // Refit after the samples move: same topology, bounds valid again
+  const std::vector<std::uint32_t> order = tree.order();
+  for (Sample& s : samples) s.position += vec3(0.3f, -0.2f, 0.1f) + 0.05f * vec3(s.position.y, 0.0f, 0.0f);
+  tree.refit(samples);
+  CHECK(tree.order() == order);
+  check_tree(tree);
+}
+
+TEST_CASE("Hierarchy: no popping - the approximation error changes smoothly as a light moves") {
+  // A floor lit by an emitting patch sliding sideways in small steps; the clusters standing for
+  // the light switch levels as it moves. Where the tree switched at a hard threshold, the
+  // hierarchy's error against brute force, e = E_tree - E_brute, would jump by about its own size
+  // at a switch; blended, it changes little from one step to the next.
+  Sample floor_material, light_material;
+  floor_material.reflectance = vec3(0.5f);
+  light_material.emission = vec3(10.0f);
+  std::vector<Sample> base;
+  test::add_quad(base, vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), 24, 24, floor_material);
+  const std::size_t floor_count = base.size();
+  std::vector<Sample> light;
+  test::add_quad(light, vec3(0, 0, 0.4f), vec3(0.15f, 0, 0), vec3(0, -0.15f, 0), 8, 8, light_material);
+  ThreadPool pool(2);
+  SolveOptions options;
+  options.fixed_iterations = 1;
+  options.hierarchy.emitter_error_scale = 1.0f;  // let the light itself be clustered
+  HierarchicalSolver solver;                     // one tree, refit per step: clusters follow the light
+  std::vector<double> previous_error;
+  double max_error = 0, max_error_step = 0;
+  for (int step = 0; step <= 100; ++step) {
+    std::vector<Sample> samples = base;
+    for (Sample s : light) {
+      s.position.x += -0.5f + 0.005f * static_cast<float>(step);
+      samples.push_back(s);
+    }
+    const SolveResult tree = solver.solve(samples, options, pool);
+    const SolveResult brute = solve(samples, options, pool);
+    std::vector<double> error(floor_count);
+    for (std::size_t i = 0; i < floor_count; ++i) {
+      error[i] = received_along_normal(tree.irradiance[i]).x - received_along_normal(brute.irradiance[i]).x;
+      max_error = std::max(max_error, std::fabs(error[i]));
+      if (step > 0) max_error_step = std::max(max_error_step, std::fabs(error[i] - previous_error[i]));
+    }
+    previous_error = error;
+  }
+  MESSAGE("largest error " << max_error << ", largest change of the error in one step " << max_error_step);
+  CHECK(solver.builds() == 1);
+  CHECK(max_error > 0);
+  CHECK(max_error_step <= 0.1 * max_error);  // measured: 0.04 blended, 0.18 with a hard switch
+}
+
+}  // namespace
+}  // namespace pbgi::gi

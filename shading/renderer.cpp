@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "gi/irradiance_basis.h"
 #include "gi/light_samples.h"
 #include "gi/sample_placement.h"
@@ -38,7 +39,8 @@ struct VertexStream {
 
 constexpr std::size_t kMaxUvSets = 4;
 
-VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult& solution, const mat4& world_to_clip) {
+VertexStream build_stream(const gi::SampledScene& sampled, std::span<const gi::SampleIrradiance> irradiance,
+                          const mat4& world_to_clip) {
   VertexStream s;
   for (std::size_t p = 0; p < sampled.primitives.size(); ++p) {
     const scenes::Primitive& prim = sampled.primitives[p];
@@ -69,8 +71,8 @@ VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult
                                      : sampled.back_first_sample[p] + static_cast<std::uint32_t>(v);
       gi::SampleIrradiance f, b;
       for (int k = 0; k < 3; ++k) {
-        f.ir[k] = solution.irradiance[front].ir[k] * kInvPi;
-        b.ir[k] = solution.irradiance[back].ir[k] * kInvPi;
+        f.ir[k] = irradiance[front].ir[k] * kInvPi;
+        b.ir[k] = irradiance[back].ir[k] * kInvPi;
       }
       s.irradiance.push_back(f);
       s.back_irradiance.push_back(b);
@@ -85,14 +87,25 @@ vec3 normalized(const vec3& v) {
   return len2 > 0 ? v / std::sqrt(len2) : v;
 }
 
+// A subset solve's values gathered at every render vertex; the light samples' entries stay zero
+// (they are not drawn).
+std::vector<gi::SampleIrradiance> gather_at_vertices(const gi::SampledScene& sampled,
+                                                     std::span<const gi::SampleIrradiance> subset, ThreadPool& pool) {
+  std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
+  std::vector<gi::SampleIrradiance> irradiance = gi::gather_at(receivers, sampled.solve_samples, subset, pool);
+  irradiance.resize(sampled.samples.size());
+  return irradiance;
+}
+
 }  // namespace
 
-RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, const RenderSettings& settings,
-                    ThreadPool& pool) {
-  RenderResult result;
-  RenderStats& stats = result.stats;
+SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settings, ThreadPool& pool,
+                        const SceneIterationCallback& on_iteration) {
+  SolvedScene solved;
+  RenderStats& stats = solved.stats;
+  gi::SampledScene& sampled = solved.sampled;
 
-  // Place samples and solve.
+  // Place samples.
   auto start = std::chrono::steady_clock::now();
   // A scene that emits nothing gets the documented default light (gi/light_samples.h).
   std::vector<scenes::Light> lights = scene.lights;
@@ -100,32 +113,48 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
     lights.push_back(gi::default_light());
     stats.used_default_light = true;
   }
-  gi::SampledScene sampled = gi::place_samples(scene, settings.target_samples, lights);
+  sampled = gi::place_samples(scene, settings.target_samples, lights);
   stats.placement_seconds = seconds_since(start);
+
+  // Solve.
   start = std::chrono::steady_clock::now();
+  const bool subset = !sampled.solve_samples.empty();
+  gi::IterationCallback per_iteration;
+  if (on_iteration)
+    per_iteration = [&](int iteration, std::span<const gi::SampleIrradiance> current) {
+      if (subset) on_iteration(iteration, sampled, gather_at_vertices(sampled, current, pool));
+      else on_iteration(iteration, sampled, current);
+    };
   gi::SolveResult solution;
-  if (sampled.solve_samples.empty()) {
-    solution = gi::solve(sampled.samples, settings.solve, pool);
+  if (!subset) {
+    solution = gi::solve(sampled.samples, settings.solve, pool, per_iteration);
+    solved.irradiance = std::move(solution.irradiance);
     stats.samples = sampled.samples.size();
   } else {
     // More vertices than samples: solve the subset, then every render vertex gathers from it.
-    gi::SolveResult subset = gi::solve(sampled.solve_samples, settings.solve, pool);
-    std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
-    solution.irradiance = gi::gather_at(receivers, sampled.solve_samples, subset.irradiance, pool);
-    solution.irradiance.resize(sampled.samples.size());
-    solution.stats = subset.stats;
+    solution = gi::solve(sampled.solve_samples, settings.solve, pool, per_iteration);
+    solved.irradiance = gather_at_vertices(sampled, solution.irradiance, pool);
     stats.samples = sampled.solve_samples.size();
   }
   stats.solve_seconds = seconds_since(start);
   stats.iterations = solution.stats.iterations;
   stats.residual = solution.stats.residual;
+  return solved;
+}
 
+std::size_t rendered_triangles(const gi::SampledScene& sampled) {
+  std::size_t triangles = 0;
+  for (const auto& prim : sampled.primitives) triangles += prim.indices.size() / 3;
+  return triangles;
+}
+
+Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, const gi::SampledScene& sampled,
+                  std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool) {
+  PBGI_ASSERT(irradiance.size() == sampled.samples.size());
   // Build the vertex stream and the draws.
-  start = std::chrono::steady_clock::now();
   float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   Projection projection = make_projection(camera, aspect);
-  VertexStream stream = build_stream(sampled, solution, projection.world_to_clip);
-  stats.triangles = stream.indices.size() / 3;
+  VertexStream stream = build_stream(sampled, irradiance, projection.world_to_clip);
   std::vector<raster::DrawCall> draws;
   // glTF alphaMode MASK: the rasterizer's alpha test keeps a fragment iff base colour factor alpha
   // x texture alpha x vertex colour alpha >= alphaCutoff, from the same interpolated uvs the
@@ -168,8 +197,7 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
   for (const auto& m : scene.materials) materials.push_back(shading_material(m));
 
   // Rasterize and shade each tile.
-  result.image = Image(settings.width, settings.height);
-  Image& image = result.image;
+  Image image(settings.width, settings.height);
   const vec3 ic = flat_irradiance_coefficients();
   auto shade_tile = [&](const raster::TileView& tile, unsigned) {
     for (int y = 0; y < tile.height; ++y)
@@ -231,7 +259,18 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
   options.tile_size = settings.tile_size;
   raster::TileRasterizer rasterizer;
   rasterizer.render(draws, options, pool, shade_tile);
-  stats.raster_seconds = seconds_since(start);
+  return image;
+}
+
+RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, const RenderSettings& settings,
+                    ThreadPool& pool) {
+  SolvedScene solved = solve_scene(scene, settings, pool);
+  RenderResult result;
+  result.stats = solved.stats;
+  const auto start = std::chrono::steady_clock::now();
+  result.image = shade_scene(scene, camera, solved.sampled, solved.irradiance, settings, pool);
+  result.stats.raster_seconds = seconds_since(start);
+  result.stats.triangles = rendered_triangles(solved.sampled);
   return result;
 }
 

@@ -8,15 +8,21 @@
 //   4. raster/rasterizer.h    visibility per tile (triangle id and barycentrics per pixel);
 //   5. shading/shader.h       per pixel: interpolate the vertex stream, the talk's shader,
 //                             plus the material's emitted radiance; background black.
+// render() runs all five; steps 1-2 (solve_scene) and 3-5 (shade_scene) are also callable alone,
+// so an image can be made from any per-sample irradiance (after each iteration, say) without
+// placing the samples again.
 // Determinism: each pixel is a pure function of its fragment and the vertex stream, and each
 // tile writes only its own pixels, so the image is the same for any thread count.
 #pragma once
 
 #include <cstddef>
 #include <functional>
+#include <span>
+#include <vector>
 
 #include "core/image.h"
 #include "core/thread_pool.h"
+#include "gi/sample_placement.h"
 #include "gi/solver.h"
 #include "scenes/scene.h"
 
@@ -46,6 +52,29 @@ struct RenderResult {
   Image image;
   RenderStats stats;
 };
+
+// Steps 1-2: the scene's samples and their irradiance.
+struct SolvedScene {
+  gi::SampledScene sampled;
+  std::vector<gi::SampleIrradiance> irradiance;  // one per sampled.samples entry, W/m^2
+  RenderStats stats;                             // placement and solve figures filled in
+};
+
+// Called after each solver iteration n = 1, 2, ... with that iteration's irradiance for every
+// sample of sampled.samples (when the solve ran on a subset, already gathered at every vertex).
+// The last call's values are exactly SolvedScene::irradiance.
+using SceneIterationCallback =
+    std::function<void(int iteration, const gi::SampledScene& sampled, std::span<const gi::SampleIrradiance> irradiance)>;
+
+SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settings, ThreadPool& pool,
+                        const SceneIterationCallback& on_iteration = {});
+
+// Steps 3-5: the image of `sampled` (placed from `scene`) lit by `irradiance` (one per sample).
+Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, const gi::SampledScene& sampled,
+                  std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool);
+
+// Triangles drawn for `sampled`: its refined primitives' triangles.
+std::size_t rendered_triangles(const gi::SampledScene& sampled);
 
 RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, const RenderSettings& settings,
                     ThreadPool& pool);

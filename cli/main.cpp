@@ -1,9 +1,11 @@
 // pbgi: render a glTF scene with point-based global illumination to a PNG or EXR file.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <span>
 
 #include "cli/options.h"
 #include "cli/sequence.h"
@@ -14,6 +16,7 @@
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
 #include "shading/renderer.h"
+#include "shading/sample_view.h"
 
 namespace {
 
@@ -43,6 +46,32 @@ std::string stats_json_line(int frame, float time, const std::string& output, co
   return line;
 }
 
+// One frame in the chosen --view; with --iteration-images, the same view after every iteration
+// too (the last of them is the frame itself, bit for bit).
+pbgi::shading::RenderResult render_frame(const pbgi::cli::Options& options, const pbgi::scenes::Scene& scene,
+                                         const pbgi::scenes::Camera& camera,
+                                         const pbgi::shading::RenderSettings& settings, pbgi::ThreadPool& pool) {
+  auto view = [&](const pbgi::gi::SampledScene& sampled, std::span<const pbgi::gi::SampleIrradiance> irradiance) {
+    return options.view == pbgi::cli::View::Samples
+               ? pbgi::shading::render_sample_view(sampled, irradiance, camera, settings, pool)
+               : pbgi::shading::shade_scene(scene, camera, sampled, irradiance, settings, pool);
+  };
+  pbgi::shading::SceneIterationCallback write_iteration;
+  if (!options.iteration_images.empty())
+    write_iteration = [&](int iteration, const pbgi::gi::SampledScene& sampled,
+                          std::span<const pbgi::gi::SampleIrradiance> irradiance) {
+      pbgi::write_image(pbgi::cli::frame_output_name(options.iteration_images, iteration), view(sampled, irradiance));
+    };
+  pbgi::shading::SolvedScene solved = pbgi::shading::solve_scene(scene, settings, pool, write_iteration);
+  pbgi::shading::RenderResult result;
+  result.stats = solved.stats;
+  const auto start = std::chrono::steady_clock::now();
+  result.image = view(solved.sampled, solved.irradiance);
+  result.stats.raster_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.stats.triangles = pbgi::shading::rendered_triangles(solved.sampled);
+  return result;
+}
+
 int run(int argc, char** argv) {
   pbgi::cli::Options options = pbgi::cli::parse_options(argc, argv);
   if (options.help) {
@@ -50,6 +79,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   check_output_path(options.output);
+  if (!options.iteration_images.empty()) check_output_path(pbgi::cli::frame_output_name(options.iteration_images, 1));
   if (!options.stats_json.empty()) check_output_path(options.stats_json + ".png");  // its folder must be writable
   std::string fp_problem = pbgi::floating_point_environment_problem();
   if (!fp_problem.empty()) throw std::runtime_error("floating-point environment: " + fp_problem + "; images would not be reproducible");
@@ -104,7 +134,7 @@ int run(int argc, char** argv) {
       }
       camera = *framing;
     }
-    pbgi::shading::RenderResult result = pbgi::shading::render(scene, camera, settings, pool);
+    pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool);
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");
     const std::string output = options.sequence ? pbgi::cli::frame_output_name(options.output, frame) : options.output;

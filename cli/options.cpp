@@ -24,6 +24,12 @@ T parse_number(const std::string& option, const std::string& text, T lo, T hi) {
   return value;
 }
 
+View parse_view(const std::string& option, const std::string& text) {
+  if (text == "shaded") return View::Shaded;
+  if (text == "samples") return View::Samples;
+  throw InputError(option + " " + (text.empty() ? "''" : text) + ": must be shaded or samples");
+}
+
 }  // namespace
 
 std::string usage_text() {
@@ -50,6 +56,11 @@ std::string usage_text() {
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
          "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
+         "  --view shaded|samples what the image shows: the shaded scene, or every sample as a disk\n"
+         "                        coloured by the irradiance it received [shaded]\n"
+         "  --iteration-images PATTERN  also write the image after each solver iteration 1..N, numbered\n"
+         "                        like --frames (it.png gives it_0001.png ...; or it_%02d.png); costs one\n"
+         "                        image per iteration\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -92,6 +103,11 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
     else if (arg == "--damping") o.damping = parse_number<float>(arg, value(), 0.01f, 1.0f);
     else if (arg == "--exposure") o.exposure = parse_number<float>(arg, value(), 0.0f, 1e9f);
+    else if (arg == "--view") o.view = parse_view(arg, value());
+    else if (arg == "--iteration-images") {
+      o.iteration_images = value();
+      if (o.iteration_images.empty()) throw InputError(arg + ": the pattern is empty");
+    }
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {
@@ -100,6 +116,9 @@ Options parse_options(int argc, const char* const* argv) {
     }
   }
   check_frame_pattern(o.output);
+  check_frame_pattern(o.iteration_images);
+  if (o.sequence && !o.iteration_images.empty())
+    throw InputError("--iteration-images: shows the solve of one still, so it cannot be used with --frames");
   if (!o.sequence && o.output.find('%') != std::string::npos)
     throw InputError(o.output + ": a numbered output pattern needs --frames");
   if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)

@@ -9,6 +9,12 @@ namespace pbgi::cli {
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
 
+// --view: what the image shows.
+enum class View {
+  Shaded,   // the scene as lit by PBGI (shading/renderer.h)
+  Samples,  // the sample disks coloured by the irradiance they received (shading/sample_view.h)
+};
+
 struct Options {
   std::string scene;                // empty: the embedded default scene
   std::string output = "render.png";
@@ -30,6 +36,8 @@ struct Options {
   float damping = 1.0f;
   std::size_t samples = 4096;
   float exposure = 1.0f;
+  View view = View::Shaded;
+  std::string iteration_images;     // --iteration-images: a pattern for the image after each iteration
   bool help = false;
 };
 

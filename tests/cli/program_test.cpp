@@ -3,6 +3,7 @@
 
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -159,6 +160,57 @@ TEST_CASE("Program: bad sequence options are one-line errors") {
     Run r = run(std::string(args) + " --width 8 --height 8 --samples 50", dir);
     CHECK(r.exit_code == 1);
     CHECK(lines(r.err) == 1);
+    CHECK(files_in(dir) == 0);
+  }
+}
+
+TEST_CASE("Program: --iteration-images writes one image per iteration, the last one the final image") {
+  fs::path dir = scratch("iterations");
+  const std::string size = " --width 32 --height 32 --samples 300 --quiet";
+  REQUIRE(run("-o out.exr --iterations 3 --iteration-images 'it_%d.exr'" + size, dir).exit_code == 0);
+  CHECK(files_in(dir) == 4);  // out.exr, it_1.exr .. it_3.exr, no temporaries
+  for (const char* name : {"it_1.exr", "it_2.exr", "it_3.exr"}) CHECK(fs::exists(dir / name));
+  auto image = [&](const char* name) { return pbgi::read_float_image((dir / name).string()).pixels; };
+  CHECK(image("it_3.exr") == image("out.exr"));
+  CHECK(image("it_1.exr") != image("it_2.exr"));  // the first bounce adds light
+  // Until converged: as many images as iterations, named like --frames' outputs.
+  fs::path converged = scratch("iterations-converged");
+  Run r = run("-o out.png --iteration-images it.png --width 32 --height 32 --samples 300", converged);
+  REQUIRE(r.exit_code == 0);
+  const std::size_t at = r.err.find("iterations=");
+  REQUIRE(at != std::string::npos);
+  const int iterations = std::stoi(r.err.substr(at + 11));
+  CHECK(iterations > 3);
+  CHECK(files_in(converged) == iterations + 1);
+  char last[32];
+  std::snprintf(last, sizeof last, "it_%04d.png", iterations);
+  CHECK(pbgi::read_png8((converged / last).string()).rgb == pbgi::read_png8((converged / "out.png").string()).rgb);
+}
+
+TEST_CASE("Program: --view samples draws the sample disks, the same for any thread count") {
+  fs::path dir = scratch("sample-view");
+  const std::string args = " --width 48 --height 48 --samples 400 --quiet --view samples";
+  REQUIRE(run("-o one.exr --threads 1" + args, dir).exit_code == 0);
+  REQUIRE(run("-o three.exr --threads 3" + args, dir).exit_code == 0);
+  REQUIRE(run("-o shaded.exr --threads 3 --width 48 --height 48 --samples 400 --quiet", dir).exit_code == 0);
+  pbgi::Image one = pbgi::read_float_image((dir / "one.exr").string());
+  CHECK(one.pixels == pbgi::read_float_image((dir / "three.exr").string()).pixels);
+  CHECK(one.pixels != pbgi::read_float_image((dir / "shaded.exr").string()).pixels);
+  int lit = 0;
+  for (const auto& p : one.pixels) lit += p.x > 0.01f ? 1 : 0;
+  CHECK(lit > 48 * 48 / 2);  // the box fills most of the frame
+}
+
+TEST_CASE("Program: bad teaching options are one-line errors") {
+  fs::path dir = scratch("bad-teaching");
+  for (const char* args : {"--view", "--view disks", "--iteration-images ''", "--iteration-images 'it_%d_%d.png'",
+                           "--iteration-images it.jpg", "--iteration-images it.png --frames 0:1",
+                           "--iteration-images /nonexistent-folder/it.png"}) {
+    CAPTURE(args);
+    Run r = run(std::string(args) + " --width 8 --height 8 --samples 50", dir);
+    CHECK(r.exit_code == 1);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.rfind("pbgi: error: ", 0) == 0);
     CHECK(files_in(dir) == 0);
   }
 }

@@ -253,13 +253,18 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
         pixel = radiance * settings.exposure;
       }
   };
+  rasterize(draws, settings, pool, shade_tile);
+  return image;
+}
+
+void rasterize(std::span<const raster::DrawCall> draws, const RenderSettings& settings, ThreadPool& pool,
+               const raster::ShadeTileFn& shade_tile) {
   raster::RasterOptions options;
   options.width = settings.width;
   options.height = settings.height;
   options.tile_size = settings.tile_size;
   raster::TileRasterizer rasterizer;
   rasterizer.render(draws, options, pool, shade_tile);
-  return image;
 }
 
 RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, const RenderSettings& settings,

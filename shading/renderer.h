@@ -24,6 +24,7 @@
 #include "core/thread_pool.h"
 #include "gi/sample_placement.h"
 #include "gi/solver.h"
+#include "raster/rasterizer.h"
 #include "scenes/scene.h"
 
 namespace pbgi::shading {
@@ -72,6 +73,11 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
 // Steps 3-5: the image of `sampled` (placed from `scene`) lit by `irradiance` (one per sample).
 Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, const gi::SampledScene& sampled,
                   std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool);
+
+// Steps 4-5 for any draws: rasterizes them at the settings' size and tile size, calling
+// shade_tile once per tile (raster/rasterizer.h). Shared by shade_scene and the sample view.
+void rasterize(std::span<const raster::DrawCall> draws, const RenderSettings& settings, ThreadPool& pool,
+               const raster::ShadeTileFn& shade_tile);
 
 // Triangles drawn for `sampled`: its refined primitives' triangles.
 std::size_t rendered_triangles(const gi::SampledScene& sampled);

@@ -48,7 +48,7 @@ DiskMesh build_disks(const gi::SampledScene& sampled, const mat4& world_to_clip)
     if (!twin[i]) mesh.order.push_back(i);
 
   // Rim directions, and the rim radius for which the K-gon has the disk's area:
-  // A = K/2 R^2 sin(2 pi / K).
+  // A = K/2 R^2 times the sine of 2 pi / K.
   vec2 rim[kDiskSegments];
   for (int k = 0; k < kDiskSegments; ++k) {
     const double angle = kTwoPi * k / kDiskSegments;
@@ -104,12 +104,7 @@ Image render_sample_view(const gi::SampledScene& sampled, std::span<const gi::Sa
         image.at(tile.x0 + x, tile.y0 + y) = f.triangle == raster::kNoTriangle ? vec3(0.0f) : colour[f.triangle / kDiskSegments];
       }
   };
-  raster::RasterOptions options;
-  options.width = settings.width;
-  options.height = settings.height;
-  options.tile_size = settings.tile_size;
-  raster::TileRasterizer rasterizer;
-  rasterizer.render(draws, options, pool, shade_tile);
+  rasterize(draws, settings, pool, shade_tile);
   return image;
 }
 

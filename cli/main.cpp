@@ -97,6 +97,7 @@ int run(int argc, char** argv) {
   settings.height = options.height;
   settings.target_samples = options.samples;
   settings.exposure = options.exposure;
+  settings.light_only = options.view == pbgi::cli::View::Irradiance;
   settings.solve.fixed_iterations = options.iterations;
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;

@@ -27,7 +27,8 @@ T parse_number(const std::string& option, const std::string& text, T lo, T hi) {
 View parse_view(const std::string& option, const std::string& text) {
   if (text == "shaded") return View::Shaded;
   if (text == "samples") return View::Samples;
-  throw InputError(option + " " + (text.empty() ? "''" : text) + ": must be shaded or samples");
+  if (text == "irradiance") return View::Irradiance;
+  throw InputError(option + " " + (text.empty() ? "''" : text) + ": must be shaded, samples or irradiance");
 }
 
 }  // namespace
@@ -56,8 +57,9 @@ std::string usage_text() {
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
          "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
-         "  --view shaded|samples what the image shows: the shaded scene, or every sample as a disk\n"
-         "                        coloured by the irradiance it received [shaded]\n"
+         "  --view shaded|samples|irradiance  what the image shows: the shaded scene; every sample as\n"
+         "                        a disk coloured by the irradiance it received; or the scene in white\n"
+         "                        diffuse showing only the light it receives [shaded]\n"
          "  --iteration-images PATTERN  also write the image after each solver iteration 1..N, numbered\n"
          "                        like --frames (it.png gives it_0001.png ...; or it_%02d.png); costs one\n"
          "                        image per iteration\n"

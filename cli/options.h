@@ -13,6 +13,7 @@ inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
 enum class View {
   Shaded,   // the scene as lit by PBGI (shading/renderer.h)
   Samples,  // the sample disks coloured by the irradiance they received (shading/sample_view.h)
+  Irradiance,  // the scene in white diffuse, light only (RenderSettings::light_only)
 };
 
 struct Options {

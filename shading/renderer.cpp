@@ -194,7 +194,8 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
     offset += prim.indices.size();
   }
   std::vector<ShadingMaterial> materials;
-  for (const auto& m : scene.materials) materials.push_back(shading_material(m));
+  for (const auto& m : scene.materials)
+    materials.push_back(settings.light_only ? shading_material(vec3(1.0f), 0.0f, 1.0f) : shading_material(m));
 
   // Rasterize and shade each tile.
   Image image(settings.width, settings.height);
@@ -233,8 +234,8 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
           uvs[set] = stream.uvs[set][v[0]] * f.b[0] + stream.uvs[set][v[1]] * f.b[1] + stream.uvs[set][v[2]] * f.b[2];
         vec4 colour = stream.colours[v[0]] * f.b[0] + stream.colours[v[1]] * f.b[1] + stream.colours[v[2]] * f.b[2];
         const std::size_t n_uv = stream.uv_sets;
-        const bool varies = m.base_colour_texture.texture >= 0 || m.metallic_roughness_texture.texture >= 0 ||
-                            colour != vec4(1.0f);
+        const bool varies = !settings.light_only && (m.base_colour_texture.texture >= 0 ||
+                                                     m.metallic_roughness_texture.texture >= 0 || colour != vec4(1.0f));
         ShadingMaterial shading = materials[material];
         if (varies) {
           vec2 mr = scenes::metallic_roughness_at(scene, m, uvs, n_uv);
@@ -249,7 +250,8 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
           const float occlusion = scenes::occlusion_at(scene, m, uvs, n_uv);
           for (auto& value : ir) value *= occlusion;
         }
-        vec3 radiance = shade(frame, view, ir, coefficients, shading) + scenes::emission_at(scene, m, uvs, n_uv);
+        const vec3 emitted = settings.light_only ? vec3(0.0f) : scenes::emission_at(scene, m, uvs, n_uv);
+        vec3 radiance = shade(frame, view, ir, coefficients, shading) + emitted;
         pixel = radiance * settings.exposure;
       }
   };

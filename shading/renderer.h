@@ -36,6 +36,10 @@ struct RenderSettings {
   gi::SolveOptions solve;
   int tile_size = 64;
   float exposure = 1.0f;
+  // Light only (--view irradiance): every surface white Lambertian (diffuse 1, no specular, no
+  // texture colour, no emission), keeping normal maps, occlusion and alpha masks, so a pixel
+  // shows the irradiance it receives / pi.
+  bool light_only = false;
 };
 
 struct RenderStats {

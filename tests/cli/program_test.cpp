@@ -187,7 +187,7 @@ TEST_CASE("Program: --iteration-images writes one image per iteration, the last 
   CHECK(pbgi::read_png8((converged / last).string()).rgb == pbgi::read_png8((converged / "out.png").string()).rgb);
 }
 
-TEST_CASE("Program: --view samples draws the sample disks, the same for any thread count") {
+TEST_CASE("Program: --view samples draws the sample disks, the same for any thread count, and --view irradiance") {
   fs::path dir = scratch("sample-view");
   const std::string args = " --width 48 --height 48 --samples 400 --quiet --view samples";
   REQUIRE(run("-o one.exr --threads 1" + args, dir).exit_code == 0);
@@ -195,7 +195,11 @@ TEST_CASE("Program: --view samples draws the sample disks, the same for any thre
   REQUIRE(run("-o shaded.exr --threads 3 --width 48 --height 48 --samples 400 --quiet", dir).exit_code == 0);
   pbgi::Image one = pbgi::read_float_image((dir / "one.exr").string());
   CHECK(one.pixels == pbgi::read_float_image((dir / "three.exr").string()).pixels);
-  CHECK(one.pixels != pbgi::read_float_image((dir / "shaded.exr").string()).pixels);
+  const pbgi::Image shaded = pbgi::read_float_image((dir / "shaded.exr").string());
+  CHECK(one.pixels != shaded.pixels);
+  // --view irradiance: the same scene in white, another image again.
+  REQUIRE(run("-o irradiance.exr --width 48 --height 48 --samples 400 --quiet --view irradiance", dir).exit_code == 0);
+  CHECK(pbgi::read_float_image((dir / "irradiance.exr").string()).pixels != shaded.pixels);
   int lit = 0;
   for (const auto& p : one.pixels) lit += p.x > 0.01f ? 1 : 0;
   CHECK(lit > 48 * 48 / 2);  // the box fills most of the frame
@@ -203,7 +207,7 @@ TEST_CASE("Program: --view samples draws the sample disks, the same for any thre
 
 TEST_CASE("Program: bad teaching options are one-line errors") {
   fs::path dir = scratch("bad-teaching");
-  for (const char* args : {"--view", "--view disks", "--iteration-images ''", "--iteration-images 'it_%d_%d.png'",
+  for (const char* args : {"--view", "--view disks", "--view ''", "--iteration-images ''", "--iteration-images 'it_%d_%d.png'",
                            "--iteration-images it.jpg", "--iteration-images it.png --frames 0:1",
                            "--iteration-images /nonexistent-folder/it.png"}) {
     CAPTURE(args);

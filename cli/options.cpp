@@ -24,6 +24,13 @@ T parse_number(const std::string& option, const std::string& text, T lo, T hi) {
   return value;
 }
 
+View parse_view(const std::string& option, const std::string& text) {
+  if (text == "shaded") return View::Shaded;
+  if (text == "samples") return View::Samples;
+  if (text == "irradiance") return View::Irradiance;
+  throw InputError(option + " " + (text.empty() ? "''" : text) + ": must be shaded, samples or irradiance");
+}
+
 }  // namespace
 
 std::string usage_text() {
@@ -54,6 +61,12 @@ std::string usage_text() {
          "  --hierarchy-error A   largest angle (radians) a cluster may subtend and stand for its\n"
          "                        samples; smaller is slower and closer to brute force [0.2]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
+         "  --view shaded|samples|irradiance  what the image shows: the shaded scene; every sample as\n"
+         "                        a disk coloured by the irradiance it received; or the scene in white\n"
+         "                        diffuse showing only the light it receives [shaded]\n"
+         "  --iteration-images PATTERN  also write the image after each solver iteration 1..N, numbered\n"
+         "                        like --frames (it.png gives it_0001.png ...; or it_%02d.png); costs one\n"
+         "                        image per iteration\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -103,6 +116,11 @@ Options parse_options(int argc, const char* const* argv) {
     }
     else if (arg == "--hierarchy-error") o.hierarchy_error = parse_number<float>(arg, value(), 0.0f, 1.0f);
     else if (arg == "--exposure") o.exposure = parse_number<float>(arg, value(), 0.0f, 1e9f);
+    else if (arg == "--view") o.view = parse_view(arg, value());
+    else if (arg == "--iteration-images") {
+      o.iteration_images = value();
+      if (o.iteration_images.empty()) throw InputError(arg + ": the pattern is empty");
+    }
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {
@@ -111,6 +129,9 @@ Options parse_options(int argc, const char* const* argv) {
     }
   }
   check_frame_pattern(o.output);
+  check_frame_pattern(o.iteration_images);
+  if (o.sequence && !o.iteration_images.empty())
+    throw InputError("--iteration-images: shows the solve of one still, so it cannot be used with --frames");
   if (!o.sequence && o.output.find('%') != std::string::npos)
     throw InputError(o.output + ": a numbered output pattern needs --frames");
   if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "gi/hierarchical_solver.h"
 #include "gi/irradiance_basis.h"
 #include "gi/light_samples.h"
@@ -39,7 +40,8 @@ struct VertexStream {
 
 constexpr std::size_t kMaxUvSets = 4;
 
-VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult& solution, const mat4& world_to_clip) {
+VertexStream build_stream(const gi::SampledScene& sampled, std::span<const gi::SampleIrradiance> irradiance,
+                          const mat4& world_to_clip) {
   VertexStream s;
   for (std::size_t p = 0; p < sampled.primitives.size(); ++p) {
     const scenes::Primitive& prim = sampled.primitives[p];
@@ -70,8 +72,8 @@ VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult
                                      : sampled.back_first_sample[p] + static_cast<std::uint32_t>(v);
       gi::SampleIrradiance f, b;
       for (int k = 0; k < 3; ++k) {
-        f.ir[k] = solution.irradiance[front].ir[k] * kInvPi;
-        b.ir[k] = solution.irradiance[back].ir[k] * kInvPi;
+        f.ir[k] = irradiance[front].ir[k] * kInvPi;
+        b.ir[k] = irradiance[back].ir[k] * kInvPi;
       }
       s.irradiance.push_back(f);
       s.back_irradiance.push_back(b);
@@ -88,12 +90,13 @@ vec3 normalized(const vec3& v) {
 
 }  // namespace
 
-RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, const RenderSettings& settings,
-                    ThreadPool& pool) {
-  RenderResult result;
-  RenderStats& stats = result.stats;
+SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settings, ThreadPool& pool,
+                        const SceneIterationCallback& on_iteration) {
+  SolvedScene solved;
+  RenderStats& stats = solved.stats;
+  gi::SampledScene& sampled = solved.sampled;
 
-  // Place samples and solve.
+  // Place samples.
   auto start = std::chrono::steady_clock::now();
   // A scene that emits nothing gets the documented default light (gi/light_samples.h).
   std::vector<scenes::Light> lights = scene.lights;
@@ -101,40 +104,61 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
     lights.push_back(gi::default_light());
     stats.used_default_light = true;
   }
-  gi::SampledScene sampled = gi::place_samples(scene, settings.target_samples, lights);
+  sampled = gi::place_samples(scene, settings.target_samples, lights);
   stats.placement_seconds = seconds_since(start);
+
+  // Solve.
   start = std::chrono::steady_clock::now();
-  gi::SolveResult solution;
+  const bool subset = !sampled.solve_samples.empty();
   gi::HierarchicalSolver hierarchical;
-  auto solve = [&](std::span<const gi::Sample> samples) {
-    return settings.brute_force ? gi::solve(samples, settings.solve, pool)
-                                : hierarchical.solve(samples, settings.solve, pool);
+  // A subset solve's values gathered at every render vertex; the light samples' entries stay zero
+  // (they are not drawn).
+  auto gather_at_vertices = [&](std::span<const gi::SampleIrradiance> subset_irradiance) {
+    std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
+    std::vector<gi::SampleIrradiance> irradiance =
+        settings.brute_force
+            ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool)
+            : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, settings.solve, pool);
+    irradiance.resize(sampled.samples.size());
+    return irradiance;
   };
-  if (sampled.solve_samples.empty()) {
-    solution = solve(sampled.samples);
+  gi::IterationCallback per_iteration;
+  if (on_iteration)
+    per_iteration = [&](int iteration, std::span<const gi::SampleIrradiance> current) {
+      if (subset) on_iteration(iteration, sampled, gather_at_vertices(current));
+      else on_iteration(iteration, sampled, current);
+    };
+  // More vertices than samples: solve the subset, then every render vertex gathers from it.
+  const std::span<const gi::Sample> solve_samples = subset ? sampled.solve_samples : sampled.samples;
+  gi::SolveResult solution = settings.brute_force
+                                 ? gi::solve(solve_samples, settings.solve, pool, per_iteration)
+                                 : hierarchical.solve(solve_samples, settings.solve, pool, per_iteration);
+  if (!subset) {
+    solved.irradiance = std::move(solution.irradiance);
     stats.samples = sampled.samples.size();
   } else {
-    // More vertices than samples: solve the subset, then every render vertex gathers from it.
-    gi::SolveResult subset = solve(sampled.solve_samples);
-    std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
-    solution.irradiance =
-        settings.brute_force
-            ? gi::gather_at(receivers, sampled.solve_samples, subset.irradiance, pool)
-            : hierarchical.gather_at(receivers, sampled.solve_samples, subset.irradiance, settings.solve, pool);
-    solution.irradiance.resize(sampled.samples.size());
-    solution.stats = subset.stats;
+    solved.irradiance = gather_at_vertices(solution.irradiance);
     stats.samples = sampled.solve_samples.size();
   }
   stats.solve_seconds = seconds_since(start);
   stats.iterations = solution.stats.iterations;
   stats.residual = solution.stats.residual;
+  return solved;
+}
 
+std::size_t rendered_triangles(const gi::SampledScene& sampled) {
+  std::size_t triangles = 0;
+  for (const auto& prim : sampled.primitives) triangles += prim.indices.size() / 3;
+  return triangles;
+}
+
+Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, const gi::SampledScene& sampled,
+                  std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool) {
+  PBGI_ASSERT(irradiance.size() == sampled.samples.size());
   // Build the vertex stream and the draws.
-  start = std::chrono::steady_clock::now();
   float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   Projection projection = make_projection(camera, aspect);
-  VertexStream stream = build_stream(sampled, solution, projection.world_to_clip);
-  stats.triangles = stream.indices.size() / 3;
+  VertexStream stream = build_stream(sampled, irradiance, projection.world_to_clip);
   std::vector<raster::DrawCall> draws;
   // glTF alphaMode MASK: the rasterizer's alpha test keeps a fragment iff base colour factor alpha
   // x texture alpha x vertex colour alpha >= alphaCutoff, from the same interpolated uvs the
@@ -174,11 +198,11 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
     offset += prim.indices.size();
   }
   std::vector<ShadingMaterial> materials;
-  for (const auto& m : scene.materials) materials.push_back(shading_material(m));
+  for (const auto& m : scene.materials)
+    materials.push_back(settings.light_only ? shading_material(vec3(1.0f), 0.0f, 1.0f) : shading_material(m));
 
   // Rasterize and shade each tile.
-  result.image = Image(settings.width, settings.height);
-  Image& image = result.image;
+  Image image(settings.width, settings.height);
   const vec3 ic = flat_irradiance_coefficients();
   auto shade_tile = [&](const raster::TileView& tile, unsigned) {
     for (int y = 0; y < tile.height; ++y)
@@ -214,8 +238,8 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
           uvs[set] = stream.uvs[set][v[0]] * f.b[0] + stream.uvs[set][v[1]] * f.b[1] + stream.uvs[set][v[2]] * f.b[2];
         vec4 colour = stream.colours[v[0]] * f.b[0] + stream.colours[v[1]] * f.b[1] + stream.colours[v[2]] * f.b[2];
         const std::size_t n_uv = stream.uv_sets;
-        const bool varies = m.base_colour_texture.texture >= 0 || m.metallic_roughness_texture.texture >= 0 ||
-                            colour != vec4(1.0f);
+        const bool varies = !settings.light_only && (m.base_colour_texture.texture >= 0 ||
+                                                     m.metallic_roughness_texture.texture >= 0 || colour != vec4(1.0f));
         ShadingMaterial shading = materials[material];
         if (varies) {
           vec2 mr = scenes::metallic_roughness_at(scene, m, uvs, n_uv);
@@ -230,17 +254,34 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
           const float occlusion = scenes::occlusion_at(scene, m, uvs, n_uv);
           for (auto& value : ir) value *= occlusion;
         }
-        vec3 radiance = shade(frame, view, ir, coefficients, shading) + scenes::emission_at(scene, m, uvs, n_uv);
+        const vec3 emitted = settings.light_only ? vec3(0.0f) : scenes::emission_at(scene, m, uvs, n_uv);
+        vec3 radiance = shade(frame, view, ir, coefficients, shading) + emitted;
         pixel = radiance * settings.exposure;
       }
   };
+  rasterize(draws, settings, pool, shade_tile);
+  return image;
+}
+
+void rasterize(std::span<const raster::DrawCall> draws, const RenderSettings& settings, ThreadPool& pool,
+               const raster::ShadeTileFn& shade_tile) {
   raster::RasterOptions options;
   options.width = settings.width;
   options.height = settings.height;
   options.tile_size = settings.tile_size;
   raster::TileRasterizer rasterizer;
   rasterizer.render(draws, options, pool, shade_tile);
-  stats.raster_seconds = seconds_since(start);
+}
+
+RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, const RenderSettings& settings,
+                    ThreadPool& pool) {
+  SolvedScene solved = solve_scene(scene, settings, pool);
+  RenderResult result;
+  result.stats = solved.stats;
+  const auto start = std::chrono::steady_clock::now();
+  result.image = shade_scene(scene, camera, solved.sampled, solved.irradiance, settings, pool);
+  result.stats.raster_seconds = seconds_since(start);
+  result.stats.triangles = rendered_triangles(solved.sampled);
   return result;
 }
 

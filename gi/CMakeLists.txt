@@ -1,7 +1,9 @@
 # pbgi_gi: PBGI samples, their placement on a scene, and the solver. Depends on core and scenes.
 add_library(pbgi_gi
+  dipole.cpp
   light_samples.cpp
   sample_placement.cpp
   solver.cpp
+  subsurface.cpp
 )
 target_link_libraries(pbgi_gi PUBLIC pbgi_core pbgi_scenes)

@@ -19,6 +19,7 @@ add_library(pbgi_scenes
   gltf_loader.cpp
   scene.cpp
   skinning.cpp
+  subsurface_material.cpp
   tangent_frame.cpp
   tangent_generation.cpp
   texture.cpp

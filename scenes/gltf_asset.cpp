@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "scenes/gltf_accessor.h"
+#include "scenes/subsurface_material.h"
 #include "scenes/tangent_frame.h"
 #include "scenes/tangent_generation.h"
 
@@ -20,7 +21,8 @@ namespace {
 // Extensions whose absence changes nothing this loader reads, or that it implements.
 bool extension_supported(const std::string& name) {
   return name == "KHR_materials_emissive_strength" || name == "KHR_lights_punctual" ||
-         name == "KHR_texture_transform";
+         name == "KHR_texture_transform" || name == "KHR_materials_diffuse_transmission" ||
+         name == "KHR_materials_volume" || name == "KHR_materials_ior";  // the last three: scenes/subsurface_material.h
 }
 
 // Images are decoded by the project itself (scenes/texture.h, stb_image) as tinygltf meets them;
@@ -164,6 +166,7 @@ class AssetReader {
     read_textures(a);
     for (std::size_t m = 0; m < model_.materials.size(); ++m) {
       a.materials.push_back(convert_material(model_.materials[m]));
+      a.materials.back().subsurface = read_subsurface(model_.materials[m], file_ + ": " + indexed("materials", m));
       const Material& mat = a.materials.back();
       for (const TextureRef* ref : {&mat.base_colour_texture, &mat.emissive_texture, &mat.metallic_roughness_texture,
                                     &mat.normal_texture, &mat.occlusion_texture})

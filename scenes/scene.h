@@ -36,6 +36,15 @@ struct Texture {
   Sampler sampler;
 };
 
+// A translucent material's medium, for the dipole diffusion profile (Jensen et al. 2001,
+// gi/dipole.h). Coefficients per colour channel, in 1 / scene unit. See the README's
+// "Subsurface scattering" for how glTF sets them.
+struct Subsurface {
+  vec3 sigma_a{0.0f};        // absorption coefficient
+  vec3 sigma_s_prime{1.0f};  // reduced scattering coefficient (1 - g) sigma_s
+  float eta = 1.3f;          // relative index of refraction, medium over outside
+};
+
 struct Material {
   enum class AlphaMode { Opaque, Mask, Blend };
   std::string name;
@@ -56,6 +65,7 @@ struct Material {
   AlphaMode alpha_mode = AlphaMode::Opaque;
   float alpha_cutoff = 0.5f;
   float base_alpha = 1.0f;  // baseColorFactor's alpha
+  std::optional<Subsurface> subsurface;  // set: translucent (gi/subsurface.h)
 };
 
 // A material from its factors alone (no textures), for code and tests that build scenes.

@@ -7,6 +7,7 @@
 #include "gi/irradiance_basis.h"
 #include "gi/light_samples.h"
 #include "gi/sample_placement.h"
+#include "gi/subsurface.h"
 #include "raster/rasterizer.h"
 #include "scenes/material_textures.h"
 #include "shading/material_model.h"
@@ -28,6 +29,7 @@ struct VertexStream {
   std::vector<vec4> tangents;
   std::vector<gi::SampleIrradiance> irradiance;       // ir / pi: radiance off a white Lambertian surface
   std::vector<gi::SampleIrradiance> back_irradiance;  // the same for the back of double-sided surfaces
+  std::vector<vec3> subsurface, back_subsurface;      // the fourth colour: dipole exitance M_o, W/m^2
   std::vector<std::uint32_t> indices;             // global vertex ids, three per triangle
   std::vector<std::uint32_t> triangle_material;
   std::vector<vec4> clip;
@@ -38,7 +40,8 @@ struct VertexStream {
 
 constexpr std::size_t kMaxUvSets = 4;
 
-VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult& solution, const mat4& world_to_clip) {
+VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult& solution,
+                          const std::vector<vec3>& subsurface, const mat4& world_to_clip) {
   VertexStream s;
   for (std::size_t p = 0; p < sampled.primitives.size(); ++p) {
     const scenes::Primitive& prim = sampled.primitives[p];
@@ -74,6 +77,8 @@ VertexStream build_stream(const gi::SampledScene& sampled, const gi::SolveResult
       }
       s.irradiance.push_back(f);
       s.back_irradiance.push_back(b);
+      s.subsurface.push_back(subsurface[front]);
+      s.back_subsurface.push_back(subsurface[back]);
     }
   s.clip.resize(s.positions.size());
   for (std::size_t i = 0; i < s.positions.size(); ++i) s.clip[i] = world_to_clip * vec4(s.positions[i], 1.0f);
@@ -116,6 +121,9 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
     solution.stats = subset.stats;
     stats.samples = sampled.solve_samples.size();
   }
+  // The fourth colour: light diffused through translucent materials (gi/subsurface.h).
+  const std::vector<vec3> subsurface =
+      gi::subsurface_exitance(sampled.samples, solution.irradiance, gi::translucent_sets(scene, sampled), pool);
   stats.solve_seconds = seconds_since(start);
   stats.iterations = solution.stats.iterations;
   stats.residual = solution.stats.residual;
@@ -124,7 +132,7 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
   start = std::chrono::steady_clock::now();
   float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   Projection projection = make_projection(camera, aspect);
-  VertexStream stream = build_stream(sampled, solution, projection.world_to_clip);
+  VertexStream stream = build_stream(sampled, solution, subsurface, projection.world_to_clip);
   stats.triangles = stream.indices.size() / 3;
   std::vector<raster::DrawCall> draws;
   // glTF alphaMode MASK: the rasterizer's alpha test keeps a fragment iff base colour factor alpha
@@ -221,7 +229,14 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
           const float occlusion = scenes::occlusion_at(scene, m, uvs, n_uv);
           for (auto& value : ir) value *= occlusion;
         }
-        vec3 radiance = shade(frame, view, ir, coefficients, shading) + scenes::emission_at(scene, m, uvs, n_uv);
+        vec3 radiance = scenes::emission_at(scene, m, uvs, n_uv);
+        if (m.subsurface) {  // translucent: the dipole replaces the diffuse term (shading/shader.h)
+          const auto& sss = f.front_facing ? stream.subsurface : stream.back_subsurface;
+          const vec3 exitance = sss[v[0]] * f.b[0] + sss[v[1]] * f.b[1] + sss[v[2]] * f.b[2];
+          radiance += subsurface_radiance(exitance, frame, view, m.subsurface->eta);
+          shading.diffuse = vec3(0.0f);
+        }
+        radiance += shade(frame, view, ir, coefficients, shading);
         pixel = radiance * settings.exposure;
       }
   };

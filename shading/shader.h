@@ -11,10 +11,15 @@
 //  - ic are the three irradiance coefficients of the shading normal (slide 23's VtoICmap lookup);
 //    with no normal map they are (1/3, 1/3, 1/3): the average.
 //  - Output is linear radiance; emission is added by the caller.
+//  - Translucent materials (scenes::Material::subsurface): the diffuse term is the dipole's
+//    exitance M_o (gi/subsurface.h, the fourth colour), seen through the boundary as
+//    subsurface_radiance; the caller sets the diffuse colour to 0 so light is not counted twice
+//    (the dipole already is the medium's diffuse reflection, and its albedo carries the colour).
 #pragma once
 
 #include "core/detmath.h"
 #include "core/math.h"
+#include "gi/dipole.h"
 
 namespace pbgi::shading {
 
@@ -54,6 +59,13 @@ inline vec3 shade(const SurfaceFrame& frame, const vec3& view, const vec3 ir[3],
     if (cosine > 0.0f) specular += ir[k] * detmath::powf(cosine, material.smoothness);
   }
   return diffuse + material.specular * specular;
+}
+
+// Jensen & Buhler 2002, section 4: the radiance of a translucent surface from its dipole exitance
+// M_o (W/m^2), leaving with the angular distribution of the Fresnel transmittance
+// (gi/dipole.h's exitance_to_radiance: F_t(eta, n.v) M_o / (pi eta^2 (1 - F_dr))).
+inline vec3 subsurface_radiance(const vec3& exitance, const SurfaceFrame& frame, const vec3& view, float eta) {
+  return exitance * static_cast<float>(gi::exitance_to_radiance(glm::dot(frame.normal, view), eta));
 }
 
 }  // namespace pbgi::shading

@@ -1,9 +1,11 @@
 pbgi_add_test(NAME gi_tests
   SOURCES
+    dipole_test.cpp
     form_factor_test.cpp
     irradiance_basis_test.cpp
     furnace_test.cpp
     light_samples_test.cpp
     shadow_test.cpp
     solver_test.cpp
+    subsurface_test.cpp
   LIBS pbgi_gi)

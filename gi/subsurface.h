@@ -1,0 +1,52 @@
+// Subsurface scattering from the PBGI samples: the talk's fourth colour per sample (slide 21),
+// computed after the solve as in Jensen & Buhler 2002's point-based gather.
+//
+// Conventions:
+//  - A TranslucentSet is the samples of one translucent material (one medium, gi/dipole.h):
+//    light diffuses between samples of the same set only, never from another material.
+//  - Irradiance entering at sample j: E_j = max(0, received_along_normal(ir_j)) per channel,
+//    the solved irradiance along the normal clamped at 0 (negative light is a visibility
+//    correction of the gather, not light that can enter a medium).
+//  - Output: the dipole's radiant exitance at each sample (W/m^2, like gi/solver.h's R),
+//        M_o(x_i) = sum_j E_j W_ij,   W_ij = the profile integrated over j's disk,
+//    W_ij = dipole_disk_integral(|x_i - x_j|, sqrt(A_j / pi)): equal to Jensen & Buhler's
+//    R_d(|x_i - x_j|) A_j for far samples, and bounded where a disk is large against its
+//    distance (a sample's own disk, r = 0, gives the profile's exact integral over it instead of
+//    R_d(0) A_j, which exceeds the whole plane's reflectance once samples are sparser than the
+//    mean free path). Distances are straight lines, so light crosses a thin slab to its far
+//    face, which is what makes a back-lit leaf glow. Samples in no set get 0.
+//  - Cut-off: sources farther than z_v + 20 / sigma_tr (the widest channel) are skipped; there
+//    the profile is below e^-20 of its peak. sigma_tr = 0 (no absorption): no cut-off.
+//  - Cost: O(n^2) pairs per set (brute force), 12 exponentials per pair within the cut-off;
+//    sources with E_j = 0 (unlit samples) are skipped at no change in the result.
+//  - Determinism: each receiver sums its sources in set order, in double, and is written by one
+//    thread: bit-identical for any thread count.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/math.h"
+#include "core/thread_pool.h"
+#include "gi/dipole.h"
+#include "gi/sample.h"
+#include "gi/sample_placement.h"
+#include "gi/solver.h"
+
+namespace pbgi::gi {
+
+struct TranslucentSet {
+  DipoleRgb medium;
+  std::vector<std::uint32_t> samples;  // indices into the sample array
+};
+
+// One set per translucent material of `scene`, holding its primitives' front and back samples
+// in sample order; none when no material is translucent.
+std::vector<TranslucentSet> translucent_sets(const scenes::Scene& scene, const SampledScene& sampled);
+
+// M_o per sample of `samples` (irradiance: one entry per sample).
+std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span<const SampleIrradiance> irradiance,
+                                      std::span<const TranslucentSet> sets, ThreadPool& pool);
+
+}  // namespace pbgi::gi

@@ -1,0 +1,114 @@
+// The subsurface gather (gi/subsurface.h): it keeps the dipole's energy balance on a plane,
+// keeps media apart, and gives the same bits for any thread count.
+#include "gi/subsurface.h"
+
+#include <doctest/doctest.h>
+
+#include <cstring>
+#include <numeric>
+
+#include "core/thread_pool.h"
+#include "gi_test_util.h"
+
+using namespace pbgi;
+using gi::test::approx_rel;
+
+namespace {
+
+gi::SampleIrradiance uniform_irradiance(vec3 e) { return {{e, e, e}}; }
+
+std::vector<std::uint32_t> all_indices(std::size_t n) {
+  std::vector<std::uint32_t> out(n);
+  std::iota(out.begin(), out.end(), 0u);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Subsurface: power entering at one sample leaves a dense plane as the total diffuse reflectance") {
+  // sigma_t' = 1 (mean free path 1); the three channels test three albedos.
+  const vec3 albedo(0.3f, 0.5f, 0.9f);
+  scenes::Subsurface medium = {vec3(1.0f) - albedo, albedo, 1.3f};
+  std::vector<gi::Sample> samples;
+  gi::Sample plane;
+  // A 40 x 40 plane, 0.1 apart (a tenth of the mean free path), lit at one small sample.
+  gi::test::add_quad(samples, vec3(0.0f), vec3(20, 0, 0), vec3(0, 20, 0), 400, 400, plane);
+  gi::Sample source = plane;
+  source.position = vec3(0.0f);
+  source.area = 0.01f;
+  samples.push_back(source);
+  std::vector<gi::SampleIrradiance> irradiance(samples.size(), uniform_irradiance(vec3(0.0f)));
+  irradiance.back() = uniform_irradiance(vec3(2.0f));
+  // Negative light on the other samples enters nothing (clamped at 0).
+  irradiance[5] = uniform_irradiance(vec3(-7.0f));
+  const std::vector<gi::TranslucentSet> sets = {{gi::make_dipole(medium), all_indices(samples.size())}};
+  ThreadPool pool(2);
+  const std::vector<vec3> m = gi::subsurface_exitance(samples, irradiance, sets, pool);
+  dvec3 power_out(0.0);
+  for (std::size_t i = 0; i + 1 < samples.size(); ++i) power_out += dvec3(m[i]) * double(samples[i].area);
+  const double power_in = 2.0 * source.area;
+  for (int c = 0; c < 3; ++c) {
+    CAPTURE(c);
+    CHECK(power_out[c] / power_in == approx_rel(gi::total_diffuse_reflectance(albedo[c], 1.3), 0.01));
+  }
+}
+
+TEST_CASE("Subsurface: light stays within its material, and samples of no material get 0") {
+  const std::vector<gi::Sample> samples = gi::test::random_scene(300, 11);
+  std::vector<gi::SampleIrradiance> irradiance(samples.size(), uniform_irradiance(vec3(0.0f)));
+  std::vector<gi::TranslucentSet> sets(2);
+  sets[0].medium = gi::make_dipole(scenes::Subsurface{vec3(0.5f), vec3(2.0f), 1.3f});
+  sets[1].medium = gi::make_dipole(scenes::Subsurface{vec3(0.1f, 1.0f, 3.0f), vec3(5.0f), 1.5f});
+  for (std::uint32_t i = 0; i < 200; ++i) sets[i % 2].samples.push_back(i);  // 200..299: opaque
+  for (std::uint32_t i = 0; i < 300; i += 2) irradiance[i] = uniform_irradiance(vec3(1.0f));  // lit: set 0 and opaque
+  ThreadPool pool(2);
+  const std::vector<vec3> m = gi::subsurface_exitance(samples, irradiance, sets, pool);
+  for (std::uint32_t i = 0; i < 300; ++i) {
+    CAPTURE(i);
+    if (i < 200 && i % 2 == 0) CHECK(m[i].x > 0.0f);
+    else CHECK(m[i] == vec3(0.0f));  // set 1 is unlit; the opaque samples are in no set
+  }
+}
+
+TEST_CASE("Subsurface: bit-identical for 1, 2 and 5 threads") {
+  const std::vector<gi::Sample> samples = gi::test::random_scene(700, 5);
+  std::vector<gi::SampleIrradiance> irradiance(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    irradiance[i] = uniform_irradiance(vec3(gi::test::hash01(9, i), gi::test::hash01(10, i), gi::test::hash01(11, i)));
+  std::vector<gi::TranslucentSet> sets(1);
+  sets[0].medium = gi::make_dipole(scenes::Subsurface{vec3(0.2f, 0.5f, 1.0f), vec3(4.0f), 1.3f});
+  sets[0].samples = all_indices(600);
+  std::vector<std::vector<vec3>> results;
+  for (unsigned threads : {1u, 2u, 5u}) {
+    ThreadPool pool(threads);
+    results.push_back(gi::subsurface_exitance(samples, irradiance, sets, pool));
+  }
+  for (std::size_t t = 1; t < results.size(); ++t)
+    CHECK(std::memcmp(results[0].data(), results[t].data(), results[0].size() * sizeof(vec3)) == 0);
+}
+
+TEST_CASE("Subsurface: a translucent material's set holds its front and back samples, opaque ones none") {
+  scenes::Scene scene;
+  scenes::Material leaf = scenes::plain_material("leaf", vec3(0.5f), 0.0f, 1.0f);
+  leaf.double_sided = true;
+  leaf.subsurface = scenes::Subsurface{};
+  scene.materials = {scenes::plain_material("opaque", vec3(0.5f), 0.0f, 1.0f), leaf};
+  for (std::uint32_t material : {0u, 1u}) {
+    scenes::Primitive p;
+    const float x = material * 3.0f;
+    p.positions = {{x, 0, 0}, {x + 1, 0, 0}, {x, 1, 0}};
+    p.normals.assign(3, vec3(0, 0, 1));
+    p.tangents.assign(3, vec4(1, 0, 0, 1));
+    p.indices = {0, 1, 2};
+    p.material = material;
+    scene.primitives.push_back(p);
+  }
+  const gi::SampledScene sampled = gi::place_samples(scene, 200, {});
+  const std::vector<gi::TranslucentSet> sets = gi::translucent_sets(scene, sampled);
+  REQUIRE(sets.size() == 1);
+  const std::size_t vertices = sampled.primitives[1].positions.size();
+  REQUIRE(sets[0].samples.size() == 2 * vertices);
+  CHECK(sets[0].samples.front() == sampled.first_sample[1]);
+  CHECK(sets[0].samples[vertices] == sampled.back_first_sample[1]);
+  CHECK(sets[0].medium.eta == 1.3f);
+}

@@ -11,26 +11,15 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scenes_test_util.h"
 
 using namespace pbgi;
+using scenes::test::triangle_gltf;
 
 namespace {
 
 const std::string kAssets = PBGI_SOURCE_DIR "/../shared/assets";
 void ignore(const std::string&) {}
-
-// A one-triangle glTF whose buffer is a data URI; `patch` edits the JSON text before loading.
-std::string triangle_gltf(const std::string& positions_b64 = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA",
-                          const std::string& extra_top_level = "") {
-  return std::string("{\"asset\":{\"version\":\"2.0\"},") + extra_top_level +
-         "\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],"
-         "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0}}]}],"
-         "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\","
-         "\"min\":[0,0,0],\"max\":[1,1,0]}],"
-         "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}],"
-         "\"buffers\":[{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64," +
-         positions_b64 + "\"}]}";
-}
 
 std::string error_of(const std::string& text) {
   try {

@@ -18,4 +18,21 @@ inline std::string error_of(const std::function<void()>& fn) {
   return "";
 }
 
+// A one-triangle glTF whose buffer is a data URI; extra_top_level (e.g. "\"materials\":[...],") is
+// inserted into the top-level object.
+// (0,0,0), (1,0,0), (0,1,0) as little-endian floats.
+inline constexpr const char* kTrianglePositions = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA";
+
+inline std::string triangle_gltf(const std::string& positions_b64 = kTrianglePositions,
+                                 const std::string& extra_top_level = "") {
+  return std::string("{\"asset\":{\"version\":\"2.0\"},") + extra_top_level +
+         "\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],"
+         "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0}}]}],"
+         "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\","
+         "\"min\":[0,0,0],\"max\":[1,1,0]}],"
+         "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}],"
+         "\"buffers\":[{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64," +
+         positions_b64 + "\"}]}";
+}
+
 }  // namespace pbgi::scenes::test

@@ -1,4 +1,4 @@
-pbgi_add_test(NAME shading_tests SOURCES assets_test.cpp determinism_test.cpp furnace_render_test.cpp shader_test.cpp projection_test.cpp LIBS pbgi_shading)
+pbgi_add_test(NAME shading_tests SOURCES assets_test.cpp determinism_test.cpp furnace_render_test.cpp shader_test.cpp subsurface_render_test.cpp projection_test.cpp LIBS pbgi_shading)
 
 # Golden images: one test per line of golden/manifest.txt renders that scene and compares it
 # exactly, on decoded pixels, with golden/<name>.png. Regenerate all of them with

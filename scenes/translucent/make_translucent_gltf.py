@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Writes translucent_slabs.gltf: a back-lit translucent slab beside its opaque twin (README.md here).
+
+Run from this folder: python3 make_translucent_gltf.py. The output is committed; this script records
+how it was made. Units are metres. Every quad becomes two triangles (0,1,2), (0,2,3), wound
+counter-clockwise seen from the side its normal points to, with flat normals; the slabs' thin side
+faces are split into squares so that sample placement spends few samples on them.
+"""
+import base64, json, struct
+
+THICKNESS = 0.06   # of both slabs, along z
+SIZE = 0.8         # slab width and height
+CENTRES = {"translucent": -0.5, "opaque": 0.5}  # slab centres along x
+LIGHT_Z, LIGHT_SIZE = -0.3, 0.7  # one emitting square behind each slab, hidden from the camera by it
+
+# The medium (scenes/subsurface_material.h): mean free path 1/sigma_t' and reduced albedo per channel.
+MEAN_FREE_PATH = [0.02, 0.02, 0.02]
+ALBEDO = [0.99, 0.95, 0.8]
+# Base colour: about the dipole's total diffuse reflectance for that albedo at eta 1.3 (what the
+# slab reflects in the PBGI solve); the opaque twin has the same colour and no medium.
+BASE = [0.64, 0.41, 0.20]
+
+
+def sub(a, b): return tuple(x - y for x, y in zip(a, b))
+def cross(a, b): return (a[1]*b[2]-a[2]*b[1], a[2]*b[0]-a[0]*b[2], a[0]*b[1]-a[1]*b[0])
+def lerp(a, b, t): return tuple(x + (y - x) * t for x, y in zip(a, b))
+def normalize(a):
+    length = sum(x * x for x in a) ** 0.5
+    return tuple(x / length for x in a)
+
+
+def strip(a, b, c, d, pieces):
+    """Quad a b c d (a->b the long side) split along a->b into `pieces` quads."""
+    return [[lerp(a, b, i / pieces), lerp(a, b, (i + 1) / pieces), lerp(d, c, (i + 1) / pieces), lerp(d, c, i / pieces)]
+            for i in range(pieces)]
+
+
+def slab(cx):
+    """The box [cx +- SIZE/2] x [+-SIZE/2] x [+-THICKNESS/2], faces wound outwards."""
+    x0, x1, y0, y1, z0, z1 = cx - SIZE / 2, cx + SIZE / 2, -SIZE / 2, SIZE / 2, -THICKNESS / 2, THICKNESS / 2
+    pieces = round(SIZE / THICKNESS)
+    quads = [[(x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)],   # camera side, +z
+             [(x1, y0, z0), (x0, y0, z0), (x0, y1, z0), (x1, y1, z0)]]   # lit side, -z
+    quads += strip((x0, y0, z0), (x1, y0, z0), (x1, y0, z1), (x0, y0, z1), pieces)  # -y
+    quads += strip((x1, y1, z0), (x0, y1, z0), (x0, y1, z1), (x1, y1, z1), pieces)  # +y
+    quads += strip((x0, y1, z0), (x0, y0, z0), (x0, y0, z1), (x0, y1, z1), pieces)  # -x
+    quads += strip((x1, y0, z0), (x1, y1, z0), (x1, y1, z1), (x1, y0, z1), pieces)  # +x
+    return quads
+
+
+def square(centre, u, v):
+    """centre +- u +- v, normal u x v."""
+    c, corners = centre, []
+    for su, sv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        corners.append(tuple(c[i] + su * u[i] + sv * v[i] for i in range(3)))
+    return [corners]
+
+
+buffer = bytearray()
+views, accessors, meshes, nodes = [], [], [], []
+
+
+def add_view(data, target):
+    while len(buffer) % 4: buffer.append(0)
+    views.append({"buffer": 0, "byteOffset": len(buffer), "byteLength": len(data), "target": target})
+    buffer.extend(data)
+    return len(views) - 1
+
+
+def add_mesh(name, quads, material):
+    positions, normals, indices = [], [], []
+    for q in quads:
+        n = normalize(cross(sub(q[1], q[0]), sub(q[2], q[0])))
+        base = len(positions)
+        positions += q
+        normals += [n] * 4
+        indices += [base, base + 1, base + 2, base, base + 2, base + 3]
+    p = add_view(b"".join(struct.pack("<3f", *v) for v in positions), 34962)
+    n = add_view(b"".join(struct.pack("<3f", *v) for v in normals), 34962)
+    i = add_view(struct.pack("<%dH" % len(indices), *indices), 34963)
+    lo = [min(v[k] for v in positions) for k in range(3)]
+    hi = [max(v[k] for v in positions) for k in range(3)]
+    accessors.append({"bufferView": p, "componentType": 5126, "count": len(positions), "type": "VEC3", "min": lo, "max": hi})
+    accessors.append({"bufferView": n, "componentType": 5126, "count": len(normals), "type": "VEC3"})
+    accessors.append({"bufferView": i, "componentType": 5123, "count": len(indices), "type": "SCALAR"})
+    a = len(accessors) - 3
+    meshes.append({"name": name, "primitives": [{"attributes": {"POSITION": a, "NORMAL": a + 1}, "indices": a + 2,
+                                                  "material": material}]})
+    nodes.append({"name": name, "mesh": len(meshes) - 1})
+
+
+def material(name, rgb, emission=None, strength=1.0, extras=None):
+    m = {"name": name, "pbrMetallicRoughness": {"baseColorFactor": rgb + [1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}}
+    if emission:
+        m["emissiveFactor"] = emission
+        m["extensions"] = {"KHR_materials_emissive_strength": {"emissiveStrength": strength}}
+    if extras: m["extras"] = extras
+    return m
+
+
+materials = [
+    material("wax", BASE, extras={"pbgi_subsurface": {"mean_free_path": MEAN_FREE_PATH, "albedo": ALBEDO, "ior": 1.3}}),
+    material("plaster", BASE),
+    material("back_light", [0.0, 0.0, 0.0], [1.0, 1.0, 1.0], 4.0),
+    material("fill_light", [0.0, 0.0, 0.0], [1.0, 1.0, 1.0], 3.0),
+]
+add_mesh("translucent_slab", slab(CENTRES["translucent"]), 0)
+add_mesh("opaque_slab", slab(CENTRES["opaque"]), 1)
+for name, cx in CENTRES.items():  # facing +z, towards the slab's lit side
+    add_mesh(name + "_back_light", square((cx, 0.0, LIGHT_Z), (LIGHT_SIZE / 2, 0, 0), (0, LIGHT_SIZE / 2, 0)), 2)
+# A dim fill light above the camera, out of its view, so that the opaque slab's camera side shows
+# (faintly) at all. It faces the slabs: normal (0, -0.625, -0.781).
+add_mesh("fill_light", square((0.0, 1.2, 1.5), (0.5, 0, 0), (0, -0.156, 0.125)), 3)
+# The camera: at (0, 0, 3) looking along -z (the glTF camera's own direction) at the unlit sides.
+nodes.append({"name": "camera", "camera": 0, "translation": [0.0, 0.0, 3.0]})
+
+gltf = {
+    "asset": {"version": "2.0", "generator": "scenes/translucent/make_translucent_gltf.py"},
+    "extensionsUsed": ["KHR_materials_emissive_strength"],
+    "scene": 0,
+    "scenes": [{"nodes": list(range(len(nodes)))}],
+    "nodes": nodes,
+    "cameras": [{"name": "front", "type": "perspective", "perspective": {"yfov": 0.65, "znear": 0.05}}],
+    "meshes": meshes,
+    "materials": materials,
+    "accessors": accessors,
+    "bufferViews": views,
+    "buffers": [{"byteLength": len(buffer),
+                 "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(buffer)).decode()}],
+}
+with open("translucent_slabs.gltf", "w") as f:
+    json.dump(gltf, f, indent=1)

@@ -8,3 +8,7 @@ target_link_libraries(raster_bench PRIVATE pbgi_raster pbgi_core pbgi_image_io)
 # solve_bench: PBGI solve time per iteration (synthetic scenes and the default scene).
 add_executable(solve_bench solve_bench.cpp)
 target_link_libraries(solve_bench PRIVATE pbgi_gi pbgi_core)
+
+# subsurface_bench: the subsurface gather's time per translucent set size (gi/subsurface.h).
+add_executable(subsurface_bench subsurface_bench.cpp)
+target_link_libraries(subsurface_bench PRIVATE pbgi_gi pbgi_core)

@@ -6,7 +6,11 @@ how it was made. Positions are the Cornell data in millimetres, converted to met
 Each quad becomes two triangles (0,1,2), (0,2,3), wound counter-clockwise seen from the side its
 normal points to (into the room for walls, out of the blocks for blocks), with flat normals.
 """
-import base64, json, struct
+import json, os, sys
+
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from gltf_writer import GltfWriter, cross, dot, normalize, sub  # noqa: E402
 
 MM = 0.001
 
@@ -34,14 +38,6 @@ TALL_BLOCK = [
 ROOM_CENTRE = (278.0, 274.4, 279.6)
 
 
-def sub(a, b): return tuple(x - y for x, y in zip(a, b))
-def cross(a, b): return (a[1]*b[2]-a[2]*b[1], a[2]*b[0]-a[0]*b[2], a[0]*b[1]-a[1]*b[0])
-def dot(a, b): return sum(x * y for x, y in zip(a, b))
-def normalize(a):
-    l = dot(a, a) ** 0.5
-    return tuple(x / l for x in a)
-
-
 def oriented(quad, towards=None, away_from=None):
     """Returns the quad wound so that its normal points towards / away from a point."""
     n = cross(sub(quad[1], quad[0]), sub(quad[2], quad[0]))
@@ -56,54 +52,19 @@ def block_centre(faces):
     return tuple(sum(p[i] for p in pts) / len(pts) for i in range(3))
 
 
-buffer = bytearray()
-buffer_views, accessors, meshes, nodes = [], [], [], []
-
-
-def add_view(data, target):
-    while len(buffer) % 4: buffer.append(0)
-    buffer_views.append({"buffer": 0, "byteOffset": len(buffer), "byteLength": len(data), "target": target})
-    buffer.extend(data)
-    return len(buffer_views) - 1
-
-
-def add_mesh(name, quads, material):
-    positions, normals, tangents, indices = [], [], [], []
-    for q in quads:
-        n = normalize(cross(sub(q[1], q[0]), sub(q[2], q[0])))
-        t = normalize(sub(q[1], q[0]))
-        t = normalize(sub(t, tuple(dot(t, n) * x for x in n)))
-        base = len(positions)
-        for p in q:
-            positions.append(tuple(x * MM for x in p)); normals.append(n); tangents.append(t + (1.0,))
-        indices += [base, base + 1, base + 2, base, base + 2, base + 3]
-    pos_view = add_view(b"".join(struct.pack("<3f", *p) for p in positions), 34962)
-    nrm_view = add_view(b"".join(struct.pack("<3f", *p) for p in normals), 34962)
-    tan_view = add_view(b"".join(struct.pack("<4f", *p) for p in tangents), 34962)
-    idx_view = add_view(b"".join(struct.pack("<H", i) for i in indices), 34963)
-    lo = [min(p[i] for p in positions) for i in range(3)]
-    hi = [max(p[i] for p in positions) for i in range(3)]
-    a = len(accessors)
-    accessors.extend([
-        {"bufferView": pos_view, "componentType": 5126, "count": len(positions), "type": "VEC3", "min": lo, "max": hi},
-        {"bufferView": nrm_view, "componentType": 5126, "count": len(normals), "type": "VEC3"},
-        {"bufferView": tan_view, "componentType": 5126, "count": len(tangents), "type": "VEC4"},
-        {"bufferView": idx_view, "componentType": 5123, "count": len(indices), "type": "SCALAR"},
-    ])
-    meshes.append({"name": name, "primitives": [{
-        "attributes": {"POSITION": a, "NORMAL": a + 1, "TANGENT": a + 2}, "indices": a + 3, "material": material}]})
-    nodes.append({"name": name, "mesh": len(meshes) - 1})
+writer = GltfWriter()
+add_mesh, nodes = writer.add_mesh, writer.nodes
 
 
 # Materials 0 white, 1 red, 2 green, 3 light (see README.md for the sources of the numbers).
-add_mesh("floor", [oriented(FLOOR, towards=ROOM_CENTRE)], 0)
-add_mesh("ceiling", [oriented(CEILING, towards=ROOM_CENTRE)], 0)
-add_mesh("back_wall", [oriented(BACK, towards=ROOM_CENTRE)], 0)
-add_mesh("red_wall", [oriented(RED, towards=ROOM_CENTRE)], 1)
-add_mesh("green_wall", [oriented(GREEN, towards=ROOM_CENTRE)], 2)
-add_mesh("short_block", [oriented(f, away_from=block_centre(SHORT_BLOCK)) for f in SHORT_BLOCK], 0)
-add_mesh("tall_block", [oriented(f, away_from=block_centre(TALL_BLOCK)) for f in TALL_BLOCK], 0)
-add_mesh("light", [oriented(LIGHT, towards=(278.0, 0.0, 279.6))], 3)
+add_mesh("floor", [oriented(FLOOR, towards=ROOM_CENTRE)], 0, MM)
+add_mesh("ceiling", [oriented(CEILING, towards=ROOM_CENTRE)], 0, MM)
+add_mesh("back_wall", [oriented(BACK, towards=ROOM_CENTRE)], 0, MM)
+add_mesh("red_wall", [oriented(RED, towards=ROOM_CENTRE)], 1, MM)
+add_mesh("green_wall", [oriented(GREEN, towards=ROOM_CENTRE)], 2, MM)
+add_mesh("short_block", [oriented(f, away_from=block_centre(SHORT_BLOCK)) for f in SHORT_BLOCK], 0, MM)
+add_mesh("tall_block", [oriented(f, away_from=block_centre(TALL_BLOCK)) for f in TALL_BLOCK], 0, MM)
+add_mesh("light", [oriented(LIGHT, towards=(278.0, 0.0, 279.6))], 3, MM)
 
 # The camera: at (278, 273, -800) mm looking along +z with +y up. glTF cameras look along their
 # local -z, so the node turns 180 degrees about y. 35 mm lens on a 25 mm film: yfov = 2 atan(12.5/35).
@@ -128,7 +89,7 @@ gltf = {
     "scene": 0,
     "scenes": [{"name": "cornell_box", "nodes": list(range(len(nodes)))}],
     "nodes": nodes,
-    "meshes": meshes,
+    "meshes": writer.meshes,
     "cameras": [{"name": "cornell_camera", "type": "perspective",
                  "perspective": {"yfov": yfov, "aspectRatio": 1.0, "znear": 0.01}}],
     "materials": [
@@ -137,10 +98,9 @@ gltf = {
         material("green", (0.14, 0.45, 0.091)),
         material("light", (0.78, 0.78, 0.78), emission=(17.0, 12.0, 4.0)),
     ],
-    "accessors": accessors,
-    "bufferViews": buffer_views,
-    "buffers": [{"byteLength": len(buffer),
-                 "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(buffer)).decode()}],
+    "accessors": writer.accessors,
+    "bufferViews": writer.buffer_views,
+    "buffers": writer.buffers(),
 }
 with open("cornell_box.gltf", "w") as f:
     json.dump(gltf, f, indent=1)

@@ -2,11 +2,15 @@
 """Writes translucent_slabs.gltf: a back-lit translucent slab beside its opaque twin (README.md here).
 
 Run from this folder: python3 make_translucent_gltf.py. The output is committed; this script records
-how it was made. Units are metres. Every quad becomes two triangles (0,1,2), (0,2,3), wound
-counter-clockwise seen from the side its normal points to, with flat normals; the slabs' thin side
-faces are split into squares so that sample placement spends few samples on them.
+how it was made. Units are metres. Quads are wound counter-clockwise seen from the side their normal
+points to (../gltf_writer.py makes them triangles with flat normals); the slabs' thin side faces are
+split into squares so that sample placement spends few samples on them.
 """
-import base64, json, struct
+import json, os, sys
+
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from gltf_writer import GltfWriter  # noqa: E402
 
 THICKNESS = 0.06   # of both slabs, along z
 SIZE = 0.8         # slab width and height
@@ -21,12 +25,7 @@ ALBEDO = [0.99, 0.95, 0.8]
 BASE = [0.64, 0.41, 0.20]
 
 
-def sub(a, b): return tuple(x - y for x, y in zip(a, b))
-def cross(a, b): return (a[1]*b[2]-a[2]*b[1], a[2]*b[0]-a[0]*b[2], a[0]*b[1]-a[1]*b[0])
 def lerp(a, b, t): return tuple(x + (y - x) * t for x, y in zip(a, b))
-def normalize(a):
-    length = sum(x * x for x in a) ** 0.5
-    return tuple(x / length for x in a)
 
 
 def strip(a, b, c, d, pieces):
@@ -56,37 +55,8 @@ def square(centre, u, v):
     return [corners]
 
 
-buffer = bytearray()
-views, accessors, meshes, nodes = [], [], [], []
-
-
-def add_view(data, target):
-    while len(buffer) % 4: buffer.append(0)
-    views.append({"buffer": 0, "byteOffset": len(buffer), "byteLength": len(data), "target": target})
-    buffer.extend(data)
-    return len(views) - 1
-
-
-def add_mesh(name, quads, material):
-    positions, normals, indices = [], [], []
-    for q in quads:
-        n = normalize(cross(sub(q[1], q[0]), sub(q[2], q[0])))
-        base = len(positions)
-        positions += q
-        normals += [n] * 4
-        indices += [base, base + 1, base + 2, base, base + 2, base + 3]
-    p = add_view(b"".join(struct.pack("<3f", *v) for v in positions), 34962)
-    n = add_view(b"".join(struct.pack("<3f", *v) for v in normals), 34962)
-    i = add_view(struct.pack("<%dH" % len(indices), *indices), 34963)
-    lo = [min(v[k] for v in positions) for k in range(3)]
-    hi = [max(v[k] for v in positions) for k in range(3)]
-    accessors.append({"bufferView": p, "componentType": 5126, "count": len(positions), "type": "VEC3", "min": lo, "max": hi})
-    accessors.append({"bufferView": n, "componentType": 5126, "count": len(normals), "type": "VEC3"})
-    accessors.append({"bufferView": i, "componentType": 5123, "count": len(indices), "type": "SCALAR"})
-    a = len(accessors) - 3
-    meshes.append({"name": name, "primitives": [{"attributes": {"POSITION": a, "NORMAL": a + 1}, "indices": a + 2,
-                                                  "material": material}]})
-    nodes.append({"name": name, "mesh": len(meshes) - 1})
+writer = GltfWriter()
+add_mesh, nodes = writer.add_mesh, writer.nodes
 
 
 def material(name, rgb, emission=None, strength=1.0, extras=None):
@@ -121,12 +91,11 @@ gltf = {
     "scenes": [{"nodes": list(range(len(nodes)))}],
     "nodes": nodes,
     "cameras": [{"name": "front", "type": "perspective", "perspective": {"yfov": 0.65, "znear": 0.05}}],
-    "meshes": meshes,
+    "meshes": writer.meshes,
     "materials": materials,
-    "accessors": accessors,
-    "bufferViews": views,
-    "buffers": [{"byteLength": len(buffer),
-                 "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(buffer)).decode()}],
+    "accessors": writer.accessors,
+    "bufferViews": writer.buffer_views,
+    "buffers": writer.buffers(),
 }
 with open("translucent_slabs.gltf", "w") as f:
     json.dump(gltf, f, indent=1)

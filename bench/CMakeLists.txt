@@ -13,3 +13,7 @@ target_link_libraries(solve_bench PRIVATE pbgi_gi pbgi_core)
 add_executable(hierarchy_bench hierarchy_bench.cpp)
 target_link_libraries(hierarchy_bench PRIVATE pbgi_gi pbgi_core)
 target_compile_definitions(hierarchy_bench PRIVATE PBGI_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets")
+
+# subsurface_bench: the subsurface gather's time per translucent set size (gi/subsurface.h).
+add_executable(subsurface_bench subsurface_bench.cpp)
+target_link_libraries(subsurface_bench PRIVATE pbgi_gi pbgi_core)

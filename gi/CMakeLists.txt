@@ -1,10 +1,12 @@
 # pbgi_gi: PBGI samples, their placement on a scene, and the solver. Depends on core and scenes.
 add_library(pbgi_gi
   cluster_tree.cpp
+  dipole.cpp
   hierarchical_solver.cpp
   hierarchy.cpp
   light_samples.cpp
   sample_placement.cpp
   solver.cpp
+  subsurface.cpp
 )
 target_link_libraries(pbgi_gi PUBLIC pbgi_core pbgi_scenes)

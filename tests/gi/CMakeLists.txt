@@ -1,5 +1,6 @@
 pbgi_add_test(NAME gi_tests
   SOURCES
+    dipole_test.cpp
     form_factor_test.cpp
     hierarchy_test.cpp
     irradiance_basis_test.cpp
@@ -7,4 +8,5 @@ pbgi_add_test(NAME gi_tests
     light_samples_test.cpp
     shadow_test.cpp
     solver_test.cpp
+    subsurface_test.cpp
   LIBS pbgi_gi)

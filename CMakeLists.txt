@@ -3,6 +3,7 @@
 # Targets and their one-way dependencies (see README "Modules"):
 #   pbgi_core    <- everything (math aliases, deterministic math, thread pool, images, errors)
 #   pbgi_scenes  <- core            (glTF loading, the embedded Cornell box)
+#   pbgi_subdivision <- scenes      (OpenSubdiv cages: OBJ input, refinement, limit tessellation)
 #   pbgi_raster  <- core            (tile rasterizer: coverage, depth, barycentrics)
 #   pbgi_gi      <- core, scenes    (sample placement, PBGI solver)
 #   pbgi_shading <- core, raster, gi, scenes (the talk's shader, the frame renderer)
@@ -45,6 +46,7 @@ enable_testing()
 
 add_subdirectory(core)
 add_subdirectory(scenes)
+add_subdirectory(scenes/subdivision)
 add_subdirectory(raster)
 add_subdirectory(gi)
 add_subdirectory(shading)

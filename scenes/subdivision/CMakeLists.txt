@@ -1,0 +1,22 @@
+# pbgi_subdivision: subdivision surfaces through OpenSubdiv (control cages from OBJ files, uniform
+# refinement, Bfr limit tessellation, the cage as a renderable scene). Depends on pbgi_scenes.
+#
+# Debian's OpenSubdivConfig.cmake names libosdCPU.a, which libosd-dev does not ship, so
+# find_package(OpenSubdiv) fails: use the shared library and the headers directly
+# (../shared/notes/dependencies.md, trap 1). Only Sdc, Vtr, Far and Bfr are used; they run no
+# threads of their own (the OpenMP evaluators of Osd are not called).
+find_library(OSD_CPU_LIBRARY osdCPU REQUIRED)
+find_path(OSD_INCLUDE_DIR opensubdiv/version.h REQUIRED)
+add_library(pbgi_opensubdiv INTERFACE)
+target_include_directories(pbgi_opensubdiv SYSTEM INTERFACE ${OSD_INCLUDE_DIR})
+target_link_libraries(pbgi_opensubdiv INTERFACE ${OSD_CPU_LIBRARY})
+
+add_library(pbgi_subdivision
+  cage.cpp
+  cage_scene.cpp
+  cage_validation.cpp
+  edge_rates.cpp
+  limit_tessellation.cpp
+  obj_cage.cpp
+  subdivision_surface.cpp)
+target_link_libraries(pbgi_subdivision PUBLIC pbgi_scenes pbgi_opensubdiv)

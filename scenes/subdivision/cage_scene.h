@@ -1,0 +1,43 @@
+// A subdivision cage as a scene the renderer draws, the way `pbgi cage.obj` renders it: the limit
+// surface tessellated (adaptively for the image by default) into one scenes::Primitive with a
+// plain material, no lights (so the renderer's default light applies) and a camera framing the
+// cage from +z like a glTF file without a camera (scenes::framing_camera). The camera frames the
+// cage's bounds, which contain the limit surface (it lies inside the cage's hull), so it is
+// known before tessellating and the adaptive rates are those of the camera that renders.
+// GI samples come from the renderer's usual placement on the tessellated triangles.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "scenes/gltf_asset.h"
+#include "scenes/scene.h"
+#include "scenes/subdivision/edge_rates.h"
+#include "scenes/subdivision/limit_tessellation.h"
+
+namespace pbgi::scenes::subdivision {
+
+struct CageSceneOptions {
+  std::optional<Scheme> scheme;  // overrides the file's (scenes/subdivision/obj_cage.h)
+  int uniform_rate = 0;          // > 0: every cage edge cut into this many segments; 0: adaptive
+  AdaptiveRateOptions adaptive;
+};
+
+// The cage's surface: base colour 0.8 grey, dielectric, roughness 0.5 (a clay-like look; glTF's
+// default material is a rough metal, which PBGI renders dark).
+Material cage_material();
+
+Bounds cage_bounds(const Cage& cage);
+
+Primitive to_primitive(const TessellatedMesh& mesh, std::string name, std::uint32_t material);
+
+struct CageShot {
+  Scene scene;
+  Camera camera;
+};
+
+// Reads the OBJ cage at `path` and tessellates it for an image of `height` pixels at `aspect`.
+CageShot cage_shot(const std::string& path, float aspect, int height, const CageSceneOptions& options,
+                   const WarningFn& warn);
+
+}  // namespace pbgi::scenes::subdivision

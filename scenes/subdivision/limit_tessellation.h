@@ -1,0 +1,40 @@
+// Tessellating the limit surface of a subdivision cage with OpenSubdiv's Bfr: each face's
+// Bfr::Surface is evaluated at the points of a Bfr::Tessellation whose edge rates are the cage
+// edges' (scenes/subdivision/edge_rates.h), giving limit positions, normals and tangents.
+//
+// Conventions:
+//  - Faces are processed in cage order; each contributes its own block of vertices (so a normal
+//    can differ across an infinitely sharp crease), and triangles wound counter-clockwise seen
+//    from outside, as scenes/scene.h wants.
+//  - Watertight: a point on a cage vertex or edge is evaluated once, by the first face that
+//    reaches it, and every later face copies that position; with per-edge rates this makes the
+//    points of a shared edge bit-identical on both sides (tests/scenes/subdivision checks it).
+//  - normal = normalize(dP/du x dP/dv) (Bfr's parameterization is right-handed on
+//    counter-clockwise faces); tangent = normalize(dP/du) with w = +1, so
+//    cross(normal, tangent) follows dP/dv. Where a derivative vanishes the face's own cage
+//    normal stands in.
+//  - Holes, and faces without a limit surface (boundary interpolation none), produce nothing.
+//  - Single-threaded and deterministic (see scenes/subdivision/subdivision_surface.h).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "scenes/subdivision/edge_rates.h"
+#include "scenes/subdivision/subdivision_surface.h"
+
+namespace pbgi::scenes::subdivision {
+
+struct TessellatedMesh {
+  std::vector<dvec3> positions;
+  std::vector<vec3> normals;
+  std::vector<vec4> tangents;
+  std::vector<std::uint32_t> indices;       // three per triangle
+  std::vector<int> triangle_faces;          // the cage face of each triangle
+  std::size_t triangle_count() const { return indices.size() / 3; }
+};
+
+// `rates` must hold one rate per cage edge (PBGI_ASSERT).
+TessellatedMesh tessellate_limit(const SubdivisionSurface& surface, const EdgeRates& rates);
+
+}  // namespace pbgi::scenes::subdivision

@@ -3,4 +3,4 @@ add_library(pbgi_cli options.cpp sequence.cpp)
 target_link_libraries(pbgi_cli PUBLIC pbgi_core)
 
 add_executable(pbgi main.cpp)
-target_link_libraries(pbgi PRIVATE pbgi_cli pbgi_shading pbgi_image_io)
+target_link_libraries(pbgi PRIVATE pbgi_cli pbgi_shading pbgi_subdivision pbgi_image_io)

@@ -13,6 +13,8 @@
 #include "core/thread_pool.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
+#include "scenes/subdivision/cage_scene.h"
+#include "scenes/subdivision/obj_cage.h"
 #include "shading/renderer.h"
 
 namespace {
@@ -43,6 +45,22 @@ std::string stats_json_line(int frame, float time, const std::string& output, co
   return line;
 }
 
+// The tessellated cage and its framing camera, as the --subdiv-* options ask.
+pbgi::scenes::subdivision::CageShot cage_shot(const pbgi::cli::Options& options, float aspect) {
+  pbgi::scenes::subdivision::CageSceneOptions cage_options;
+  pbgi::scenes::subdivision::Scheme scheme;
+  if (pbgi::scenes::subdivision::parse_scheme(options.subdiv_scheme, scheme)) cage_options.scheme = scheme;
+  cage_options.uniform_rate = options.subdiv_rate;
+  cage_options.adaptive.pixels_per_segment = options.subdiv_pixels;
+  pbgi::scenes::subdivision::CageShot shot = pbgi::scenes::subdivision::cage_shot(options.scene, aspect, options.height, cage_options, warn);
+  if (!options.quiet) {
+    const pbgi::vec3 eye(shot.camera.camera_to_world[3]);
+    std::fprintf(stderr, "pbgi: %s is a subdivision cage: %zu limit-surface triangles, seen by a default three-quarter camera at (%g, %g, %g), +z up, that frames the cage\n",
+                 options.scene.c_str(), shot.scene.triangle_count(), eye.x, eye.y, eye.z);
+  }
+  return shot;
+}
+
 int run(int argc, char** argv) {
   pbgi::cli::Options options = pbgi::cli::parse_options(argc, argv);
   if (options.help) {
@@ -54,9 +72,14 @@ int run(int argc, char** argv) {
   std::string fp_problem = pbgi::floating_point_environment_problem();
   if (!fp_problem.empty()) throw std::runtime_error("floating-point environment: " + fp_problem + "; images would not be reproducible");
 
-  // Read the file once; pose it per frame.
-  const pbgi::scenes::GltfAsset asset = options.scene.empty() ? pbgi::scenes::load_default_asset(warn)
-                                                              : pbgi::scenes::load_gltf_asset_file(options.scene, warn);
+  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+  // An OBJ subdivision cage is tessellated once, for its framing camera (it does not move).
+  std::optional<pbgi::scenes::subdivision::CageShot> cage;
+  if (pbgi::scenes::subdivision::is_obj_path(options.scene)) cage = cage_shot(options, aspect);
+  // Read a glTF file once; pose it per frame.
+  const pbgi::scenes::GltfAsset asset = cage ? pbgi::scenes::GltfAsset{}
+                                        : options.scene.empty() ? pbgi::scenes::load_default_asset(warn)
+                                                                : pbgi::scenes::load_gltf_asset_file(options.scene, warn);
   pbgi::scenes::SceneSelection selection;
   selection.scene = options.scene_selector;
   selection.camera = options.camera_selector;
@@ -72,7 +95,6 @@ int run(int argc, char** argv) {
   settings.solve.tolerance = options.tolerance;
   settings.solve.damping = options.damping;
   pbgi::ThreadPool pool(options.threads);
-  const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
 
   std::FILE* stats = nullptr;
   if (!options.stats_json.empty()) {
@@ -83,9 +105,10 @@ int run(int argc, char** argv) {
   const int last = options.sequence ? options.last_frame : 0;
   pbgi::cli::Progress progress(last - first + 1, options.quiet || !options.sequence);
   std::optional<pbgi::scenes::Camera> framing;  // the default camera, fixed for a whole sequence
+  if (cage) framing = cage->camera;
   for (int frame = first; frame <= last; ++frame) {
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
-    pbgi::scenes::Scene scene = pbgi::scenes::instantiate(asset, selection);
+    pbgi::scenes::Scene scene = cage ? cage->scene : pbgi::scenes::instantiate(asset, selection);
     if (frame == first && scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
     pbgi::scenes::Camera camera;
     if (scene.camera) {

@@ -27,8 +27,9 @@ T parse_number(const std::string& option, const std::string& text, T lo, T hi) {
 }  // namespace
 
 std::string usage_text() {
-  return "usage: pbgi [SCENE.gltf|SCENE.glb] [options]\n"
-         "Renders a glTF 2.0 scene with point-based global illumination (Bunnell 2010) on the CPU.\n"
+  return "usage: pbgi [SCENE.gltf|SCENE.glb|CAGE.obj] [options]\n"
+         "Renders a glTF 2.0 scene or an OBJ subdivision cage with point-based global illumination\n"
+         "(Bunnell 2010) on the CPU.\n"
          "With no SCENE, renders the built-in Cornell box.\n"
          "\n"
          "  -o, --output FILE     output image, .png (sRGB, 8-bit) or .exr (linear float) [render.png]\n"
@@ -50,6 +51,9 @@ std::string usage_text() {
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
          "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
+         "  --subdiv-scheme S     an OBJ cage's scheme: catmark, loop or bilinear [the file's, else catmark]\n"
+         "  --subdiv-rate N       cut every cage edge into N segments, 1..64 [adaptive]\n"
+         "  --subdiv-pixels P     adaptive: cut cage edges into segments of about P pixels [4]\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -92,6 +96,13 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
     else if (arg == "--damping") o.damping = parse_number<float>(arg, value(), 0.01f, 1.0f);
     else if (arg == "--exposure") o.exposure = parse_number<float>(arg, value(), 0.0f, 1e9f);
+    else if (arg == "--subdiv-scheme") {
+      o.subdiv_scheme = value();
+      if (o.subdiv_scheme != "catmark" && o.subdiv_scheme != "loop" && o.subdiv_scheme != "bilinear")
+        throw InputError(arg + " " + o.subdiv_scheme + ": must be catmark, loop or bilinear");
+    }
+    else if (arg == "--subdiv-rate") o.subdiv_rate = parse_number<int>(arg, value(), 1, 64);
+    else if (arg == "--subdiv-pixels") o.subdiv_pixels = parse_number<float>(arg, value(), 0.25f, 10000.0f);
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {

@@ -30,6 +30,10 @@ struct Options {
   float damping = 1.0f;
   std::size_t samples = 4096;
   float exposure = 1.0f;
+  // OBJ subdivision cages (scenes/subdivision/cage_scene.h):
+  std::string subdiv_scheme;        // --subdiv-scheme: catmark, loop or bilinear; empty: the file's
+  int subdiv_rate = 0;              // --subdiv-rate: segments per cage edge; 0: adaptive
+  float subdiv_pixels = 4.0f;       // --subdiv-pixels: adaptive target segment length on screen
   bool help = false;
 };
 

@@ -14,6 +14,8 @@
 #include "core/thread_pool.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_loader.h"
+#include "scenes/subdivision/cage_scene.h"
+#include "scenes/subdivision/obj_cage.h"
 #include "shading/renderer.h"
 
 namespace pbgi::testing {
@@ -47,11 +49,21 @@ inline std::vector<GoldenScene> read_golden_manifest(const std::string& source_d
 
 inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
   auto quiet = [](const std::string&) {};
+  shading::RenderSettings settings;
+  settings.width = g.width;
+  settings.height = g.height;
+  settings.target_samples = g.samples;
+  ThreadPool pool(threads);
+  float aspect = static_cast<float>(g.width) / static_cast<float>(g.height);
+  // As the program does: an OBJ subdivision cage, tessellated for its own framing camera.
+  if (scenes::subdivision::is_obj_path(g.scene)) {
+    const scenes::subdivision::CageShot shot = scenes::subdivision::cage_shot(g.scene, aspect, g.height, {}, quiet);
+    return shading::render(shot.scene, shot.camera, settings, pool).image;
+  }
   scenes::SceneSelection selection;
   selection.time = g.time;
   scenes::Scene scene = g.scene.empty() ? scenes::load_default_scene(quiet, selection)
                                         : scenes::load_gltf_file(g.scene, quiet, selection);
-  float aspect = static_cast<float>(g.width) / static_cast<float>(g.height);
   // As the program does: a missing camera frames the scene posed at time 0.
   scenes::Camera camera;
   if (scene.camera) {
@@ -62,11 +74,6 @@ inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
     scenes::Scene rest = g.scene.empty() ? scenes::load_default_scene(quiet, at_zero) : scenes::load_gltf_file(g.scene, quiet, at_zero);
     camera = scenes::framing_camera(rest.bounds(), aspect);
   }
-  shading::RenderSettings settings;
-  settings.width = g.width;
-  settings.height = g.height;
-  settings.target_samples = g.samples;
-  ThreadPool pool(threads);
   return shading::render(scene, camera, settings, pool).image;
 }
 

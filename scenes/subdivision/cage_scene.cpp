@@ -1,5 +1,9 @@
 #include "scenes/subdivision/cage_scene.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "core/detmath.h"
 #include "scenes/subdivision/obj_cage.h"
 
 namespace pbgi::scenes::subdivision {
@@ -10,6 +14,23 @@ Bounds cage_bounds(const Cage& cage) {
   Bounds bounds;
   for (const dvec3& p : cage.positions) bounds.extend(vec3(p));
   return bounds;
+}
+
+Camera cage_framing_camera(const Bounds& bounds, float aspect) {
+  Camera camera;
+  camera.name = "default cage camera";
+  const vec3 centre = bounds.empty ? vec3(0) : (bounds.lo + bounds.hi) * 0.5f;
+  const float radius = bounds.empty ? 1.0f : std::max(glm::length(bounds.hi - bounds.lo) * 0.5f, 1e-6f);
+  // The narrower of the two fields of view decides; sin(fov / 2) from tan(fov / 2).
+  const double tan_half = std::min(detmath::tan(0.5 * camera.yfov), detmath::tan(0.5 * camera.yfov) * aspect);
+  const double sin_half = tan_half / std::sqrt(1.0 + tan_half * tan_half);
+  const float distance = static_cast<float>(1.02 * radius / sin_half);
+  const vec3 back = glm::normalize(vec3(0.45f, 1.0f, 0.55f));  // the camera's local +z
+  const vec3 right = glm::normalize(glm::cross(vec3(0, 0, 1), back));
+  const vec3 up = glm::cross(back, right);
+  camera.znear = std::max(distance * 1e-3f, 1e-6f);
+  camera.camera_to_world = mat4(vec4(right, 0), vec4(up, 0), vec4(back, 0), vec4(centre + distance * back, 1));
+  return camera;
 }
 
 Primitive to_primitive(const TessellatedMesh& mesh, std::string name, std::uint32_t material) {
@@ -28,7 +49,7 @@ CageShot cage_shot(const std::string& path, float aspect, int height, const Cage
                    const WarningFn& warn) {
   const SubdivisionSurface surface(read_obj_cage_file(path, warn, options.scheme));
   CageShot shot;
-  shot.camera = framing_camera(cage_bounds(surface.cage()), aspect);
+  shot.camera = cage_framing_camera(cage_bounds(surface.cage()), aspect);
   const EdgeRates rates = options.uniform_rate > 0 ? uniform_edge_rates(surface, options.uniform_rate)
                                                    : adaptive_edge_rates(surface, shot.camera, height, options.adaptive);
   shot.scene.source = path;

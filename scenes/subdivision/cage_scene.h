@@ -1,9 +1,9 @@
 // A subdivision cage as a scene the renderer draws, the way `pbgi cage.obj` renders it: the limit
 // surface tessellated (adaptively for the image by default) into one scenes::Primitive with a
 // plain material, no lights (so the renderer's default light applies) and a camera framing the
-// cage from +z like a glTF file without a camera (scenes::framing_camera). The camera frames the
-// cage's bounds, which contain the limit surface (it lies inside the cage's hull), so it is
-// known before tessellating and the adaptive rates are those of the camera that renders.
+// cage (cage_framing_camera). The camera frames the cage's bounds, which contain the limit
+// surface (it lies inside the cage's hull), so it is known before tessellating and the adaptive
+// rates are those of the camera that renders.
 // GI samples come from the renderer's usual placement on the tessellated triangles.
 #pragma once
 
@@ -28,6 +28,13 @@ struct CageSceneOptions {
 Material cage_material();
 
 Bounds cage_bounds(const Cage& cage);
+
+// A three-quarter view of `bounds`: from the +y side, above and a little to the right
+// (direction (0.45, 1, 0.55) from the centre), with +z up on screen, far enough for the bounds'
+// sphere to fit the field of view (scenes::framing_camera's). OpenSubdiv's shapes are modelled
+// with +z up (the pawn stands on z = 0), unlike glTF's +y, and from there the default light
+// (travelling along (-0.3, -0.8, -0.5)) comes from in front of the camera and above.
+Camera cage_framing_camera(const Bounds& bounds, float aspect);
 
 Primitive to_primitive(const TessellatedMesh& mesh, std::string name, std::uint32_t material);
 

@@ -162,3 +162,25 @@ TEST_CASE("Program: bad sequence options are one-line errors") {
     CHECK(files_in(dir) == 0);
   }
 }
+
+TEST_CASE("Program: an OBJ subdivision cage renders the same for any thread count; a broken cage is one error line") {
+  fs::path dir = scratch("cage");
+  const std::string cage = "'" PBGI_SOURCE_DIR "/../shared/assets/opensubdiv/shapes/catmark_torus.obj'";
+  Run one = run(cage + " -o one.png --width 32 --height 32 --samples 300 --threads 1", dir);
+  REQUIRE(one.exit_code == 0);
+  CHECK(one.err.find("is a subdivision cage") != std::string::npos);
+  Run two = run(cage + " -o two.png --width 32 --height 32 --samples 300 --threads 2 --subdiv-pixels 2", dir);
+  Run same = run(cage + " -o same.png --width 32 --height 32 --samples 300 --threads 2", dir);
+  REQUIRE(two.exit_code == 0);
+  REQUIRE(same.exit_code == 0);
+  CHECK(pbgi::read_png8((dir / "one.png").string()).rgb == pbgi::read_png8((dir / "same.png").string()).rgb);
+  CHECK(pbgi::read_png8((dir / "one.png").string()).rgb != pbgi::read_png8((dir / "two.png").string()).rgb);  // finer
+
+  std::ofstream(dir / "broken.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n";
+  Run broken = run("broken.obj -o broken.png --width 8 --height 8", dir);
+  CHECK(broken.exit_code == 1);
+  CHECK(broken.err == "pbgi: error: broken.obj:4: vertex index 7 is out of range (3 vertices so far)\n");
+  CHECK_FALSE(fs::exists(dir / "broken.png"));
+  Run scheme = run(cage + " --subdiv-scheme sqrt3", dir);
+  CHECK(scheme.err == "pbgi: error: --subdiv-scheme sqrt3: must be catmark, loop or bilinear\n");
+}

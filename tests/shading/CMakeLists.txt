@@ -4,7 +4,7 @@ pbgi_add_test(NAME shading_tests SOURCES assets_test.cpp determinism_test.cpp fu
 # exactly, on decoded pixels, with golden/<name>.png. Regenerate all of them with
 #   cmake --build build --target update-goldens
 add_executable(golden_check golden_check.cpp)
-target_link_libraries(golden_check PRIVATE pbgi_shading pbgi_image_io)
+target_link_libraries(golden_check PRIVATE pbgi_shading pbgi_subdivision pbgi_image_io)
 
 file(STRINGS ${PROJECT_SOURCE_DIR}/golden/manifest.txt golden_lines REGEX "^[^#]")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/golden/manifest.txt)

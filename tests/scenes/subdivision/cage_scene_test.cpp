@@ -1,6 +1,8 @@
 // tests scenes/subdivision/cage_scene.h: an OBJ cage as the renderer's scene.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "scenes/subdivision/cage_scene.h"
 #include "subdivision_test_util.h"
 
@@ -20,8 +22,15 @@ TEST_CASE("Cage scene: one primitive of the limit surface, framed, no lights") {
   CHECK_FALSE(shot.scene.camera);
   CHECK(shot.scene.materials.size() == 1);
   // The camera frames the cage, which holds the limit surface: every vertex is in front of it.
-  const pbgi::vec3 eye(shot.camera.camera_to_world[3]);
-  for (const pbgi::vec3& v : p.positions) CHECK(v.z < eye.z);
+  const pbgi::vec3 eye(shot.camera.camera_to_world[3]), forward = -pbgi::vec3(shot.camera.camera_to_world[2]);
+  const float tan_half = std::tan(0.5f * shot.camera.yfov);
+  for (const pbgi::vec3& v : p.positions) {
+    const pbgi::vec3 to = v - eye;
+    const float depth = glm::dot(to, forward);
+    REQUIRE(depth > shot.camera.znear);
+    const float sideways = glm::length(to - depth * forward);
+    CHECK(sideways < depth * tan_half);  // inside the (square image's) cone of view
+  }
 
   // Adaptive: a larger image cuts the same cage finer.
   options.uniform_rate = 0;

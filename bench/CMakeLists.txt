@@ -8,3 +8,8 @@ target_link_libraries(raster_bench PRIVATE pbgi_raster pbgi_core pbgi_image_io)
 # solve_bench: PBGI solve time per iteration (synthetic scenes and the default scene).
 add_executable(solve_bench solve_bench.cpp)
 target_link_libraries(solve_bench PRIVATE pbgi_gi pbgi_core)
+
+# tessellate_bench: OpenSubdiv topology, uniform refinement and Bfr limit tessellation times.
+add_executable(tessellate_bench tessellate_bench.cpp)
+target_compile_definitions(tessellate_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(tessellate_bench PRIVATE pbgi_subdivision)

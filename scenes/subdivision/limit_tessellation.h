@@ -18,13 +18,13 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
 
 #include "scenes/subdivision/edge_rates.h"
 #include "scenes/subdivision/subdivision_surface.h"
 
 namespace pbgi::scenes::subdivision {
 
+// The limit surface's triangles; scenes/subdivision/cage_scene.h makes a scenes::Primitive of it.
 struct TessellatedMesh {
   std::vector<dvec3> positions;
   std::vector<vec3> normals;

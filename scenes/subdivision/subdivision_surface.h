@@ -6,8 +6,10 @@
 // Determinism: OpenSubdiv's refinement and Bfr evaluation are plain double arithmetic, in a fixed
 // order, on this thread. They call the system library's cosine and sine (Sdc's Loop vertex
 // weights; the limit tangent masks and Gregory patches that Bfr builds around extraordinary
-// vertices, cos and sin of 2 pi / valence), and nothing else transcendental; see the README's
-// "Subdivision surfaces" for what that means for bit-identical images.
+// vertices, cos and sin of multiples of 2 pi / valence), and nothing else transcendental. glibc's
+// FMA and plain variants of those differ in the last bit for some valences, so cages with
+// extraordinary vertices are only as reproducible as that; see the README's "Subdivision
+// surfaces (OBJ control cages)".
 #pragma once
 
 #include <memory>
@@ -19,6 +21,8 @@
 
 namespace pbgi::scenes::subdivision {
 
+inline constexpr int kMaxUniformLevel = 8;  // 4^8 = 65536 faces per cage quad
+
 // A polygon mesh of control points: the cage refined uniformly.
 struct ControlMesh {
   std::vector<dvec3> positions;
@@ -26,8 +30,6 @@ struct ControlMesh {
   std::vector<int> face_vertices;
   int face_count() const { return static_cast<int>(face_sizes.size()); }
 };
-
-inline constexpr int kMaxUniformLevel = 8;  // 4^8 = 65536 faces per cage quad
 
 class SubdivisionSurface {
  public:

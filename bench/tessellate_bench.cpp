@@ -1,0 +1,60 @@
+// tessellate_bench: how long OpenSubdiv takes on a cage: building the topology (once per cage),
+// uniform refinement of the control points, and Bfr limit tessellation at several rates.
+// Prints the median of a few runs per figure; not a test.
+//   build/bench/tessellate_bench [CAGE.obj ...]   [../shared/assets/opensubdiv/shapes/catmark_pawn.obj]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "scenes/subdivision/limit_tessellation.h"
+#include "scenes/subdivision/obj_cage.h"
+
+namespace sd = pbgi::scenes::subdivision;
+
+namespace {
+
+double median_ms(int runs, const std::function<void()>& work) {
+  std::vector<double> ms;
+  for (int r = 0; r < runs; ++r) {
+    auto start = std::chrono::steady_clock::now();
+    work();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> cages(argv + 1, argv + argc);
+  if (cages.empty()) cages.push_back(PBGI_SOURCE_DIR "/../shared/assets/opensubdiv/shapes/catmark_pawn.obj");
+  try {
+    for (const std::string& path : cages) {
+      const sd::Cage cage = sd::read_obj_cage_file(path, [](const std::string&) {});
+      std::printf("%s: %zu vertices, %d faces\n", path.c_str(), cage.positions.size(), cage.face_count());
+      std::printf("  topology (Far::TopologyRefiner, once per cage): %.3f ms\n", median_ms(5, [&] { sd::SubdivisionSurface s(cage); }));
+      const sd::SubdivisionSurface surface(cage);
+      for (int level = 1; level <= 3; ++level) {
+        std::size_t faces = 0;
+        const double ms = median_ms(5, [&] { faces = surface.refine_uniform(level).face_sizes.size(); });
+        std::printf("  uniform refinement level %d: %8zu faces  %8.3f ms\n", level, faces, ms);
+      }
+      for (int rate : {2, 4, 8, 16}) {
+        const sd::EdgeRates rates = sd::uniform_edge_rates(surface, rate);
+        std::size_t triangles = 0;
+        const double ms = median_ms(5, [&] { triangles = sd::tessellate_limit(surface, rates).triangle_count(); });
+        std::printf("  limit tessellation rate %2d: %8zu triangles  %8.3f ms  (%.1f Mtri/s)\n", rate, triangles, ms,
+                    static_cast<double>(triangles) / ms * 1e-3);
+      }
+    }
+  } catch (const pbgi::InputError& e) {
+    std::fprintf(stderr, "tessellate_bench: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -17,3 +17,7 @@ target_compile_definitions(hierarchy_bench PRIVATE PBGI_ASSETS_DIR="${PROJECT_SO
 # subsurface_bench: the subsurface gather's time per translucent set size (gi/subsurface.h).
 add_executable(subsurface_bench subsurface_bench.cpp)
 target_link_libraries(subsurface_bench PRIVATE pbgi_gi pbgi_core)
+# tessellate_bench: OpenSubdiv topology, uniform refinement and Bfr limit tessellation times.
+add_executable(tessellate_bench tessellate_bench.cpp)
+target_compile_definitions(tessellate_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(tessellate_bench PRIVATE pbgi_subdivision)

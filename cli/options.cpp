@@ -34,8 +34,9 @@ View parse_view(const std::string& option, const std::string& text) {
 }  // namespace
 
 std::string usage_text() {
-  return "usage: pbgi [SCENE.gltf|SCENE.glb] [options]\n"
-         "Renders a glTF 2.0 scene with point-based global illumination (Bunnell 2010) on the CPU.\n"
+  return "usage: pbgi [SCENE.gltf|SCENE.glb|CAGE.obj] [options]\n"
+         "Renders a glTF 2.0 scene or an OBJ subdivision cage with point-based global illumination\n"
+         "(Bunnell 2010) on the CPU.\n"
          "With no SCENE, renders the built-in Cornell box.\n"
          "\n"
          "  -o, --output FILE     output image, .png (sRGB, 8-bit) or .exr (linear float) [render.png]\n"
@@ -67,6 +68,9 @@ std::string usage_text() {
          "  --iteration-images PATTERN  also write the image after each solver iteration 1..N, numbered\n"
          "                        like --frames (it.png gives it_0001.png ...; or it_%02d.png); costs one\n"
          "                        image per iteration\n"
+         "  --subdiv-scheme S     an OBJ cage's scheme: catmark, loop or bilinear [the file's, else catmark]\n"
+         "  --subdiv-rate N       cut every cage edge into N segments, 1..64 [adaptive]\n"
+         "  --subdiv-pixels P     adaptive: cut cage edges into segments of about P pixels [4]\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -121,6 +125,13 @@ Options parse_options(int argc, const char* const* argv) {
       o.iteration_images = value();
       if (o.iteration_images.empty()) throw InputError(arg + ": the pattern is empty");
     }
+    else if (arg == "--subdiv-scheme") {
+      o.subdiv_scheme = value();
+      if (o.subdiv_scheme != "catmark" && o.subdiv_scheme != "loop" && o.subdiv_scheme != "bilinear")
+        throw InputError(arg + " " + o.subdiv_scheme + ": must be catmark, loop or bilinear");
+    }
+    else if (arg == "--subdiv-rate") o.subdiv_rate = parse_number<int>(arg, value(), 1, 64);
+    else if (arg == "--subdiv-pixels") o.subdiv_pixels = parse_number<float>(arg, value(), 0.25f, 10000.0f);
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {

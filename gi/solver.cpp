@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <memory>
 
 #include "core/error.h"
 #include "gi/form_factor.h"
@@ -42,21 +43,37 @@ struct Block {
 // Receivers per parallel_for index: each index owns (writes) exactly these samples.
 constexpr std::size_t kReceiverBlock = 32;
 
+// A run of emitter blocks [begin, end) that a kernel visits.
+struct BlockRun {
+  std::size_t begin, end;
+};
+
+// The light emitters send, per block: a B+ and a B- per colour channel, and the runs of blocks
+// worth visiting (all of them, unless group weights of zero remove some, see GroupedRadiance).
+struct Radiance {
+  std::vector<Block> front[3], back[3];
+  std::vector<BlockRun> runs;
+
+  explicit Radiance(std::size_t blocks) : runs{{0, blocks}} {
+    for (int c = 0; c < 3; ++c) {
+      front[c].assign(blocks, Block{});
+      back[c].assign(blocks, Block{});
+    }
+  }
+};
+
 // Emitter side, structure of arrays in blocks of kLanes, padded with inert emitters (zero area,
 // normal and radiance, placed at the last sample's position so that r2 stays finite).
 struct Emitters {
   std::size_t blocks = 0;
   std::vector<Block> px, py, pz, nx, ny, nz, a;  // a = A / pi; fixed during the solve
-  std::vector<Block> front[3], back[3];          // a B+ and a B- per colour channel, per iteration
+  Radiance light{0};                             // unweighted, per iteration
 
   explicit Emitters(std::span<const Sample> samples) {
     const std::size_t n = samples.size();
     blocks = (n + kLanes - 1) / kLanes;
     for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &a}) v->assign(blocks, Block{});
-    for (int c = 0; c < 3; ++c) {
-      front[c].assign(blocks, Block{});
-      back[c].assign(blocks, Block{});
-    }
+    light = Radiance(blocks);
     for (std::size_t j = 0; j < blocks * kLanes; ++j) {
       const std::size_t b = j / kLanes, l = j % kLanes;
       const Sample& s = samples[std::min(j, n - 1)];
@@ -77,8 +94,8 @@ struct Emitters {
     for (std::size_t j = 0; j < samples.size(); ++j) {
       const std::size_t b = j / kLanes, l = j % kLanes;
       for (int c = 0; c < 3; ++c) {
-        front[c][b].v[l] = a[b].v[l];
-        back[c][b].v[l] = -samples[j].shadow * a[b].v[l];
+        light.front[c][b].v[l] = a[b].v[l];
+        light.back[c][b].v[l] = -samples[j].shadow * a[b].v[l];
       }
     }
   }
@@ -93,11 +110,85 @@ struct Emitters {
       const vec3 bm = -s.shadow * r;
       const float aj = a[b].v[l];
       for (int c = 0; c < 3; ++c) {
-        front[c][b].v[l] = aj * bp[c];
-        back[c][b].v[l] = aj * bm[c];
+        light.front[c][b].v[l] = aj * bp[c];
+        light.back[c][b].v[l] = aj * bm[c];
       }
     }
   }
+};
+
+// What each receiver group gathers (gi/group_dependencies.h): for every group g that some
+// receiver belongs to, the emitters' a B+ and a B- times weight(g, group_j), formed as
+// weight * (a B) in float. A group whose weights are all 1 (and every group when the table is
+// empty) uses the unweighted radiance itself, so a table of ones gives exactly the bits of no
+// table. Blocks whose weights for g are all 0 are left out of g's runs (slide 34: a great way to
+// improve performance); a skipped block adds nothing, where visiting it would add zeros, which
+// can differ only in the sign of a sum that is exactly zero.
+class GroupedRadiance {
+ public:
+  GroupedRadiance(std::span<const Sample> receivers, std::span<const Sample> emitters,
+                  const GroupDependencies& dependencies, std::size_t blocks)
+      : dependencies_(dependencies), weighted_(dependencies.all_ones() ? 0 : dependencies.groups) {
+    if (dependencies.all_ones()) return;
+    const std::size_t groups = dependencies.groups;
+    std::vector<bool> receives(groups, false);
+    for (const Sample& r : receivers) {
+      PBGI_ASSERT(r.group < groups);
+      receives[r.group] = true;
+    }
+    for (const Sample& e : emitters) PBGI_ASSERT(e.group < groups);
+    for (std::uint32_t g = 0; g < groups; ++g) {
+      bool all_ones = true;
+      for (const Sample& e : emitters) all_ones = all_ones && dependencies(g, e.group) == 1.0f;
+      if (!receives[g] || all_ones) continue;
+      weighted_[g] = std::make_unique<Radiance>(blocks);
+      weighted_[g]->runs = nonzero_runs(emitters, g, blocks);
+    }
+    emitter_groups_.reserve(emitters.size());
+    for (const Sample& e : emitters) emitter_groups_.push_back(e.group);
+  }
+
+  // Recomputes every group's weighted radiance from the unweighted one.
+  void update(const Radiance& light) {
+    unweighted_ = &light;
+    for (std::uint32_t g = 0; g < weighted_.size(); ++g) {
+      if (!weighted_[g]) continue;
+      Radiance& out = *weighted_[g];
+      for (std::size_t j = 0; j < emitter_groups_.size(); ++j) {
+        const std::size_t b = j / kLanes, l = j % kLanes;
+        const float weight = dependencies_(g, emitter_groups_[j]);
+        for (int c = 0; c < 3; ++c) {
+          out.front[c][b].v[l] = weight * light.front[c][b].v[l];
+          out.back[c][b].v[l] = weight * light.back[c][b].v[l];
+        }
+      }
+    }
+  }
+
+  const Radiance& for_receiver(const Sample& receiver) const {
+    if (receiver.group < weighted_.size() && weighted_[receiver.group]) return *weighted_[receiver.group];
+    return *unweighted_;
+  }
+
+ private:
+  // Maximal runs of blocks holding at least one emitter that group g gathers with weight > 0.
+  std::vector<BlockRun> nonzero_runs(std::span<const Sample> emitters, std::uint32_t g, std::size_t blocks) const {
+    std::vector<BlockRun> runs;
+    for (std::size_t b = 0; b < blocks; ++b) {
+      bool visible = false;
+      for (std::size_t j = b * kLanes; j < std::min(emitters.size(), (b + 1) * kLanes); ++j)
+        visible = visible || dependencies_(g, emitters[j].group) != 0.0f;
+      if (!visible) continue;
+      if (!runs.empty() && runs.back().end == b) ++runs.back().end;
+      else runs.push_back({b, b + 1});
+    }
+    return runs;
+  }
+
+  const GroupDependencies& dependencies_;
+  std::vector<std::unique_ptr<Radiance>> weighted_;  // per group; null: gathers the unweighted light
+  std::vector<std::uint32_t> emitter_groups_;
+  const Radiance* unweighted_ = nullptr;
 };
 
 // Per-lane partial sums of one receiver: S0, St, Sb for each colour channel.
@@ -124,7 +215,7 @@ struct Width8 {
 // functions so that no vector type crosses a function boundary (ABI differs between ISAs).
 template <class Width>
 [[gnu::always_inline]] inline void gather_lanes(const Sample& receiver, const Emitters& em,
-                                                LaneSums& out) {
+                                                const Radiance& light, LaneSums& out) {
   constexpr int W = Width::W;
   using V = typename Width::V;
   using M = typename Width::M;
@@ -141,7 +232,8 @@ template <class Width>
 
   for (std::size_t h = 0; h < kLanes / W; ++h) {
     V s0[3] = {zero, zero, zero}, st[3] = {zero, zero, zero}, sb[3] = {zero, zero, zero};
-    for (std::size_t b = 0; b < em.blocks; ++b) {
+    for (const BlockRun& run : light.runs)
+    for (std::size_t b = run.begin; b < run.end; ++b) {
       // Unnormalised direction to the emitter and the cosines it makes, times r
       const V vx = PBGI_LOAD(em.px) - pix, vy = PBGI_LOAD(em.py) - piy,
               vz = PBGI_LOAD(em.pz) - piz;
@@ -157,8 +249,8 @@ template <class Width>
       const V f_all = cos_j / (r2 * (r2 + PBGI_LOAD(em.a)));
       const V f = (V)((ci > zero) & (M)f_all);
       for (int c = 0; c < 3; ++c) {
-        const M radiance = (faces_receiver & (M)PBGI_LOAD(em.front[c])) |
-                           (~faces_receiver & (M)PBGI_LOAD(em.back[c]));
+        const M radiance = (faces_receiver & (M)PBGI_LOAD(light.front[c])) |
+                           (~faces_receiver & (M)PBGI_LOAD(light.back[c]));
         const V w = (V)radiance * f;
         s0[c] += w * ci;
         st[c] += w * ti;
@@ -177,11 +269,12 @@ template <class Width>
 
 // The scalar reference kernel: the same lanes, the same expressions in the same order, one float
 // at a time. The vector kernels must give exactly its bits (tests/gi/solver_test.cpp).
-void gather_lanes_scalar(const Sample& receiver, const Emitters& em, LaneSums& out) {
+void gather_lanes_scalar(const Sample& receiver, const Emitters& em, const Radiance& light, LaneSums& out) {
   const vec3 pi = receiver.position, ni = receiver.normal, ti = receiver.tangent, bi = receiver.bitangent;
   for (int c = 0; c < 3; ++c)
     for (std::size_t l = 0; l < kLanes; ++l) out.s0[c][l] = out.st[c][l] = out.sb[c][l] = 0.0f;
-  for (std::size_t b = 0; b < em.blocks; ++b)
+  for (const BlockRun& run : light.runs)
+  for (std::size_t b = run.begin; b < run.end; ++b)
     for (std::size_t l = 0; l < kLanes; ++l) {
       const float vx = em.px[b].v[l] - pi.x, vy = em.py[b].v[l] - pi.y, vz = em.pz[b].v[l] - pi.z;
       const float r2 = (vx * vx + vy * vy) + vz * vz;
@@ -194,7 +287,7 @@ void gather_lanes_scalar(const Sample& receiver, const Emitters& em, LaneSums& o
       const float f_all = cos_j / (r2 * (r2 + em.a[b].v[l]));
       const float f = ci > 0.0f ? f_all : 0.0f;
       for (int c = 0; c < 3; ++c) {
-        const float radiance = faces_receiver ? em.front[c][b].v[l] : em.back[c][b].v[l];
+        const float radiance = faces_receiver ? light.front[c][b].v[l] : light.back[c][b].v[l];
         const float w = radiance * f;
         out.s0[c][l] += w * ci;
         out.st[c][l] += w * tv;
@@ -207,14 +300,14 @@ void gather_lanes_scalar(const Sample& receiver, const Emitters& em, LaneSums& o
 // AVX2 and picked at run time when the CPU has it. Both use only IEEE + - * / and bit
 // operations (no FMA: -ffp-contract=off, and "avx2" does not enable FMA), so they produce the
 // same bits; tests/gi/solver_test.cpp checks that.
-void gather_lanes_4(const Sample& receiver, const Emitters& em, LaneSums& out) {
-  gather_lanes<Width4>(receiver, em, out);
+void gather_lanes_4(const Sample& receiver, const Emitters& em, const Radiance& light, LaneSums& out) {
+  gather_lanes<Width4>(receiver, em, light, out);
 }
 #if defined(__x86_64__) || defined(__i386__)
 #define PBGI_GI_HAVE_AVX2_KERNEL 1
 [[gnu::target("avx2")]] void gather_lanes_8(const Sample& receiver, const Emitters& em,
-                                            LaneSums& out) {
-  gather_lanes<Width8>(receiver, em, out);
+                                            const Radiance& light, LaneSums& out) {
+  gather_lanes<Width8>(receiver, em, light, out);
 }
 bool cpu_has_avx2() {
   static const bool has = __builtin_cpu_supports("avx2");
@@ -230,7 +323,7 @@ inline float reduce_lanes(const float (&x)[kLanes]) {
   return ((x[0] + x[1]) + (x[2] + x[3])) + ((x[4] + x[5]) + (x[6] + x[7]));
 }
 
-using GatherKernel = void (*)(const Sample&, const Emitters&, LaneSums&);
+using GatherKernel = void (*)(const Sample&, const Emitters&, const Radiance&, LaneSums&);
 
 GatherKernel pick_kernel(int vector_width) {
 #if PBGI_GI_HAVE_AVX2_KERNEL
@@ -244,10 +337,12 @@ GatherKernel pick_kernel(int vector_width) {
   return gather_lanes_4;
 }
 
-// Gathers the three irradiance values of one receiver from all emitters (undamped).
-SampleIrradiance gather(const Sample& receiver, const Emitters& em, GatherKernel kernel) {
+// Gathers the three irradiance values of one receiver from all emitters (undamped), with the
+// weights of its group.
+SampleIrradiance gather(const Sample& receiver, const Emitters& em, const GroupedRadiance& light,
+                        GatherKernel kernel) {
   LaneSums sums;
-  kernel(receiver, em, sums);
+  kernel(receiver, em, light.for_receiver(receiver), sums);
   // Reduce the lanes in a fixed order and form ir_k = S0 + cos phi_k St + sin phi_k Sb
   SampleIrradiance out;
   for (int c = 0; c < 3; ++c) {
@@ -265,14 +360,16 @@ struct BlockStats {
 
 // 1 / max(1, net form-factor sum) per receiver (gi/solver.h "Net form-factor sums").
 std::vector<float> net_sum_scales(std::span<const Sample> receivers, std::span<const Sample> emitter_samples,
-                                  Emitters& emitters, GatherKernel kernel, ThreadPool& pool) {
+                                  Emitters& emitters, GroupedRadiance& light, GatherKernel kernel,
+                                  ThreadPool& pool) {
   const std::size_t n = receivers.size();
   std::vector<float> scale(n, 1.0f);
   emitters.set_unit_radiance(emitter_samples);
+  light.update(emitters.light);
   pool.parallel_for((n + kReceiverBlock - 1) / kReceiverBlock, [&](std::size_t block, unsigned) {
     const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
     for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
-      const float form_factor_sum = received_along_normal(gather(receivers[i], emitters, kernel)).x;
+      const float form_factor_sum = received_along_normal(gather(receivers[i], emitters, light, kernel)).x;
       // NaN-safe: only a sum known to exceed 1 rescales.
       if (form_factor_sum > 1.0f) scale[i] = 1.0f / form_factor_sum;
     }
@@ -283,19 +380,22 @@ std::vector<float> net_sum_scales(std::span<const Sample> receivers, std::span<c
 }  // namespace
 
 std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::span<const Sample> samples,
-                                        std::span<const SampleIrradiance> solved, ThreadPool& pool, int vector_width) {
+                                        std::span<const SampleIrradiance> solved, ThreadPool& pool,
+                                        const GroupDependencies& dependencies, int vector_width) {
   PBGI_ASSERT(solved.size() == samples.size());
   std::vector<SampleIrradiance> out(receivers.size());
   if (samples.empty()) return out;
   Emitters emitters(samples);
+  GroupedRadiance light(receivers, samples, dependencies, emitters.blocks);
   const GatherKernel kernel = pick_kernel(vector_width);
-  const std::vector<float> scale = net_sum_scales(receivers, samples, emitters, kernel, pool);
+  const std::vector<float> scale = net_sum_scales(receivers, samples, emitters, light, kernel, pool);
   emitters.set_radiance(samples, solved);
+  light.update(emitters.light);
   const std::size_t n = receivers.size();
   pool.parallel_for((n + kReceiverBlock - 1) / kReceiverBlock, [&](std::size_t block, unsigned) {
     const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
     for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
-      out[i] = gather(receivers[i], emitters, kernel);
+      out[i] = gather(receivers[i], emitters, light, kernel);
       if (scale[i] != 1.0f)
         for (int k = 0; k < 3; ++k) out[i].ir[k] *= scale[i];
     }
@@ -317,6 +417,7 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
 
   // Copy the emitter geometry into vector-friendly blocks
   Emitters emitters(samples);
+  GroupedRadiance light(samples, samples, options.dependencies, emitters.blocks);
   std::vector<SampleIrradiance> gathered(n);
   const std::size_t receiver_blocks = (n + kReceiverBlock - 1) / kReceiverBlock;
   std::vector<BlockStats> block_stats(receiver_blocks);
@@ -327,19 +428,20 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
 
   // Net form-factor sums: where the disk approximation lets a receiver see more than its whole
   // hemisphere (disks larger than their distance to it), scale its gather down to a sum of 1
-  const std::vector<float> gather_scale = net_sum_scales(samples, samples, emitters, kernel, pool);
+  const std::vector<float> gather_scale = net_sum_scales(samples, samples, emitters, light, kernel, pool);
 
   for (int iteration = 1; iteration <= iterations; ++iteration) {
     // Emitted light from the previous iteration's irradiance
     std::vector<SampleIrradiance>& current = result.irradiance;
     emitters.set_radiance(samples, current);
+    light.update(emitters.light);
 
     // Gather for every receiver, one writer per block; measure the change per block
     pool.parallel_for(receiver_blocks, [&](std::size_t block, unsigned) {
       BlockStats st;
       const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
       for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
-        gathered[i] = gather(samples[i], emitters, kernel);
+        gathered[i] = gather(samples[i], emitters, light, kernel);
         if (gather_scale[i] != 1.0f)
           for (int k = 0; k < 3; ++k) gathered[i].ir[k] *= gather_scale[i];
         for (int k = 0; k < 3; ++k)

@@ -29,6 +29,11 @@
 //    (tests/gi/solver_test.cpp "Form-factor sums"). So each
 //    receiver's gather is scaled by 1 / max(1, N_i), measured once per solve. This changes
 //    nothing where N_i <= 1 (the furnace, most of the Cornell box).
+//  - Groups (slides 33-34, gi/group_dependencies.h): a receiver of group g gathers emitter j's
+//    a_j B+_j and a_j B-_j times weight(g, group_j), in the iterations and in the net form-factor
+//    sums alike (a group that sees nothing of another is not scaled down for it either). An empty
+//    table, or a row of ones, gives exactly the bits of the solve without groups; emitter blocks
+//    of 8 whose weights are all 0 are skipped (a sum that is exactly zero may then be +0 not -0).
 //  - Iteration: Jacobi. R starts at 0, or at a caller-supplied previous result (frame-to-frame
 //    coherence, slide 22). Iteration n computes every receiver's new values from B computed
 //    from iteration n-1's values, so iteration 1 from R = 0 is direct light from emitters only,
@@ -100,10 +105,11 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
 // The irradiance a solved sample cloud sends to other receivers (points that did not take part in
 // the solve, e.g. render vertices when a scene has more vertices than samples): one gather of
 // the converged B+ and B- of `samples` (`solved` their irradiance), with the same transfer and
-// net form-factor scaling as the solve. Deterministic like the solve.
+// net form-factor scaling as the solve, and the receivers' groups weighting what they gather.
+// Deterministic like the solve.
 std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::span<const Sample> samples,
                                         std::span<const SampleIrradiance> solved, ThreadPool& pool,
-                                        int vector_width = 0);
+                                        const GroupDependencies& dependencies = {}, int vector_width = 0);
 
 // Irradiance along the sample's normal: the average of the three values (slide 23).
 inline vec3 received_along_normal(const SampleIrradiance& s) {

@@ -67,6 +67,7 @@ int run(int argc, char** argv) {
   settings.height = options.height;
   settings.target_samples = options.samples;
   settings.exposure = options.exposure;
+  settings.use_groups = options.use_groups;
   settings.solve.fixed_iterations = options.iterations;
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;

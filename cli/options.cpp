@@ -50,6 +50,7 @@ std::string usage_text() {
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
          "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
+         "  --no-groups           ignore the scene's group dependencies: every sample sees every other\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -92,6 +93,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
     else if (arg == "--damping") o.damping = parse_number<float>(arg, value(), 0.01f, 1.0f);
     else if (arg == "--exposure") o.exposure = parse_number<float>(arg, value(), 0.0f, 1e9f);
+    else if (arg == "--no-groups") o.use_groups = false;
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {

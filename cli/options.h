@@ -30,6 +30,7 @@ struct Options {
   float damping = 1.0f;
   std::size_t samples = 4096;
   float exposure = 1.0f;
+  bool use_groups = true;           // --no-groups: ignore the scene's group dependencies
   bool help = false;
 };
 

@@ -195,6 +195,7 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
       s.reflectance = scenes::lobe_model(scenes::base_colour_at(scene, material, uvs, uv_count, colour), mr.x, mr.y).diffuse;
       s.emission = scenes::emission_at(scene, material, uvs, uv_count) * kPi;
       s.shadow = 1.0f;
+      s.group = source.group;
     }
     for (std::size_t t = 0; t + 2 < refined.indices.size(); t += 3) {
       vec3 a = refined.positions[refined.indices[t]], b = refined.positions[refined.indices[t + 1]],
@@ -228,6 +229,7 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
   const scenes::Bounds bounds = scene.bounds();
   for (const auto& light : lights) {
     std::vector<Sample> emitters = light_samples(light, bounds);
+    for (Sample& s : emitters) s.group = light.group;
     out.samples.insert(out.samples.end(), emitters.begin(), emitters.end());
   }
 
@@ -249,6 +251,14 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
     }
   }
   return out;
+}
+
+GroupDependencies group_dependencies(const scenes::Scene& scene) {
+  GroupDependencies d;
+  d.groups = std::max<std::size_t>(1, scene.group_names.size());
+  d.weight = scene.group_weights;
+  PBGI_ASSERT(d.weight.empty() || d.weight.size() == d.groups * d.groups);
+  return d;
 }
 
 }  // namespace pbgi::gi

@@ -19,13 +19,15 @@
 // colour (scenes/material_model.h) from its base colour (factor x texture at the vertex's uv x
 // vertex colour), metallic and roughness;
 // emission = pi * emitted radiance (factor x emissive texture; the radiant exitance of a
-// Lambertian emitter); shadow intensity 1. Textures are read at the vertex, not averaged over
+// Lambertian emitter); shadow intensity 1; group = the primitive's (a light's samples: the
+// light's). Textures are read at the vertex, not averaged over
 // its area: a texture finer than the sample spacing is point-sampled.
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
+#include "gi/group_dependencies.h"
 #include "gi/sample.h"
 #include "scenes/scene.h"
 
@@ -57,6 +59,10 @@ struct SampledScene {
 // `lights` are the punctual lights to add as samples (the scene's, or the default light).
 SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples,
                            const std::vector<scenes::Light>& lights);
+
+// The scene's group table (scenes/scene.h) for the solver; every sample takes the group of its
+// primitive or light.
+GroupDependencies group_dependencies(const scenes::Scene& scene);
 
 // The refinement alone: each triangle split into n x n (n >= 1).
 scenes::Primitive refine_primitive(const scenes::Primitive& primitive, int n);

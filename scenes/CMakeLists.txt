@@ -17,6 +17,7 @@ add_library(pbgi_scenes
   gltf_asset.cpp
   gltf_instance.cpp
   gltf_loader.cpp
+  group_extras.cpp
   scene.cpp
   skinning.cpp
   tangent_frame.cpp

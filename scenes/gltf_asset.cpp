@@ -185,6 +185,7 @@ class AssetReader {
       a.meshes.push_back(std::move(primitives));
     }
     read_nodes(a);
+    a.groups = read_groups(model_, a.parents, file_);
     for (std::size_t s = 0; s < model_.skins.size(); ++s) a.skins.push_back(read_skin(s, a));
     for (std::size_t i = 0; i < model_.animations.size(); ++i) a.animations.push_back(read_animation(i, a));
     for (std::size_t c = 0; c < model_.cameras.size(); ++c) a.cameras.push_back(read_camera(c));

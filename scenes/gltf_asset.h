@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "scenes/animation.h"
+#include "scenes/group_extras.h"
 #include "scenes/scene.h"
 #include "scenes/skinning.h"
 
@@ -60,6 +61,7 @@ struct GltfAsset {
   std::vector<Light> lights;         // position and direction are set by nodes
   std::vector<SceneRoots> scenes;    // empty: every root node
   int default_scene = 0;
+  GroupAsset groups;                 // pbgi_group / pbgi_dependencies extras (scenes/group_extras.h)
 };
 
 GltfAsset load_gltf_asset_file(const std::string& path, const WarningFn& warn);

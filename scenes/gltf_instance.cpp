@@ -86,12 +86,15 @@ class Instancer {
     if (!a_.scenes.empty()) {
       std::vector<std::string> names;
       for (const auto& s : a_.scenes) names.push_back(s.name);
-      roots = a_.scenes[select(selection_.scene, names, a_.default_scene, "scene", a_.source)].nodes;
+      const int chosen = select(selection_.scene, names, a_.default_scene, "scene", a_.source);
+      roots = a_.scenes[chosen].nodes;
+      scene.group_weights = dependency_weights(a_.groups.scene_weights[chosen], a_.groups.names.size(), selection_.time);
     } else {
       if (!selection_.scene.empty()) throw InputError(a_.source + ": the file has no scenes to choose from");
       for (std::size_t i = 0; i < a_.nodes.size(); ++i)
         if (a_.parents[i] < 0) roots.push_back(static_cast<int>(i));
     }
+    scene.group_names = a_.groups.names;
     for (int root : roots) visit(root, scene);
 
     std::vector<std::string> camera_names;
@@ -106,7 +109,10 @@ class Instancer {
     const NodeAsset& node = a_.nodes[index];
     const mat4& world = world_[index];
     if (node.mesh >= 0)
-      for (const PrimitiveAsset& prim : a_.meshes[node.mesh]) scene.primitives.push_back(pose(prim, node, index));
+      for (const PrimitiveAsset& prim : a_.meshes[node.mesh]) {
+        scene.primitives.push_back(pose(prim, node, index));
+        scene.primitives.back().group = a_.groups.node_group[index];
+      }
     if (node.camera >= 0) {
       Camera camera = a_.cameras[node.camera];
       if (camera.name.empty()) camera.name = node.name;
@@ -125,6 +131,7 @@ class Instancer {
       Light light = a_.lights[node.light];
       light.position = vec3(world[3]);
       light.direction = normalized_or(-vec3(world[2]), vec3(0, 0, -1));
+      light.group = a_.groups.node_group[index];
       scene.lights.push_back(light);
     }
     for (int child : node.children) visit(child, scene);

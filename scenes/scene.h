@@ -79,6 +79,7 @@ struct Primitive {
   std::vector<vec4> colours;           // COLOR_0 as linear RGBA, or empty (white)
   std::vector<std::uint32_t> indices;  // three per triangle
   std::uint32_t material = 0;          // index into Scene::materials
+  std::uint32_t group = 0;             // index into Scene::group_names (scenes/group_extras.h)
 };
 
 struct Camera {
@@ -106,6 +107,7 @@ struct Light {
   float outer_cone = 0.7853981634f;
   vec3 position{0.0f};
   vec3 direction{0, 0, -1};  // unit, the direction light travels (the node's -z)
+  std::uint32_t group = 0;   // its node's group, index into Scene::group_names
 };
 
 struct Bounds {
@@ -121,6 +123,12 @@ struct Scene {
   std::vector<Texture> textures;
   std::optional<Camera> camera;
   std::vector<Light> lights;
+  // Group dependencies (Bunnell 2010, slides 33-34; scenes/group_extras.h). group_names[0] is
+  // "default" (empty: one group). group_weights[receiver * groups + emitter] in [0, 1] is how
+  // much a receiver group gathers from an emitter group, evaluated at the posed time; empty
+  // when every weight is 1.
+  std::vector<std::string> group_names;
+  std::vector<float> group_weights;
 
   Bounds bounds() const;
   std::size_t triangle_count() const;

@@ -103,15 +103,18 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
   gi::SampledScene sampled = gi::place_samples(scene, settings.target_samples, lights);
   stats.placement_seconds = seconds_since(start);
   start = std::chrono::steady_clock::now();
+  gi::SolveOptions solve_options = settings.solve;
+  if (settings.use_groups) solve_options.dependencies = gi::group_dependencies(scene);
   gi::SolveResult solution;
   if (sampled.solve_samples.empty()) {
-    solution = gi::solve(sampled.samples, settings.solve, pool);
+    solution = gi::solve(sampled.samples, solve_options, pool);
     stats.samples = sampled.samples.size();
   } else {
     // More vertices than samples: solve the subset, then every render vertex gathers from it.
-    gi::SolveResult subset = gi::solve(sampled.solve_samples, settings.solve, pool);
+    gi::SolveResult subset = gi::solve(sampled.solve_samples, solve_options, pool);
     std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
-    solution.irradiance = gi::gather_at(receivers, sampled.solve_samples, subset.irradiance, pool);
+    solution.irradiance = gi::gather_at(receivers, sampled.solve_samples, subset.irradiance, pool,
+                                        solve_options.dependencies);
     solution.irradiance.resize(sampled.samples.size());
     solution.stats = subset.stats;
     stats.samples = sampled.solve_samples.size();

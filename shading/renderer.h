@@ -27,6 +27,9 @@ struct RenderSettings {
   int height = 512;
   std::size_t target_samples = 4096;
   gi::SolveOptions solve;
+  // Apply the scene's group dependencies (slides 33-34); false (--no-groups) lets every sample
+  // see every other, to measure the leaks they prevent. Replaces solve.dependencies when true.
+  bool use_groups = true;
   int tile_size = 64;
   float exposure = 1.0f;
 };

@@ -3,6 +3,7 @@ pbgi_add_test(NAME gi_tests
     form_factor_test.cpp
     irradiance_basis_test.cpp
     furnace_test.cpp
+    group_solver_test.cpp
     light_samples_test.cpp
     shadow_test.cpp
     solver_test.cpp

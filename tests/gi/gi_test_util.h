@@ -10,10 +10,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <vector>
 
 #include "core/math.h"
+#include "gi/group_dependencies.h"
 #include "gi/sample.h"
 #include "gi/solver.h"
 
@@ -106,8 +108,10 @@ inline dvec3 reference_direction(const Sample& s, int k) {
   return std::sin(std::numbers::pi / 4) * (std::cos(phi) * t + std::sin(phi) * b) + std::cos(std::numbers::pi / 4) * n;
 }
 
-// One Jacobi step of the literal equations in double.
-inline std::vector<Ir3> reference_step(const std::vector<Sample>& samples, const std::vector<Ir3>& current) {
+// One Jacobi step of the literal equations in double; a receiver of group g takes emitter j's B
+// times dependencies(g, group_j) (gi/group_dependencies.h).
+inline std::vector<Ir3> reference_step(const std::vector<Sample>& samples, const std::vector<Ir3>& current,
+                                       const GroupDependencies& dependencies = {}) {
   const std::size_t n = samples.size();
   std::vector<Ir3> next(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -125,7 +129,8 @@ inline std::vector<Ir3> reference_step(const std::vector<Sample>& samples, const
       if (ci <= 0) continue;
       const double cj = glm::dot(dvec3(ej.normal), vhat);
       const dvec3 rj = current[j].along_normal();
-      const dvec3 B = cj < 0 ? dvec3(ej.emission) + dvec3(ej.reflectance) * rj : -double(ej.shadow) * rj;
+      const dvec3 B = double(dependencies(ri.group, ej.group)) *
+                      (cj < 0 ? dvec3(ej.emission) + dvec3(ej.reflectance) * rj : -double(ej.shadow) * rj);
       const double cos_j = cj < 0 ? -cj : cj;
       const double g = ej.area * cos_j / (std::numbers::pi * r2 + ej.area);
       for (int k = 0; k < 3; ++k) next[i].ir[k] += B * g * std::sqrt(2.0) * glm::dot(d[k], vhat);
@@ -135,9 +140,9 @@ inline std::vector<Ir3> reference_step(const std::vector<Sample>& samples, const
 }
 
 inline std::vector<Ir3> reference_solve(const std::vector<Sample>& samples, int iterations,
-                                        std::vector<Ir3> current = {}) {
+                                        std::vector<Ir3> current = {}, const GroupDependencies& dependencies = {}) {
   if (current.empty()) current.resize(samples.size());
-  for (int it = 0; it < iterations; ++it) current = reference_step(samples, current);
+  for (int it = 0; it < iterations; ++it) current = reference_step(samples, current, dependencies);
   return current;
 }
 
@@ -176,6 +181,36 @@ inline double max_abs(const std::vector<Ir3>& b) {
     for (int k = 0; k < 3; ++k)
       for (int c = 0; c < 3; ++c) m = std::max(m, std::fabs(x.ir[k][c]));
   return m;
+}
+
+inline bool bit_identical(const std::vector<SampleIrradiance>& a, const std::vector<SampleIrradiance>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(SampleIrradiance)) == 0;
+}
+
+// Some previous irradiance, so that iteration 1 already has reflected and negative light.
+inline std::vector<SampleIrradiance> some_initial(std::size_t n) {
+  std::vector<SampleIrradiance> initial(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) initial[i].ir[k] = vec3(hash01(7, i * 3 + k), 0.5f, 2 * hash01(8, i * 3 + k));
+  return initial;
+}
+
+// The samples with groups 0, 1, ..., groups - 1 in runs of 20 (longer than an emitter block of 8,
+// so that whole blocks of one group exist and can be skipped).
+inline std::vector<Sample> with_groups(std::vector<Sample> samples, std::uint32_t groups) {
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].group = static_cast<std::uint32_t>(i / 20) % groups;
+  return samples;
+}
+
+// Three groups: 0 sees everything, 1 sees group 0 at 25 % and itself fully, 2 sees only itself
+// at 60 %.
+inline GroupDependencies mixed_dependencies() {
+  GroupDependencies d;
+  d.groups = 3;
+  d.weight = {1.0f, 1.0f, 1.0f,  //
+              0.25f, 1.0f, 0.0f,  //
+              0.0f, 0.0f, 0.6f};
+  return d;
 }
 
 }  // namespace pbgi::gi::test

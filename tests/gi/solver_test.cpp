@@ -14,18 +14,6 @@ namespace pbgi::gi {
 namespace {
 using namespace test;
 
-bool bit_identical(const std::vector<SampleIrradiance>& a, const std::vector<SampleIrradiance>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(SampleIrradiance)) == 0;
-}
-
-// Some previous irradiance, so that iteration 1 already has reflected and negative light.
-std::vector<SampleIrradiance> some_initial(std::size_t n) {
-  std::vector<SampleIrradiance> initial(n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) initial[i].ir[k] = vec3(hash01(7, i * 3 + k), 0.5f, 2 * hash01(8, i * 3 + k));
-  return initial;
-}
-
 TEST_CASE("Solver: matches the literal equations evaluated in double") {
   // 301 samples: not a multiple of the 8 lanes or of the receiver blocks
   const std::vector<Sample> samples = random_scene(301, 1);
@@ -198,39 +186,47 @@ TEST_CASE("Determinism: bit-identical results for pools of 1, 2, 3 and 8 threads
   }
 }
 
-TEST_CASE("Determinism: the vector kernels give exactly the scalar kernel's bits") {
-  const std::vector<Sample> samples = random_scene(517, 5);
+TEST_CASE("Determinism: the vector kernels give exactly the scalar kernel's bits, with and without groups") {
+  const std::vector<Sample> samples = with_groups(random_scene(517, 5), 3);
   const std::vector<SampleIrradiance> initial = some_initial(samples.size());
   ThreadPool pool(2);
-  SolveOptions options;
-  options.fixed_iterations = 3;
-  options.vector_width = 1;
-  const SolveResult scalar = solve(samples, options, pool, {}, initial);
-  options.vector_width = 4;
-  CHECK(bit_identical(scalar.irradiance, solve(samples, options, pool, {}, initial).irradiance));
-  options.vector_width = 0;
-  CHECK(bit_identical(scalar.irradiance, solve(samples, options, pool, {}, initial).irradiance));
+  for (const GroupDependencies& dependencies : {GroupDependencies{}, mixed_dependencies()}) {
+    CAPTURE(dependencies.weight.size());
+    SolveOptions options;
+    options.fixed_iterations = 3;
+    options.dependencies = dependencies;
+    options.vector_width = 1;
+    const SolveResult scalar = solve(samples, options, pool, {}, initial);
+    options.vector_width = 4;
+    CHECK(bit_identical(scalar.irradiance, solve(samples, options, pool, {}, initial).irradiance));
+    options.vector_width = 0;
+    CHECK(bit_identical(scalar.irradiance, solve(samples, options, pool, {}, initial).irradiance));
+  }
 }
 
-TEST_CASE("Determinism: the 4-wide and 8-wide kernels give the same bits") {
+TEST_CASE("Determinism: the 4-wide and 8-wide kernels give the same bits, with and without groups") {
 #if defined(__x86_64__) || defined(__i386__)
   if (!__builtin_cpu_supports("avx2")) {
     MESSAGE("no AVX2 on this CPU: only the 4-wide kernel exists here");
     return;
   }
-  const std::vector<Sample> samples = random_scene(517, 5);
+  const std::vector<Sample> samples = with_groups(random_scene(517, 5), 3);
   const std::vector<SampleIrradiance> initial = some_initial(samples.size());
   ThreadPool pool(2);
-  SolveOptions options;
-  options.fixed_iterations = 3;
-  options.vector_width = 4;
-  const SolveResult narrow = solve(samples, options, pool, {}, initial);
-  options.vector_width = 8;
-  const SolveResult wide = solve(samples, options, pool, {}, initial);
-  options.vector_width = 0;
-  const SolveResult automatic = solve(samples, options, pool, {}, initial);
-  CHECK(bit_identical(narrow.irradiance, wide.irradiance));
-  CHECK(bit_identical(narrow.irradiance, automatic.irradiance));
+  for (const GroupDependencies& dependencies : {GroupDependencies{}, mixed_dependencies()}) {
+    CAPTURE(dependencies.weight.size());
+    SolveOptions options;
+    options.fixed_iterations = 3;
+    options.dependencies = dependencies;
+    options.vector_width = 4;
+    const SolveResult narrow = solve(samples, options, pool, {}, initial);
+    options.vector_width = 8;
+    const SolveResult wide = solve(samples, options, pool, {}, initial);
+    options.vector_width = 0;
+    const SolveResult automatic = solve(samples, options, pool, {}, initial);
+    CHECK(bit_identical(narrow.irradiance, wide.irradiance));
+    CHECK(bit_identical(narrow.irradiance, automatic.irradiance));
+  }
 #endif
 }
 

@@ -24,6 +24,7 @@ struct GoldenScene {
   int width = 0, height = 0;
   std::size_t samples = 0;
   float time = 0.0f;  // seconds into the file's first animation (optional sixth column)
+  bool use_groups = true;  // false: "no-groups" in the optional seventh column (--no-groups)
 };
 
 inline std::vector<GoldenScene> read_golden_manifest(const std::string& source_dir) {
@@ -39,6 +40,11 @@ inline std::vector<GoldenScene> read_golden_manifest(const std::string& source_d
     fields >> g.name >> g.scene >> g.width >> g.height >> g.samples;
     if (!fields) throw InputError(path + ": malformed line: " + line);
     if (!(fields >> g.time)) g.time = 0.0f;
+    std::string option;
+    if (fields >> option) {
+      if (option != "no-groups") throw InputError(path + ": unknown option '" + option + "' in line: " + line);
+      g.use_groups = false;
+    }
     g.scene = g.scene == "-" ? "" : source_dir + "/" + g.scene;
     out.push_back(g);
   }
@@ -66,6 +72,7 @@ inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
   settings.width = g.width;
   settings.height = g.height;
   settings.target_samples = g.samples;
+  settings.use_groups = g.use_groups;
   ThreadPool pool(threads);
   return shading::render(scene, camera, settings, pool).image;
 }

@@ -7,4 +7,5 @@ pbgi_add_test(NAME gi_tests
     light_samples_test.cpp
     shadow_test.cpp
     solver_test.cpp
+    two_rooms_test.cpp
   LIBS pbgi_gi)

@@ -22,11 +22,12 @@ TEST_CASE("Options: defaults render the built-in scene to render.png") {
   CHECK(o.output == "render.png");
   CHECK(o.width == 512);
   CHECK(o.iterations == 0);
+  CHECK(o.use_groups);
 }
 
 TEST_CASE("Options: values are parsed") {
   cli::Options o = parse({"scene.glb", "-o", "x.exr", "--width", "640", "--height", "480", "--threads", "3",
-                          "--iterations", "6", "--samples", "9000", "--exposure", "0.5"});
+                          "--iterations", "6", "--samples", "9000", "--exposure", "0.5", "--no-groups"});
   CHECK(o.scene == "scene.glb");
   CHECK(o.output == "x.exr");
   CHECK(o.width == 640);
@@ -35,6 +36,7 @@ TEST_CASE("Options: values are parsed") {
   CHECK(o.iterations == 6);
   CHECK(o.samples == 9000);
   CHECK(o.exposure == 0.5f);
+  CHECK(!o.use_groups);
 }
 
 TEST_CASE("Options: bad input is rejected with a message naming the option") {

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/thread_pool.h"
@@ -81,6 +82,29 @@ void default_scene_solves() {
   }
 }
 
+// Group dependencies (slide 34: "a great way to improve performance"): 4 000 box samples, the
+// first half group 0 and the second half group 1. Without a table, with a table of ones (the same
+// work), and with group 1 blind to group 0 (weight 0: its receivers skip half the emitter
+// blocks, so a quarter of all pairs is left out).
+void group_solves() {
+  std::vector<Sample> samples = box_scene(4000);
+  for (std::size_t i = samples.size() / 2; i < samples.size(); ++i) samples[i].group = 1;
+  pbgi::gi::GroupDependencies blind;
+  blind.groups = 2;
+  blind.weight = {1.0f, 1.0f, 0.0f, 1.0f};
+  const std::pair<const char*, pbgi::gi::GroupDependencies> tables[] = {
+      {"no table", {}}, {"all ones", pbgi::gi::GroupDependencies::uniform(2)}, {"1 blind to 0", blind}};
+  std::printf("\ngroup dependencies, 4000 samples, 2 threads\n%14s %14s\n", "table", "ms/iteration");
+  pbgi::ThreadPool pool(2);
+  for (const auto& [name, table] : tables) {
+    pbgi::gi::SolveOptions options;
+    options.dependencies = table;
+    options.fixed_iterations = 15;
+    const auto result = pbgi::gi::solve(samples, options, pool);
+    std::printf("%14s %14.3f\n", name, 1e3 * result.stats.seconds / result.stats.iterations);
+  }
+}
+
 int main() {
   const int counts[] = {1000, 2000, 4000, 8000};
   std::vector<int> widths = {4};
@@ -110,5 +134,6 @@ int main() {
     }
   }
   default_scene_solves();
+  group_solves();
   return 0;
 }

@@ -6,7 +6,7 @@ how it was made. Positions are the Cornell data in millimetres, converted to met
 Each quad becomes two triangles (0,1,2), (0,2,3), wound counter-clockwise seen from the side its
 normal points to (into the room for walls, out of the blocks for blocks), with flat normals.
 """
-import base64, json, struct
+import base64, json, os, struct, sys
 
 MM = 0.001
 
@@ -34,12 +34,8 @@ TALL_BLOCK = [
 ROOM_CENTRE = (278.0, 274.4, 279.6)
 
 
-def sub(a, b): return tuple(x - y for x, y in zip(a, b))
-def cross(a, b): return (a[1]*b[2]-a[2]*b[1], a[2]*b[0]-a[0]*b[2], a[0]*b[1]-a[1]*b[0])
-def dot(a, b): return sum(x * y for x, y in zip(a, b))
-def normalize(a):
-    l = dot(a, a) ** 0.5
-    return tuple(x / l for x in a)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from vec3 import sub, cross, dot, normalize  # noqa: E402  (scenes/vec3.py)
 
 
 def oriented(quad, towards=None, away_from=None):

@@ -11,7 +11,7 @@ quad, two triangles wound counter-clockwise seen from the side its normal points
 two_rooms_colour.gltf is the same with room A's far wall and floor saturated red, to show colour
 shift (slides 30-32).
 """
-import base64, json, math, struct
+import base64, json, math, os, struct, sys
 
 WALL = 0.05          # half thickness of the shared wall
 W, H, D = 2.55, 2.5, 3.0  # each room spans |x| in [WALL, W], y in [0, H], z in [0, D]
@@ -19,12 +19,8 @@ DOOR_Z0, DOOR_Z1, DOOR_H = 1.0, 2.0, 2.0
 DURATION = 2.0       # seconds for the door to close
 
 
-def sub(a, b): return tuple(x - y for x, y in zip(a, b))
-def cross(a, b): return (a[1]*b[2]-a[2]*b[1], a[2]*b[0]-a[0]*b[2], a[0]*b[1]-a[1]*b[0])
-def dot(a, b): return sum(x * y for x, y in zip(a, b))
-def normalize(a):
-    l = dot(a, a) ** 0.5
-    return tuple(x / l for x in a)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from vec3 import sub, cross, dot, normalize  # noqa: E402  (scenes/vec3.py)
 
 
 def rect(axis, at, lo, hi, normal_sign):
@@ -52,27 +48,30 @@ def build(colour_shift):
         buffer.extend(data)
         return len(buffer_views) - 1
 
+    def add_accessor(values, component_format, gltf_type, target=None, bounds=False):
+        """Packs `values` (tuples, or ints for SCALAR) into a new view and returns its accessor."""
+        rows = [v if isinstance(v, tuple) else (v,) for v in values]
+        view = add_view(b"".join(struct.pack("<" + component_format * len(r), *r) for r in rows), target)
+        accessor = {"bufferView": view, "componentType": {"f": 5126, "H": 5123}[component_format],
+                    "count": len(rows), "type": gltf_type}
+        if bounds:
+            accessor["min"] = [min(r[i] for r in rows) for i in range(len(rows[0]))]
+            accessor["max"] = [max(r[i] for r in rows) for i in range(len(rows[0]))]
+        accessors.append(accessor)
+        return len(accessors) - 1
+
     def add_mesh(name, quads, material):
         positions, normals, indices = [], [], []
         for q in quads:
             n = normalize(cross(sub(q[1], q[0]), sub(q[2], q[0])))
             base = len(positions)
-            for p in q:
-                positions.append(p); normals.append(n)
+            positions += q
+            normals += [n] * 4
             indices += [base, base + 1, base + 2, base, base + 2, base + 3]
-        pos_view = add_view(b"".join(struct.pack("<3f", *p) for p in positions), 34962)
-        nrm_view = add_view(b"".join(struct.pack("<3f", *p) for p in normals), 34962)
-        idx_view = add_view(b"".join(struct.pack("<H", i) for i in indices), 34963)
-        lo = [min(p[i] for p in positions) for i in range(3)]
-        hi = [max(p[i] for p in positions) for i in range(3)]
-        a = len(accessors)
-        accessors.extend([
-            {"bufferView": pos_view, "componentType": 5126, "count": len(positions), "type": "VEC3", "min": lo, "max": hi},
-            {"bufferView": nrm_view, "componentType": 5126, "count": len(normals), "type": "VEC3"},
-            {"bufferView": idx_view, "componentType": 5123, "count": len(indices), "type": "SCALAR"},
-        ])
+        attributes = {"POSITION": add_accessor(positions, "f", "VEC3", 34962, bounds=True),
+                      "NORMAL": add_accessor(normals, "f", "VEC3", 34962)}
         meshes.append({"name": name, "primitives": [{
-            "attributes": {"POSITION": a, "NORMAL": a + 1}, "indices": a + 2, "material": material}]})
+            "attributes": attributes, "indices": add_accessor(indices, "H", "SCALAR", 34963), "material": material}]})
         return len(meshes) - 1
 
     def add_node(name, mesh=None, group=None, **extra):
@@ -128,11 +127,9 @@ def build(colour_shift):
     hinge = add_node("door_hinge", children=door_children, translation=[WALL + t, 0.0, DOOR_Z0], rotation=open_rotation)
     roots.append(hinge)
 
-    times = add_view(struct.pack("<2f", 0.0, DURATION))
-    rotations = add_view(struct.pack("<8f", *open_rotation, 0.0, 0.0, 0.0, 1.0))
-    accessors.append({"bufferView": times, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0.0], "max": [DURATION]})
-    accessors.append({"bufferView": rotations, "componentType": 5126, "count": 2, "type": "VEC4"})
-    animation = {"name": "door_closes", "samplers": [{"input": len(accessors) - 2, "output": len(accessors) - 1,
+    times = add_accessor([0.0, DURATION], "f", "SCALAR", bounds=True)
+    rotations = add_accessor([tuple(open_rotation), (0.0, 0.0, 0.0, 1.0)], "f", "VEC4")
+    animation = {"name": "door_closes", "samplers": [{"input": times, "output": rotations,
                                                       "interpolation": "LINEAR"}],
                  "channels": [{"sampler": 0, "target": {"node": hinge, "path": "rotation"}}]}
 

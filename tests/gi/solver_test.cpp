@@ -186,7 +186,12 @@ TEST_CASE("Determinism: bit-identical results for pools of 1, 2, 3 and 8 threads
   }
 }
 
-TEST_CASE("Determinism: the vector kernels give exactly the scalar kernel's bits, with and without groups") {
+TEST_CASE("Determinism: every kernel width gives exactly the scalar kernel's bits, with and without groups") {
+  std::vector<int> widths = {4, 0};
+#if defined(__x86_64__) || defined(__i386__)
+  if (__builtin_cpu_supports("avx2")) widths.push_back(8);
+  else MESSAGE("no AVX2 on this CPU: only the 4-wide kernel exists here");
+#endif
   const std::vector<Sample> samples = with_groups(random_scene(517, 5), 3);
   const std::vector<SampleIrradiance> initial = some_initial(samples.size());
   ThreadPool pool(2);
@@ -197,37 +202,12 @@ TEST_CASE("Determinism: the vector kernels give exactly the scalar kernel's bits
     options.dependencies = dependencies;
     options.vector_width = 1;
     const SolveResult scalar = solve(samples, options, pool, {}, initial);
-    options.vector_width = 4;
-    CHECK(bit_identical(scalar.irradiance, solve(samples, options, pool, {}, initial).irradiance));
-    options.vector_width = 0;
-    CHECK(bit_identical(scalar.irradiance, solve(samples, options, pool, {}, initial).irradiance));
+    for (int width : widths) {
+      CAPTURE(width);
+      options.vector_width = width;
+      CHECK(bit_identical(scalar.irradiance, solve(samples, options, pool, {}, initial).irradiance));
+    }
   }
-}
-
-TEST_CASE("Determinism: the 4-wide and 8-wide kernels give the same bits, with and without groups") {
-#if defined(__x86_64__) || defined(__i386__)
-  if (!__builtin_cpu_supports("avx2")) {
-    MESSAGE("no AVX2 on this CPU: only the 4-wide kernel exists here");
-    return;
-  }
-  const std::vector<Sample> samples = with_groups(random_scene(517, 5), 3);
-  const std::vector<SampleIrradiance> initial = some_initial(samples.size());
-  ThreadPool pool(2);
-  for (const GroupDependencies& dependencies : {GroupDependencies{}, mixed_dependencies()}) {
-    CAPTURE(dependencies.weight.size());
-    SolveOptions options;
-    options.fixed_iterations = 3;
-    options.dependencies = dependencies;
-    options.vector_width = 4;
-    const SolveResult narrow = solve(samples, options, pool, {}, initial);
-    options.vector_width = 8;
-    const SolveResult wide = solve(samples, options, pool, {}, initial);
-    options.vector_width = 0;
-    const SolveResult automatic = solve(samples, options, pool, {}, initial);
-    CHECK(bit_identical(narrow.irradiance, wide.irradiance));
-    CHECK(bit_identical(narrow.irradiance, automatic.irradiance));
-  }
-#endif
 }
 
 TEST_CASE("Solver: degenerate inputs") {

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <string>
+#include <utility>
 
 #include "scenes/gltf_loader.h"
 #include "scenes_test_util.h"
@@ -77,33 +78,33 @@ TEST_CASE("Groups: constant and animated weights, evaluated at the posed time, u
   CHECK(weight(2.0f, 2, 2) == 1.0f);
 }
 
+// The message of loading grouped_gltf(dependencies, group_b) starts with the file and contains
+// `expected`.
+void check_error(const std::string& dependencies, const std::string& group_b, const std::string& expected) {
+  CAPTURE(dependencies);
+  CAPTURE(group_b);
+  const std::string message = error_of(grouped_gltf(dependencies, group_b));
+  CHECK(message.rfind("rooms.gltf: ", 0) == 0);
+  CHECK_MESSAGE(message.find(expected) != std::string::npos, message);
+}
+
 TEST_CASE("Groups: malformed extras are one error naming the file and the entry") {
-  struct Case {
-    std::string dependencies, group_b, expected;
+  // {pbgi_dependencies value, what the message must say}
+  const std::pair<std::string, std::string> dependency_errors[] = {
+      {R"({"room_c":{"room_a":1}})", "pbgi_dependencies.room_c: no group named 'room_c'"},
+      {R"({"room_b":{"attic":1}})", "pbgi_dependencies.room_b.attic: no group named 'attic'"},
+      {R"({"room_b":{"room_a":1.5}})", "room_b.room_a: weight 1.500000 is outside [0, 1]"},
+      {R"({"room_b":{"room_a":-0.1}})", "outside [0, 1]"},
+      {R"({"room_b":{"room_a":"half"}})", "must be a number or a track"},
+      {R"({"room_b":{"room_a":{"times":[0,1],"values":[1]}}})", "2 times but 1 values"},
+      {R"({"room_b":{"room_a":{"times":[1,1],"values":[1,0]}}})", "times[1]: times must be strictly increasing"},
+      {R"({"room_b":{"room_a":{"times":[0]}}})", "must be a number or a track"},
+      {R"({"room_b":{"room_a":{"times":[0,1],"values":[1,2]}}})", "values[1]: weight 2.000000 is outside"},
+      {R"({"room_b":0.5})", "pbgi_dependencies.room_b: must be an object"},
+      {"[1]", "pbgi_dependencies: must be an object"},
   };
-  const Case cases[] = {
-      {"{\"room_c\":{\"room_a\":1}}", "\"room_b\"", "pbgi_dependencies.room_c: no group named 'room_c'"},
-      {"{\"room_b\":{\"attic\":1}}", "\"room_b\"", "pbgi_dependencies.room_b.attic: no group named 'attic'"},
-      {"{\"room_b\":{\"room_a\":1.5}}", "\"room_b\"", "room_b.room_a: weight 1.500000 is outside [0, 1]"},
-      {"{\"room_b\":{\"room_a\":-0.1}}", "\"room_b\"", "outside [0, 1]"},
-      {"{\"room_b\":{\"room_a\":\"half\"}}", "\"room_b\"", "must be a number or a track"},
-      {"{\"room_b\":{\"room_a\":{\"times\":[0,1],\"values\":[1]}}}", "\"room_b\"", "2 times but 1 values"},
-      {"{\"room_b\":{\"room_a\":{\"times\":[1,1],\"values\":[1,0]}}}", "\"room_b\"", "times[1]: times must be strictly increasing"},
-      {"{\"room_b\":{\"room_a\":{\"times\":[0]}}}", "\"room_b\"", "must be a number or a track"},
-      {"{\"room_b\":{\"room_a\":{\"times\":[0,1],\"values\":[1,2]}}}", "\"room_b\"", "values[1]: weight 2.000000 is outside"},
-      {"{\"room_b\":0.5}", "\"room_b\"", "pbgi_dependencies.room_b: must be an object"},
-      {"[1]", "\"room_b\"", "pbgi_dependencies: must be an object"},
-      {"", "7", "nodes[2].extras.pbgi_group: must be a non-empty string"},
-      {"", "\"\"", "nodes[2].extras.pbgi_group: must be a non-empty string"},
-  };
-  for (const Case& c : cases) {
-    CAPTURE(c.dependencies);
-    CAPTURE(c.group_b);
-    const std::string message = error_of(grouped_gltf(c.dependencies, c.group_b));
-    CHECK(message.rfind("rooms.gltf: ", 0) == 0);
-    CHECK(message.find(c.expected) != std::string::npos);
-    if (message.find(c.expected) == std::string::npos) MESSAGE(message);
-  }
+  for (const auto& [dependencies, expected] : dependency_errors) check_error(dependencies, "\"room_b\"", expected);
+  for (const char* group : {"7", "\"\""}) check_error("", group, "nodes[2].extras.pbgi_group: must be a non-empty string");
 }
 
 }  // namespace

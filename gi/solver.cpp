@@ -232,6 +232,7 @@ template <class Width>
 
   for (std::size_t h = 0; h < kLanes / W; ++h) {
     V s0[3] = {zero, zero, zero}, st[3] = {zero, zero, zero}, sb[3] = {zero, zero, zero};
+    // The runs are in block order: each lane still sums its emitters in index order
     for (const BlockRun& run : light.runs)
     for (std::size_t b = run.begin; b < run.end; ++b) {
       // Unnormalised direction to the emitter and the cosines it makes, times r
@@ -273,7 +274,7 @@ void gather_lanes_scalar(const Sample& receiver, const Emitters& em, const Radia
   const vec3 pi = receiver.position, ni = receiver.normal, ti = receiver.tangent, bi = receiver.bitangent;
   for (int c = 0; c < 3; ++c)
     for (std::size_t l = 0; l < kLanes; ++l) out.s0[c][l] = out.st[c][l] = out.sb[c][l] = 0.0f;
-  for (const BlockRun& run : light.runs)
+  for (const BlockRun& run : light.runs)  // in block order, like the vector kernels
   for (std::size_t b = run.begin; b < run.end; ++b)
     for (std::size_t l = 0; l < kLanes; ++l) {
       const float vx = em.px[b].v[l] - pi.x, vy = em.py[b].v[l] - pi.y, vz = em.pz[b].v[l] - pi.z;

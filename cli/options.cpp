@@ -71,6 +71,7 @@ std::string usage_text() {
          "  --subdiv-scheme S     an OBJ cage's scheme: catmark, loop or bilinear [the file's, else catmark]\n"
          "  --subdiv-rate N       cut every cage edge into N segments, 1..64 [adaptive]\n"
          "  --subdiv-pixels P     adaptive: cut cage edges into segments of about P pixels [4]\n"
+         "  --no-groups           ignore the scene's group dependencies: every sample sees every other\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -132,6 +133,7 @@ Options parse_options(int argc, const char* const* argv) {
     }
     else if (arg == "--subdiv-rate") o.subdiv_rate = parse_number<int>(arg, value(), 1, 64);
     else if (arg == "--subdiv-pixels") o.subdiv_pixels = parse_number<float>(arg, value(), 0.25f, 10000.0f);
+    else if (arg == "--no-groups") o.use_groups = false;
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {

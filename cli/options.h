@@ -45,6 +45,7 @@ struct Options {
   std::string subdiv_scheme;        // --subdiv-scheme: catmark, loop or bilinear; empty: the file's
   int subdiv_rate = 0;              // --subdiv-rate: segments per cage edge; 0: adaptive
   float subdiv_pixels = 4.0f;       // --subdiv-pixels: adaptive target segment length on screen
+  bool use_groups = true;           // --no-groups: ignore the scene's group dependencies
   bool help = false;
 };
 

@@ -5,13 +5,7 @@ tangent along its first edge, so it must be wound counter-clockwise seen from it
 """
 import base64, struct
 
-
-def sub(a, b): return tuple(x - y for x, y in zip(a, b))
-def cross(a, b): return (a[1]*b[2]-a[2]*b[1], a[2]*b[0]-a[0]*b[2], a[0]*b[1]-a[1]*b[0])
-def dot(a, b): return sum(x * y for x, y in zip(a, b))
-def normalize(a):
-    length = sum(x * x for x in a) ** 0.5
-    return tuple(x / length for x in a)
+from vec3 import cross, dot, normalize, sub  # noqa: F401  (scenes/vec3.py; re-exported for the generators)
 
 
 class GltfWriter:

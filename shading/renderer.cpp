@@ -114,6 +114,8 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   // Solve.
   start = std::chrono::steady_clock::now();
   const bool subset = !sampled.solve_samples.empty();
+  gi::SolveOptions solve_options = settings.solve;
+  if (settings.use_groups) solve_options.dependencies = gi::group_dependencies(scene);
   gi::HierarchicalSolver hierarchical;
   // A subset solve's values gathered at every render vertex; the light samples' entries stay zero
   // (they are not drawn).
@@ -121,8 +123,8 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
     std::vector<gi::SampleIrradiance> irradiance =
         settings.brute_force
-            ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool)
-            : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, settings.solve, pool);
+            ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies)
+            : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
     irradiance.resize(sampled.samples.size());
     return irradiance;
   };
@@ -135,8 +137,8 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   // More vertices than samples: solve the subset, then every render vertex gathers from it.
   const std::span<const gi::Sample> solve_samples = subset ? sampled.solve_samples : sampled.samples;
   gi::SolveResult solution = settings.brute_force
-                                 ? gi::solve(solve_samples, settings.solve, pool, per_iteration)
-                                 : hierarchical.solve(solve_samples, settings.solve, pool, per_iteration);
+                                 ? gi::solve(solve_samples, solve_options, pool, per_iteration)
+                                 : hierarchical.solve(solve_samples, solve_options, pool, per_iteration);
   if (!subset) {
     solved.irradiance = std::move(solution.irradiance);
     stats.samples = sampled.samples.size();

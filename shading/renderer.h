@@ -38,6 +38,9 @@ struct RenderSettings {
   // The O(n^2) reference solver (gi/solver.h) instead of the hierarchical one
   // (gi/hierarchical_solver.h, accuracy set by solve.hierarchy).
   bool brute_force = false;
+  // Apply the scene's group dependencies (slides 33-34); false (--no-groups) lets every sample
+  // see every other, to measure the leaks they prevent. Replaces solve.dependencies when true.
+  bool use_groups = true;
   int tile_size = 64;
   float exposure = 1.0f;
   // Light only (--view irradiance): every surface white Lambertian (diffuse 1, no specular, no

@@ -5,8 +5,10 @@ pbgi_add_test(NAME gi_tests
     hierarchy_test.cpp
     irradiance_basis_test.cpp
     furnace_test.cpp
+    group_solver_test.cpp
     light_samples_test.cpp
     shadow_test.cpp
     solver_test.cpp
     subsurface_test.cpp
+    two_rooms_test.cpp
   LIBS pbgi_gi)

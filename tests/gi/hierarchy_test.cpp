@@ -90,6 +90,23 @@ TEST_CASE("Hierarchy: at the default setting the RMS error on the default scene 
   CHECK(e_finer.rms < e.rms / 2);
 }
 
+TEST_CASE("Hierarchy: group dependencies weight whole subtrees exactly as brute force weights samples") {
+  const std::vector<Sample> samples = test::with_groups(cornell_samples(1200), 3);
+  ThreadPool pool(2);
+  SolveOptions options;
+  options.fixed_iterations = 3;
+  options.dependencies = test::mixed_dependencies();
+  const SolveResult brute = solve(samples, options, pool);
+  options.hierarchy.error = 0.0f;
+  const Error exact = error_against(brute.irradiance, HierarchicalSolver().solve(samples, options, pool).irradiance);
+  CHECK(exact.max < 1e-5);
+  options.hierarchy = HierarchyOptions{};
+  const SolveResult tree = HierarchicalSolver().solve(samples, options, pool);
+  const Error e = error_against(brute.irradiance, tree.irradiance);
+  MESSAGE("groups, default error: RMS " << 100 * e.rms << " %, max " << 100 * e.max << " %");
+  CHECK(e.rms < 0.02);
+}
+
 TEST_CASE("Hierarchy: the same bits for any thread count and either kernel build") {
   const std::vector<Sample> samples = cornell_samples(1500);
   SolveOptions options;

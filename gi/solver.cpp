@@ -27,6 +27,7 @@
 
 #include "core/error.h"
 #include "gi/form_factor.h"
+#include "gi/jacobi.h"
 
 namespace pbgi::gi {
 namespace {
@@ -354,11 +355,6 @@ SampleIrradiance gather(const Sample& receiver, const Emitters& em, const Groupe
   return out;
 }
 
-struct BlockStats {
-  float max_change = 0;
-  float max_value = 0;
-};
-
 // 1 / max(1, net form-factor sum) per receiver (gi/solver.h "Net form-factor sums").
 std::vector<float> net_sum_scales(std::span<const Sample> receivers, std::span<const Sample> emitter_samples,
                                   Emitters& emitters, GroupedRadiance& light, GatherKernel kernel,
@@ -407,77 +403,34 @@ std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::
 SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, ThreadPool& pool,
                   const IterationCallback& on_iteration, std::span<const SampleIrradiance> initial) {
   const auto start = std::chrono::steady_clock::now();
-  PBGI_ASSERT(options.damping > 0.0f && options.damping <= 1.0f);
-  PBGI_ASSERT(initial.empty() || initial.size() == samples.size());
-
   const std::size_t n = samples.size();
-  SolveResult result;
-  result.irradiance.assign(n, SampleIrradiance{});
-  if (!initial.empty()) std::copy(initial.begin(), initial.end(), result.irradiance.begin());
-  if (n == 0) return result;
+  if (n == 0) return jacobi_solve(0, 0, options, pool, on_iteration, initial, [](auto) {}, [](std::size_t, auto&&) {});
 
   // Copy the emitter geometry into vector-friendly blocks
   Emitters emitters(samples);
   GroupedRadiance light(samples, samples, options.dependencies, emitters.blocks);
-  std::vector<SampleIrradiance> gathered(n);
-  const std::size_t receiver_blocks = (n + kReceiverBlock - 1) / kReceiverBlock;
-  std::vector<BlockStats> block_stats(receiver_blocks);
-  const int iterations =
-      options.fixed_iterations > 0 ? options.fixed_iterations : std::max(1, options.max_iterations);
-  const float w = options.damping;
   const GatherKernel kernel = pick_kernel(options.vector_width);
 
   // Net form-factor sums: where the disk approximation lets a receiver see more than its whole
   // hemisphere (disks larger than their distance to it), scale its gather down to a sum of 1
   const std::vector<float> gather_scale = net_sum_scales(samples, samples, emitters, light, kernel, pool);
 
-  for (int iteration = 1; iteration <= iterations; ++iteration) {
-    // Emitted light from the previous iteration's irradiance
-    std::vector<SampleIrradiance>& current = result.irradiance;
-    emitters.set_radiance(samples, current);
-    light.update(emitters.light);
-
-    // Gather for every receiver, one writer per block; measure the change per block
-    pool.parallel_for(receiver_blocks, [&](std::size_t block, unsigned) {
-      BlockStats st;
-      const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
-      for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
-        gathered[i] = gather(samples[i], emitters, light, kernel);
-        if (gather_scale[i] != 1.0f)
-          for (int k = 0; k < 3; ++k) gathered[i].ir[k] *= gather_scale[i];
-        for (int k = 0; k < 3; ++k)
-          for (int c = 0; c < 3; ++c) {
-            const float value = gathered[i].ir[k][c];
-            st.max_change = std::max(st.max_change, std::fabs(value - current[i].ir[k][c]));
-            st.max_value = std::max(st.max_value, std::fabs(value));
-          }
-      }
-      block_stats[block] = st;
-    });
-
-    // Residual, reduced over blocks in index order
-    BlockStats total;
-    for (const BlockStats& st : block_stats) {
-      total.max_change = std::max(total.max_change, st.max_change);
-      total.max_value = std::max(total.max_value, st.max_value);
-    }
-    result.stats.iterations = iteration;
-    result.stats.residual = total.max_change / std::max(total.max_value, 1e-30f);
-
-    // Damped update: stored = w new + (1 - w) old
-    if (w == 1.0f) {
-      current.swap(gathered);
-    } else {
-      for (std::size_t i = 0; i < n; ++i)
-        for (int k = 0; k < 3; ++k)
-          current[i].ir[k] = w * gathered[i].ir[k] + (1.0f - w) * current[i].ir[k];
-    }
-    if (on_iteration) on_iteration(iteration, current);
-    if (options.fixed_iterations <= 0 && result.stats.residual < options.tolerance) break;
-  }
-
-  result.stats.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  SolveResult result = jacobi_solve(
+      n, (n + kReceiverBlock - 1) / kReceiverBlock, options, pool, on_iteration, initial,
+      [&](std::span<const SampleIrradiance> current) {
+        emitters.set_radiance(samples, current);
+        light.update(emitters.light);
+      },
+      [&](std::size_t block, auto&& store) {
+        const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
+        for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
+          SampleIrradiance gathered = gather(samples[i], emitters, light, kernel);
+          if (gather_scale[i] != 1.0f)
+            for (int k = 0; k < 3; ++k) gathered.ir[k] *= gather_scale[i];
+          store(i, gathered);
+        }
+      });
+  result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

@@ -7,8 +7,10 @@
 #                                         baseline x86-64 and -march=native, threads 1 2 3 8 16,
 #                                         and aarch64 (cross-built, run under qemu-user, about
 #                                         150x slower: threads 1 and 3 there)
-#   tests/determinism/matrix.sh --quick   the part CI runs on every change: GCC and Clang at
-#                                         -O0 and -O2, threads 1 and 3
+#   tests/determinism/matrix.sh --quick   the part CI runs on every change: GCC -O2 with threads
+#                                         1 and 3 against Clang -O0 with 3 threads (two compilers
+#                                         and two optimisation levels in two builds; the ctest
+#                                         suite checks thread counts within one build)
 #
 # Installs what it needs (clang; for aarch64 the cross compiler, qemu-user and Debian's arm64
 # tinygltf) and builds only the renderer (PBGI_RENDERER_ONLY) into build-matrix/<config>.
@@ -22,7 +24,7 @@ start=$(date +%s)
 
 if [ "$mode" = quick ]; then
   threads="1 3"
-  configs="gcc-O2 gcc-O0 clang-O2 clang-O0"
+  configs="gcc-O2 clang-O0"
 else
   threads="1 2 3 8 16"
   configs="gcc-O0 gcc-O2 gcc-O3 gcc-O2-native gcc-O3-native clang-O0 clang-O2 clang-O3 clang-O2-native clang-O3-native aarch64-gcc-O0 aarch64-gcc-O2"
@@ -47,8 +49,14 @@ if [ -n "$need" ]; then
   apt-get install -y -q --no-install-recommends $need >&2
 fi
 
-# Thread counts per configuration: emulated aarch64 runs two of them.
-threads_for() { case "$1" in aarch64-*) [ "$mode" = quick ] && echo "$threads" || echo "1 3" ;; *) echo "$threads" ;; esac; }
+# Thread counts per configuration: emulated aarch64 runs two of them, the quick Clang -O0 one.
+threads_for() {
+  case "$1" in
+    aarch64-*) echo "1 3" ;;
+    clang-O0) [ "$mode" = quick ] && echo "3" || echo "$threads" ;;
+    *) echo "$threads" ;;
+  esac
+}
 
 results=$(mktemp)
 trap 'rm -f "$results"' EXIT

@@ -21,3 +21,10 @@ target_link_libraries(subsurface_bench PRIVATE pbgi_gi pbgi_core)
 add_executable(tessellate_bench tessellate_bench.cpp)
 target_compile_definitions(tessellate_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(tessellate_bench PRIVATE pbgi_subdivision)
+
+# coherence_bench: frame-to-frame coherence (warm starts, the 1-iteration mode, placement reuse)
+# on animated scenes.
+add_executable(coherence_bench coherence_bench.cpp)
+target_link_libraries(coherence_bench PRIVATE pbgi_shading pbgi_core)
+target_compile_definitions(coherence_bench PRIVATE PBGI_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets"
+                                                   PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,6 +17,7 @@
 #include "scenes/gltf_asset.h"
 #include "scenes/subdivision/cage_scene.h"
 #include "scenes/subdivision/obj_cage.h"
+#include "shading/frame_coherence.h"
 #include "shading/renderer.h"
 #include "shading/sample_view.h"
 
@@ -39,12 +40,13 @@ void check_output_path(const std::string& path) {
 
 // One JSON line of per-frame statistics (--stats-json).
 std::string stats_json_line(int frame, float time, const std::string& output, const pbgi::shading::RenderStats& s) {
-  char line[512];
+  char line[8192];
   std::snprintf(line, sizeof line,
                 "{\"frame\":%d,\"time\":%.6g,\"output\":\"%s\",\"samples\":%zu,\"triangles\":%zu,\"iterations\":%d,"
-                "\"residual\":%.6g,\"placement_s\":%.6f,\"solve_s\":%.6f,\"raster_s\":%.6f}\n",
+                "\"residual\":%.6g,\"placement_s\":%.6f,\"solve_s\":%.6f,\"raster_s\":%.6f,\"warm\":%s,"
+                "\"reused_primitives\":%zu}\n",
                 frame, time, output.c_str(), s.samples, s.triangles, s.iterations, s.residual, s.placement_seconds,
-                s.solve_seconds, s.raster_seconds);
+                s.solve_seconds, s.raster_seconds, s.warm_start ? "true" : "false", s.reused_primitives);
   return line;
 }
 
@@ -52,7 +54,8 @@ std::string stats_json_line(int frame, float time, const std::string& output, co
 // too (the last of them is the frame itself, bit for bit).
 pbgi::shading::RenderResult render_frame(const pbgi::cli::Options& options, const pbgi::scenes::Scene& scene,
                                          const pbgi::scenes::Camera& camera,
-                                         const pbgi::shading::RenderSettings& settings, pbgi::ThreadPool& pool) {
+                                         const pbgi::shading::RenderSettings& settings, pbgi::ThreadPool& pool,
+                                         pbgi::shading::FrameCoherence* coherence) {
   auto view = [&](const pbgi::gi::SampledScene& sampled, std::span<const pbgi::gi::SampleIrradiance> irradiance) {
     return options.view == pbgi::cli::View::Samples
                ? pbgi::shading::render_sample_view(sampled, irradiance, camera, settings, pool)
@@ -64,7 +67,7 @@ pbgi::shading::RenderResult render_frame(const pbgi::cli::Options& options, cons
                           std::span<const pbgi::gi::SampleIrradiance> irradiance) {
       pbgi::write_image(pbgi::cli::frame_output_name(options.iteration_images, iteration), view(sampled, irradiance));
     };
-  pbgi::shading::SolvedScene solved = pbgi::shading::solve_scene(scene, settings, pool, write_iteration);
+  pbgi::shading::SolvedScene solved = pbgi::shading::solve_scene(scene, settings, pool, write_iteration, coherence);
   pbgi::shading::RenderResult result;
   result.stats = solved.stats;
   const auto start = std::chrono::steady_clock::now();
@@ -139,6 +142,12 @@ int run(int argc, char** argv) {
   const int last = options.sequence ? options.last_frame : 0;
   pbgi::cli::Progress progress(last - first + 1, options.quiet || !options.sequence);
   std::optional<pbgi::scenes::Camera> framing;  // the default camera, fixed for a whole sequence
+  // --coherence: one state carried through the frames of this run, in order.
+  std::optional<pbgi::shading::FrameCoherence> coherence;
+  if (options.coherence >= 0) {
+    coherence.emplace();
+    coherence->iterations_per_frame = options.coherence;
+  }
   if (cage) framing = cage->camera;
   for (int frame = first; frame <= last; ++frame) {
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
@@ -161,7 +170,7 @@ int run(int argc, char** argv) {
       }
       camera = *framing;
     }
-    pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool);
+    pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");
     const std::string output = options.sequence ? pbgi::cli::frame_output_name(options.output, frame) : options.output;

@@ -31,6 +31,17 @@ View parse_view(const std::string& option, const std::string& text) {
   throw InputError(option + " " + (text.empty() ? "''" : text) + ": must be shaded, samples or irradiance");
 }
 
+int parse_coherence(const std::string& option, const std::string& text) {
+  if (text == "off") return -1;
+  if (text == "warm") return 0;
+  int n = 0;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, n);
+  if (text.empty() || ec != std::errc() || ptr != end || n < 1 || n > 1000)
+    throw InputError(option + " " + (text.empty() ? "''" : text) + ": must be off, warm or an iteration count from 1 to 1000");
+  return n;
+}
+
 }  // namespace
 
 std::string usage_text() {
@@ -72,10 +83,16 @@ std::string usage_text() {
          "  --subdiv-rate N       cut every cage edge into N segments, 1..64 [adaptive]\n"
          "  --subdiv-pixels P     adaptive: cut cage edges into segments of about P pixels [4]\n"
          "  --no-groups           ignore the scene's group dependencies: every sample sees every other\n"
+         "  --coherence warm|N|off  with --frames: each frame's solve starts from the last frame's\n"
+         "                        result and unchanged primitives keep their samples; warm iterates\n"
+         "                        to convergence, N runs exactly N iterations per frame (1: the\n"
+         "                        talk's cloth-simulator mode). A frame then depends on the frames\n"
+         "                        before it in the run [off: every frame from scratch]\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
-         "the same frame rendered alone. A still ends with one summary line on stderr.\n";
+         "the same frame rendered alone unless --coherence is on. A still ends with one summary line on\n"
+         "stderr.\n";
 }
 
 Options parse_options(int argc, const char* const* argv) {
@@ -134,6 +151,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--subdiv-rate") o.subdiv_rate = parse_number<int>(arg, value(), 1, 64);
     else if (arg == "--subdiv-pixels") o.subdiv_pixels = parse_number<float>(arg, value(), 0.25f, 10000.0f);
     else if (arg == "--no-groups") o.use_groups = false;
+    else if (arg == "--coherence") o.coherence = parse_coherence(arg, value());
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {
@@ -145,6 +163,9 @@ Options parse_options(int argc, const char* const* argv) {
   check_frame_pattern(o.iteration_images);
   if (o.sequence && !o.iteration_images.empty())
     throw InputError("--iteration-images: shows the solve of one still, so it cannot be used with --frames");
+  if (o.coherence >= 0 && !o.sequence) throw InputError("--coherence: carries a solve from frame to frame, so it needs --frames");
+  if (o.coherence >= 0 && o.iterations > 0)
+    throw InputError("--iterations: cannot be combined with --coherence (--coherence N runs N iterations per frame)");
   if (!o.sequence && o.output.find('%') != std::string::npos)
     throw InputError(o.output + ": a numbered output pattern needs --frames");
   if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)

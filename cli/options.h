@@ -46,6 +46,9 @@ struct Options {
   int subdiv_rate = 0;              // --subdiv-rate: segments per cage edge; 0: adaptive
   float subdiv_pixels = 4.0f;       // --subdiv-pixels: adaptive target segment length on screen
   bool use_groups = true;           // --no-groups: ignore the scene's group dependencies
+  // --coherence (shading/frame_coherence.h): -1 off (every frame cold), 0 warm (converge from the
+  // last frame), N > 0 exactly N iterations per frame from the last frame.
+  int coherence = -1;
   bool help = false;
 };
 

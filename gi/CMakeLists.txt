@@ -5,6 +5,7 @@ add_library(pbgi_gi
   hierarchical_solver.cpp
   hierarchy.cpp
   light_samples.cpp
+  placement_cache.cpp
   sample_placement.cpp
   solver.cpp
   subsurface.cpp

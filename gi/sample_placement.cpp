@@ -150,14 +150,60 @@ scenes::Primitive refine_primitive(const scenes::Primitive& in, int n) {
   return out;
 }
 
+namespace {
+
+// One primitive's front samples, areas included, from its refined mesh.
+std::vector<Sample> vertex_samples(const scenes::Scene& scene, const scenes::Primitive& source,
+                                   const scenes::Primitive& refined) {
+  const scenes::Material& material = scene.materials[source.material];
+  std::vector<Sample> samples(refined.positions.size());
+  for (std::size_t v = 0; v < refined.positions.size(); ++v) {
+    Sample& s = samples[v];
+    s.position = refined.positions[v];
+    s.normal = refined.normals[v];
+    s.tangent = vec3(refined.tangents[v]);
+    s.bitangent = glm::cross(s.normal, s.tangent) * refined.tangents[v].w;
+    // Colours at the vertex: factor x texture (bilinear at the vertex's uv) x vertex colour.
+    vec2 uvs[4];
+    std::size_t uv_count = std::min<std::size_t>(refined.uvs.size(), 4);
+    for (std::size_t set = 0; set < uv_count; ++set) uvs[set] = refined.uvs[set][v];
+    vec4 colour = refined.colours.empty() ? vec4(1.0f) : refined.colours[v];
+    const vec2 mr = scenes::metallic_roughness_at(scene, material, uvs, uv_count);
+    s.reflectance = scenes::lobe_model(scenes::base_colour_at(scene, material, uvs, uv_count, colour), mr.x, mr.y).diffuse;
+    s.emission = scenes::emission_at(scene, material, uvs, uv_count) * kPi;
+    s.shadow = 1.0f;
+    s.group = source.group;
+  }
+  for (std::size_t t = 0; t + 2 < refined.indices.size(); t += 3) {
+    vec3 a = refined.positions[refined.indices[t]], b = refined.positions[refined.indices[t + 1]],
+         c = refined.positions[refined.indices[t + 2]];
+    vec3 n = glm::cross(b - a, c - a);
+    float third_area = std::sqrt(glm::dot(n, n)) * (0.5f / 3.0f);
+    for (int k = 0; k < 3; ++k) samples[refined.indices[t + k]].area += third_area;
+  }
+  return samples;
+}
+
+}  // namespace
+
 SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples,
-                           const std::vector<scenes::Light>& lights) {
+                           const std::vector<scenes::Light>& lights, PlacementCache* cache) {
   SampledScene out;
+  // Last frame's entries of the primitives that did not change.
+  std::vector<const PlacementCache::Entry*> previous(scene.primitives.size(), nullptr);
+  if (cache) {
+    cache->begin(scene);
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p) previous[p] = cache->unchanged(p, scene.primitives[p]);
+  }
   // Choose the spacing: bisect on h for the largest sample count not above the target.
   std::vector<PrimitiveStats> stats;
-  for (const auto& p : scene.primitives)
-    stats.push_back({longest_edge(p), p.positions.size(), unique_edge_count(p), p.indices.size() / 3,
-                     scene.materials[p.material].double_sided ? 2u : 1u});
+  for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+    const scenes::Primitive& prim = scene.primitives[p];
+    const float longest = previous[p] ? previous[p]->longest : longest_edge(prim);
+    const std::size_t edges = previous[p] ? previous[p]->edges : unique_edge_count(prim);
+    stats.push_back({longest, prim.positions.size(), edges, prim.indices.size() / 3,
+                     scene.materials[prim.material].double_sided ? 2u : 1u});
+  }
   float hi = 0;
   for (const auto& s : stats) hi = std::max(hi, s.longest);
   float spacing = hi;  // n = 1 everywhere
@@ -172,38 +218,22 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
   }
   out.spacing = spacing;
 
-  // Refine each primitive and make one sample per refined vertex.
+  // Refine each primitive and make one sample per refined vertex (or copy last frame's).
   for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
     const scenes::Primitive& source = scene.primitives[p];
-    const scenes::Material& material = scene.materials[source.material];
-    scenes::Primitive refined = refine_primitive(source, split_count(stats[p].longest, spacing));
-    std::uint32_t first = static_cast<std::uint32_t>(out.samples.size());
-    out.first_sample.push_back(first);
-    out.samples.resize(first + refined.positions.size());
-    for (std::size_t v = 0; v < refined.positions.size(); ++v) {
-      Sample& s = out.samples[first + v];
-      s.position = refined.positions[v];
-      s.normal = refined.normals[v];
-      s.tangent = vec3(refined.tangents[v]);
-      s.bitangent = glm::cross(s.normal, s.tangent) * refined.tangents[v].w;
-      // Colours at the vertex: factor x texture (bilinear at the vertex's uv) x vertex colour.
-      vec2 uvs[4];
-      std::size_t uv_count = std::min<std::size_t>(refined.uvs.size(), 4);
-      for (std::size_t set = 0; set < uv_count; ++set) uvs[set] = refined.uvs[set][v];
-      vec4 colour = refined.colours.empty() ? vec4(1.0f) : refined.colours[v];
-      const vec2 mr = scenes::metallic_roughness_at(scene, material, uvs, uv_count);
-      s.reflectance = scenes::lobe_model(scenes::base_colour_at(scene, material, uvs, uv_count, colour), mr.x, mr.y).diffuse;
-      s.emission = scenes::emission_at(scene, material, uvs, uv_count) * kPi;
-      s.shadow = 1.0f;
-      s.group = source.group;
+    const int splits = split_count(stats[p].longest, spacing);
+    out.first_sample.push_back(static_cast<std::uint32_t>(out.samples.size()));
+    if (previous[p] && previous[p]->splits == splits) {
+      out.samples.insert(out.samples.end(), previous[p]->samples.begin(), previous[p]->samples.end());
+      out.primitives.push_back(previous[p]->refined);
+      cache->count_reused();
+      continue;
     }
-    for (std::size_t t = 0; t + 2 < refined.indices.size(); t += 3) {
-      vec3 a = refined.positions[refined.indices[t]], b = refined.positions[refined.indices[t + 1]],
-           c = refined.positions[refined.indices[t + 2]];
-      vec3 n = glm::cross(b - a, c - a);
-      float third_area = std::sqrt(glm::dot(n, n)) * (0.5f / 3.0f);
-      for (int k = 0; k < 3; ++k) out.samples[first + refined.indices[t + k]].area += third_area;
-    }
+    scenes::Primitive refined = refine_primitive(source, splits);
+    std::vector<Sample> samples = vertex_samples(scene, source, refined);
+    out.samples.insert(out.samples.end(), samples.begin(), samples.end());
+    if (cache)
+      cache->keep(p, {source, stats[p].longest, stats[p].edges, splits, refined, std::move(samples)});
     out.primitives.push_back(std::move(refined));
   }
 

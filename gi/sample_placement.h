@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "gi/group_dependencies.h"
+#include "gi/placement_cache.h"
 #include "gi/sample.h"
 #include "scenes/scene.h"
 
@@ -56,9 +57,11 @@ struct SampledScene {
   std::size_t subset_stride = 1;
 };
 
-// `lights` are the punctual lights to add as samples (the scene's, or the default light).
+// `lights` are the punctual lights to add as samples (the scene's, or the default light). With a
+// `cache` (gi/placement_cache.h), primitives unchanged since the cache's last frame are copied
+// from it instead of placed again, with the same bits, and the cache is updated.
 SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples,
-                           const std::vector<scenes::Light>& lights);
+                           const std::vector<scenes::Light>& lights, PlacementCache* cache = nullptr);
 
 // The scene's group table (scenes/scene.h) for the solver; every sample takes the group of its
 // primitive or light.

@@ -12,6 +12,7 @@
 #include "gi/subsurface.h"
 #include "raster/rasterizer.h"
 #include "scenes/material_textures.h"
+#include "shading/frame_coherence.h"
 #include "shading/material_model.h"
 #include "shading/projection.h"
 #include "shading/shader.h"
@@ -95,7 +96,7 @@ vec3 normalized(const vec3& v) {
 }  // namespace
 
 SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settings, ThreadPool& pool,
-                        const SceneIterationCallback& on_iteration) {
+                        const SceneIterationCallback& on_iteration, FrameCoherence* coherence) {
   SolvedScene solved;
   RenderStats& stats = solved.stats;
   gi::SampledScene& sampled = solved.sampled;
@@ -108,7 +109,9 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     lights.push_back(gi::default_light());
     stats.used_default_light = true;
   }
-  sampled = gi::place_samples(scene, settings.target_samples, lights);
+  gi::PlacementCache* cache = coherence && coherence->reuse_placement ? &coherence->placement : nullptr;
+  sampled = gi::place_samples(scene, settings.target_samples, lights, cache);
+  if (cache) stats.reused_primitives = cache->reused();
   stats.placement_seconds = seconds_since(start);
 
   // Solve.
@@ -116,7 +119,8 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   const bool subset = !sampled.solve_samples.empty();
   gi::SolveOptions solve_options = settings.solve;
   if (settings.use_groups) solve_options.dependencies = gi::group_dependencies(scene);
-  gi::HierarchicalSolver hierarchical;
+  gi::HierarchicalSolver local_solver;
+  gi::HierarchicalSolver& hierarchical = coherence ? coherence->solver : local_solver;
   // A subset solve's values gathered at every render vertex; the light samples' entries stay zero
   // (they are not drawn).
   auto gather_at_vertices = [&](std::span<const gi::SampleIrradiance> subset_irradiance) {
@@ -136,9 +140,20 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     };
   // More vertices than samples: solve the subset, then every render vertex gathers from it.
   const std::span<const gi::Sample> solve_samples = subset ? sampled.solve_samples : sampled.samples;
+  // Coherence: start from the last frame's result when it has one value per sample.
+  std::span<const gi::SampleIrradiance> initial;
+  if (coherence && coherence->last.size() == solve_samples.size() && !solve_samples.empty()) {
+    initial = coherence->last;
+    stats.warm_start = true;
+    if (coherence->iterations_per_frame > 0) solve_options.fixed_iterations = coherence->iterations_per_frame;
+  }
   gi::SolveResult solution = settings.brute_force
-                                 ? gi::solve(solve_samples, solve_options, pool, per_iteration)
-                                 : hierarchical.solve(solve_samples, solve_options, pool, per_iteration);
+                                 ? gi::solve(solve_samples, solve_options, pool, per_iteration, initial)
+                                 : hierarchical.solve(solve_samples, solve_options, pool, per_iteration, initial);
+  if (coherence) {
+    coherence->last = solution.irradiance;
+    ++coherence->frames;
+  }
   if (!subset) {
     solved.irradiance = std::move(solution.irradiance);
     stats.samples = sampled.samples.size();

@@ -30,6 +30,8 @@
 
 namespace pbgi::shading {
 
+struct FrameCoherence;
+
 struct RenderSettings {
   int width = 512;
   int height = 512;
@@ -55,6 +57,8 @@ struct RenderStats {
   int iterations = 0;
   float residual = 0;
   bool used_default_light = false;  // the scene emits no light: gi::default_light() lit it
+  bool warm_start = false;          // the solve started from the last frame's (FrameCoherence)
+  std::size_t reused_primitives = 0;  // primitives copied from the last frame's placement
   double placement_seconds = 0;
   double solve_seconds = 0;
   double raster_seconds = 0;  // rasterization and shading
@@ -78,8 +82,10 @@ struct SolvedScene {
 using SceneIterationCallback =
     std::function<void(int iteration, const gi::SampledScene& sampled, std::span<const gi::SampleIrradiance> irradiance)>;
 
+// With `coherence` (shading/frame_coherence.h), the solve continues from that state's last frame
+// and updates it; without, every call is independent (and gives the same bits as before).
 SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settings, ThreadPool& pool,
-                        const SceneIterationCallback& on_iteration = {});
+                        const SceneIterationCallback& on_iteration = {}, FrameCoherence* coherence = nullptr);
 
 // Steps 3-5: the image of `sampled` (placed from `scene`) lit by `irradiance` (one per sample).
 Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, const gi::SampledScene& sampled,

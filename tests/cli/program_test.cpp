@@ -152,10 +152,35 @@ TEST_CASE("Program: a frame rendered alone is identical to the same frame inside
   CHECK(pbgi::read_png8((dir / "seq_0000.png").string()).rgb != alone.rgb);
 }
 
+TEST_CASE("Program: --coherence sequences are the same for any thread count; the first frame is the cold one") {
+  fs::path dir = scratch("coherence");
+  const std::string scene = "'" PBGI_SOURCE_DIR "/scenes/two_rooms/two_rooms.gltf'";
+  const std::string args = " --frames 0:2 --fps 4 --width 32 --height 32 --samples 400 --quiet";
+  REQUIRE(run(scene + args + " --coherence warm --threads 1 -o one.exr --stats-json warm.jsonl", dir).exit_code == 0);
+  REQUIRE(run(scene + args + " --coherence warm --threads 3 -o three.exr", dir).exit_code == 0);
+  REQUIRE(run(scene + args + " --coherence 1 --threads 2 -o cloth.exr --stats-json cloth.jsonl", dir).exit_code == 0);
+  REQUIRE(run(scene + args + " --threads 2 -o cold.exr", dir).exit_code == 0);
+  auto image = [&](const std::string& name) { return pbgi::read_float_image((dir / name).string()).pixels; };
+  for (const char* frame : {"_0000.exr", "_0001.exr", "_0002.exr"}) {
+    CAPTURE(frame);
+    CHECK(image(std::string("one") + frame) == image(std::string("three") + frame));
+  }
+  CHECK(image("one_0000.exr") == image("cold_0000.exr"));
+  CHECK(image("cloth_0000.exr") == image("cold_0000.exr"));
+  CHECK(image("cloth_0002.exr") != image("cold_0002.exr"));  // one iteration lags behind the door
+  const std::string warm = slurp(dir / "warm.jsonl"), cloth = slurp(dir / "cloth.jsonl");
+  CHECK(warm.find("\"warm\":false,\"reused_primitives\":0}") != std::string::npos);
+  CHECK(warm.find("\"warm\":true,\"reused_primitives\":14}") != std::string::npos);
+  CHECK(cloth.find("{\"frame\":2,") != std::string::npos);
+  CHECK(cloth.find("\"iterations\":1,") != std::string::npos);
+}
+
 TEST_CASE("Program: bad sequence options are one-line errors") {
   fs::path dir = scratch("bad-sequence");
   for (const char* args : {"--frames 5:2", "--frames 1-3", "--fps 0 --frames 0:1", "-o 'x_%d_%d.png' --frames 0:1",
-                           "-o 'x_%s.png' --frames 0:1", "-o 'x_%04d.png'", "--animation walk"}) {
+                           "-o 'x_%s.png' --frames 0:1", "-o 'x_%04d.png'", "--animation walk",
+                           "--coherence 2", "--coherence cold --frames 0:1", "--coherence 0 --frames 0:1",
+                           "--coherence --frames 0:1", "--coherence 1 --iterations 2 --frames 0:1"}) {
     CAPTURE(args);
     Run r = run(std::string(args) + " --width 8 --height 8 --samples 50", dir);
     CHECK(r.exit_code == 1);

@@ -11,6 +11,7 @@
 // warm (converged) against cold, the floor that a refit tree leaves.
 //
 // Usage: coherence_bench [--frames N] [--samples N] [--threads N] [--per-frame]
+//   (1-it rms/max: mean over frames 1..N-1; w.rms/w.max: the worst frame; warm err: worst frame)
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +31,7 @@ struct Shot {
   const char* name;
   std::string path;
   float fps;
+  float start;  // seconds: frame f is at start + f / fps
 };
 
 struct Totals {
@@ -54,7 +56,7 @@ void run(const Shot& shot, int frames, std::size_t samples, bool per_frame, pbgi
                 "warm rms%", "samples");
   for (int f = 0; f < frames; ++f) {
     pbgi::scenes::SceneSelection selection;
-    selection.time = static_cast<float>(f) / shot.fps;
+    selection.time = shot.start + static_cast<float>(f) / shot.fps;
     const pbgi::scenes::Scene scene = pbgi::scenes::instantiate(asset, selection);
     const pbgi::shading::SolvedScene cold = pbgi::shading::solve_scene(scene, settings, pool);
     const pbgi::shading::SolvedScene w = pbgi::shading::solve_scene(scene, settings, pool, {}, &warm);
@@ -117,17 +119,22 @@ int main(int argc, char** argv) {
   }
   const std::string assets = PBGI_ASSETS_DIR;
   const Shot shots[] = {
-      {"CesiumMan", assets + "/khronos/CesiumMan/glTF-Binary/CesiumMan.glb", 24.0f},
-      {"BoxAnimated", assets + "/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb", 24.0f},
-      {"two_rooms", std::string(PBGI_SOURCE_DIR) + "/scenes/two_rooms/two_rooms.gltf", 12.0f},  // door 0..2 s
+      {"CesiumMan", assets + "/khronos/CesiumMan/glTF-Binary/CesiumMan.glb", 24.0f, 0.0f},
+      // From 1 s: the inner box rises out of the outer one and turns (1.25..2.5 s). Before, nested
+      // in the outer box, some poses' solves diverge (README, "Frame-to-frame coherence").
+      {"BoxAnimated", assets + "/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb", 24.0f, 1.0f},
+      {"two_rooms", std::string(PBGI_SOURCE_DIR) + "/scenes/two_rooms/two_rooms.gltf", 12.0f, 0.0f},  // door 0..2 s
   };
   pbgi::ThreadPool pool(threads);
   std::printf("coherence: %d frames per scene, %u threads; iterations and ms are means per frame; errors in %% of\n"
               "the scene's mean irradiance (1-it: mean and worst over frames 1..N-1; warm: worst)\n\n",
               frames, pool.size());
+  std::printf("%-12s %5s %7s | %6s %6s | %8s %8s %8s %7s | %7s %7s %10s | %6s %6s %6s %6s | %6s %6s\n", "",
+              "", "", "iterations", "", "solve ms", "", "", "cold/", "placement ms", "", "reused/", "1-it error %",
+              "", "", "", "warm err %", "");
   std::printf("%-12s %5s %7s | %6s %6s | %8s %8s %8s %7s | %7s %7s %10s | %6s %6s %6s %6s | %6s %6s\n", "scene",
-              "frames", "target", "it cold", "warm", "ms cold", "warm", "1-it", "speedup", "place", "reuse", "reused",
-              "1-rms", "1-max", "w-rms", "w-max", "warm rms", "max");
+              "frames", "target", "cold", "warm", "cold", "warm", "1-it", "warm", "cold", "reuse", "primitives",
+              "rms", "max", "w.rms", "w.max", "rms", "max");
   for (const Shot& shot : shots) run(shot, frames, samples, per_frame, pool);
   return 0;
 }

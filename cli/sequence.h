@@ -1,9 +1,9 @@
 // Rendering sequences: frame ranges, numbered output names, and progress reporting.
 //
 // A sequence is frames A..B inclusive at F frames per second; frame n is the scene posed at
-// time n / F seconds. Every frame is solved from scratch, so a frame rendered alone and the
-// same frame inside a sequence are bit-identical (a sharded render gives exactly the images of
-// one long render). Without a camera in the file, the default framing camera frames the scene
+// time n / F seconds. By default every frame is solved from scratch, so a frame rendered alone
+// and the same frame inside a sequence are bit-identical (a sharded render gives exactly the
+// images of one long render); --coherence (shading/frame_coherence.h) trades that for speed. Without a camera in the file, the default framing camera frames the scene
 // as posed at time 0, for stills and every frame of a sequence alike, so it never moves.
 #pragma once
 

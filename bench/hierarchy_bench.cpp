@@ -10,12 +10,14 @@
 //    speed-up over one brute-force iteration measured on the same samples (up to 100 000
 //    samples; above that brute force is estimated from its measured cost per pair).
 //
-// Usage: hierarchy_bench [--quick]   (--quick: accuracy at the default setting and speed up to
-//                                      10 000 samples)
+// Usage: hierarchy_bench [--quick] [--max-samples N]
+//   --quick: accuracy at the default setting only, and speed up to 10 000 samples;
+//   --max-samples N: speed up to N samples (default 1 000 000).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -184,7 +186,12 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false;
+  std::size_t max_samples = 1000000;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quick") == 0) quick = true, max_samples = 10000;
+    else if (std::strcmp(argv[i], "--max-samples") == 0 && i + 1 < argc) max_samples = std::strtoul(argv[++i], nullptr, 10);
+  }
   const pbgi::scenes::Scene cornell = pbgi::scenes::load_default_scene([](const std::string&) {});
   pbgi::ThreadPool pool(2);
   std::printf("accuracy: converged solves, error of the irradiance relative to the scene's mean\n");
@@ -195,7 +202,7 @@ int main(int argc, char** argv) {
   accuracy("cornell (default)", cornell, 4096, errors, pool);
   if (!quick) {
     accuracy("cornell", cornell, 16000, {pbgi::gi::HierarchyOptions{}.error}, pool);
-    for (const char* asset : {"Duck/glTF-Binary/Duck.glb", "BoxAnimated/glTF-Binary/BoxAnimated.glb"}) {
+    for (const char* asset : {"Duck/glTF-Binary/Duck.glb", "CesiumMan/glTF-Binary/CesiumMan.glb"}) {
       const std::string path = std::string(PBGI_ASSETS_DIR) + "/khronos/" + asset;
       try {
         const auto scene = pbgi::scenes::load_gltf_file(path, [](const std::string&) {});
@@ -205,6 +212,7 @@ int main(int argc, char** argv) {
       }
     }
   }
-  speed(cornell, quick ? 10000 : 1000000);
+  std::fflush(stdout);
+  speed(cornell, max_samples);
   return 0;
 }

@@ -1,5 +1,7 @@
 // tessellate_bench: how long OpenSubdiv takes on a cage: building the topology (once per cage),
-// uniform refinement of the control points, and Bfr limit tessellation at several rates.
+// uniform refinement of the control points, Bfr limit tessellation at several rates, and one
+// frame of a deforming cage (new positions, tessellation and the cage's GI maps,
+// scenes/subdivision/cage_gi_builder.h) with the cached topology against building it anew.
 // Prints the median of a few runs per figure; not a test.
 //   build/bench/tessellate_bench [CAGE.obj ...]   [../shared/assets/opensubdiv/shapes/catmark_pawn.obj]
 #include <algorithm>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scenes/subdivision/cage_gi_builder.h"
 #include "scenes/subdivision/limit_tessellation.h"
 #include "scenes/subdivision/obj_cage.h"
 
@@ -50,6 +53,33 @@ int main(int argc, char** argv) {
         const double ms = median_ms(5, [&] { triangles = sd::tessellate_limit(surface, rates).triangle_count(); });
         std::printf("  limit tessellation rate %2d: %8zu triangles  %8.3f ms  (%.1f Mtri/s)\n", rate, triangles, ms,
                     static_cast<double>(triangles) / ms * 1e-3);
+      }
+      // A deforming cage: frame f squashes it by a different factor; the topology is either
+      // the cached one (new positions only) or built again from the deformed cage.
+      sd::SubdivisionSurface cached(cage);
+      for (int level = 1; level <= 4; ++level) {
+        const int rate = 1 << level;
+        const sd::EdgeRates rates = sd::uniform_edge_rates(cached, rate);
+        int frame = 0;
+        auto deformed = [&] {
+          sd::Cage c = cage;
+          const double squash = 1.0 - 0.01 * (++frame % 16);
+          for (pbgi::dvec3& p : c.positions) p.z *= squash;
+          return c;
+        };
+        std::size_t triangles = 0, samples = 0;
+        const double reuse_ms = median_ms(5, [&] {
+          cached.set_positions(deformed().positions);
+          const sd::TessellatedMesh mesh = sd::tessellate_limit(cached, rates);
+          samples = sd::build_cage_gi(cached, mesh).samples.size();
+          triangles = mesh.triangle_count();
+        });
+        const double scratch_ms = median_ms(5, [&] {
+          const sd::SubdivisionSurface fresh(deformed());
+          sd::build_cage_gi(fresh, sd::tessellate_limit(fresh, rates));
+        });
+        std::printf("  deforming frame, level %d (rate %2d): %8zu triangles, %zu cage samples  cached topology %8.3f ms  from scratch %8.3f ms\n",
+                    level, rate, triangles, samples, reuse_ms, scratch_ms);
       }
     }
   } catch (const pbgi::InputError& e) {

@@ -16,6 +16,7 @@
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
 #include "scenes/subdivision/cage_scene.h"
+#include "scenes/subdivision/gltf_subdivision.h"
 #include "scenes/subdivision/obj_cage.h"
 #include "shading/renderer.h"
 #include "shading/sample_view.h"
@@ -139,10 +140,12 @@ int run(int argc, char** argv) {
   const int last = options.sequence ? options.last_frame : 0;
   pbgi::cli::Progress progress(last - first + 1, options.quiet || !options.sequence);
   std::optional<pbgi::scenes::Camera> framing;  // the default camera, fixed for a whole sequence
+  pbgi::scenes::subdivision::GltfSubdivision subdivision;
   if (cage) framing = cage->camera;
   for (int frame = first; frame <= last; ++frame) {
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
     pbgi::scenes::Scene scene = cage ? cage->scene : pbgi::scenes::instantiate(asset, selection);
+    if (!cage) subdivision.apply(scene);  // glTF subdivision meshes; their topology is cached across frames
     if (frame == first && scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
     pbgi::scenes::Camera camera;
     if (scene.camera) {

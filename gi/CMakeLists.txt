@@ -1,5 +1,6 @@
 # pbgi_gi: PBGI samples, their placement on a scene, and the solver. Depends on core and scenes.
 add_library(pbgi_gi
+  cage_samples.cpp
   cluster_tree.cpp
   dipole.cpp
   hierarchical_solver.cpp

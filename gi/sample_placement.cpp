@@ -62,6 +62,40 @@ std::size_t total_vertices(const std::vector<PrimitiveStats>& stats, float spaci
   return total;
 }
 
+// Reflectance, emission, shadow and group of a surface sample of `source` whose colours are read
+// at `uvs` with vertex colour `colour`.
+void set_surface(Sample& s, const scenes::Scene& scene, const scenes::Primitive& source, const vec2* uvs,
+                 std::size_t uv_count, const vec4& colour) {
+  const scenes::Material& material = scene.materials[source.material];
+  const vec2 mr = scenes::metallic_roughness_at(scene, material, uvs, uv_count);
+  s.reflectance = scenes::lobe_model(scenes::base_colour_at(scene, material, uvs, uv_count, colour), mr.x, mr.y).diffuse;
+  s.emission = scenes::emission_at(scene, material, uvs, uv_count) * kPi;
+  s.shadow = 1.0f;
+  s.group = source.group;
+}
+
+// A cage primitive's face samples (scenes/cage_gi.h), with its material's factors.
+std::vector<Sample> cage_samples(const scenes::Scene& scene, const scenes::Primitive& source) {
+  std::vector<Sample> out;
+  for (const scenes::CageGi::Sample& c : source.cage_gi->samples) {
+    Sample s;
+    s.position = c.position;
+    s.normal = c.normal;
+    s.tangent = vec3(c.tangent);
+    s.bitangent = glm::cross(s.normal, s.tangent) * c.tangent.w;
+    s.area = c.area;
+    set_surface(s, scene, source, nullptr, 0, vec4(1.0f));
+    out.push_back(s);
+  }
+  return out;
+}
+
+Sample turned_around(Sample s) {
+  s.normal = -s.normal;
+  s.bitangent = -s.bitangent;
+  return s;
+}
+
 }  // namespace
 
 scenes::Primitive refine_primitive(const scenes::Primitive& in, int n) {
@@ -155,9 +189,11 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
   SampledScene out;
   // Choose the spacing: bisect on h for the largest sample count not above the target.
   std::vector<PrimitiveStats> stats;
+  // A cage primitive is never refined and its vertices are not solved: it counts nothing.
   for (const auto& p : scene.primitives)
-    stats.push_back({longest_edge(p), p.positions.size(), unique_edge_count(p), p.indices.size() / 3,
-                     scene.materials[p.material].double_sided ? 2u : 1u});
+    stats.push_back(p.cage_gi ? PrimitiveStats{0.0f, 0, 0, 0, 1u}
+                              : PrimitiveStats{longest_edge(p), p.positions.size(), unique_edge_count(p), p.indices.size() / 3,
+                                               scene.materials[p.material].double_sided ? 2u : 1u});
   float hi = 0;
   for (const auto& s : stats) hi = std::max(hi, s.longest);
   float spacing = hi;  // n = 1 everywhere
@@ -175,7 +211,6 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
   // Refine each primitive and make one sample per refined vertex.
   for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
     const scenes::Primitive& source = scene.primitives[p];
-    const scenes::Material& material = scene.materials[source.material];
     scenes::Primitive refined = refine_primitive(source, split_count(stats[p].longest, spacing));
     std::uint32_t first = static_cast<std::uint32_t>(out.samples.size());
     out.first_sample.push_back(first);
@@ -191,11 +226,7 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
       std::size_t uv_count = std::min<std::size_t>(refined.uvs.size(), 4);
       for (std::size_t set = 0; set < uv_count; ++set) uvs[set] = refined.uvs[set][v];
       vec4 colour = refined.colours.empty() ? vec4(1.0f) : refined.colours[v];
-      const vec2 mr = scenes::metallic_roughness_at(scene, material, uvs, uv_count);
-      s.reflectance = scenes::lobe_model(scenes::base_colour_at(scene, material, uvs, uv_count, colour), mr.x, mr.y).diffuse;
-      s.emission = scenes::emission_at(scene, material, uvs, uv_count) * kPi;
-      s.shadow = 1.0f;
-      s.group = source.group;
+      set_surface(s, scene, source, uvs, uv_count, colour);
     }
     for (std::size_t t = 0; t + 2 < refined.indices.size(); t += 3) {
       vec3 a = refined.positions[refined.indices[t]], b = refined.positions[refined.indices[t + 1]],
@@ -216,12 +247,7 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
     const std::uint32_t first = out.first_sample[p];
     const std::size_t count = out.primitives[p].positions.size();
     out.back_first_sample.push_back(static_cast<std::uint32_t>(out.samples.size()));
-    for (std::size_t v = 0; v < count; ++v) {
-      Sample back = out.samples[first + v];
-      back.normal = -back.normal;
-      back.bitangent = -back.bitangent;
-      out.samples.push_back(back);
-    }
+    for (std::size_t v = 0; v < count; ++v) out.samples.push_back(turned_around(out.samples[first + v]));
   }
 
   // Punctual lights become emissive samples after the surfaces' samples.
@@ -233,21 +259,49 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
     out.samples.insert(out.samples.end(), emitters.begin(), emitters.end());
   }
 
-  // Too many vertices for the target: solve on every k-th surface sample (standing for k
+  // Too many vertices for the target, or cages: solve on every k-th surface sample (standing for k
   // samples' area), every emitting one, and the lights.
-  const std::size_t surface = out.light_sample_begin;
-  if (target_samples > 0 && surface > target_samples + target_samples / 4) {
-    const std::size_t k = (surface + target_samples - 1) / target_samples;
+  // Cage primitives' vertices never take part; their face samples follow.
+  std::vector<bool> on_cage(out.light_sample_begin, false);
+  std::size_t cage_vertices = 0;
+  for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+    if (!scene.primitives[p].cage_gi) continue;
+    const std::size_t count = out.primitives[p].positions.size();
+    for (std::uint32_t first : {out.first_sample[p], out.back_first_sample[p]})
+      if (first != kNoBackSamples) {
+        std::fill(on_cage.begin() + first, on_cage.begin() + first + count, true);
+        cage_vertices += count;
+      }
+  }
+  const std::size_t surface = out.light_sample_begin - cage_vertices;
+  const bool too_many = target_samples > 0 && surface > target_samples + target_samples / 4;
+  if (too_many || cage_vertices > 0) {
+    const std::size_t k = too_many ? (surface + target_samples - 1) / target_samples : 1;
     out.subset_stride = k;
     for (std::size_t i = 0; i < out.samples.size(); ++i) {
       const Sample& s = out.samples[i];
       const bool emits = s.emission.x > 0 || s.emission.y > 0 || s.emission.z > 0;
-      if (i >= surface || emits) {
+      if (i < out.light_sample_begin && on_cage[i]) {
+        continue;
+      } else if (i >= out.light_sample_begin || emits) {
         out.solve_samples.push_back(s);
       } else if (i % k == 0) {
         out.solve_samples.push_back(s);
         out.solve_samples.back().area *= static_cast<float>(k);
       }
+    }
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+      if (!scene.primitives[p].cage_gi) continue;
+      const std::vector<Sample> faces = cage_samples(scene, scene.primitives[p]);
+      CageCarry carry;
+      carry.primitive = p;
+      carry.first_solve = static_cast<std::uint32_t>(out.solve_samples.size());
+      out.solve_samples.insert(out.solve_samples.end(), faces.begin(), faces.end());
+      if (out.back_first_sample[p] != kNoBackSamples) {
+        carry.back_first_solve = static_cast<std::uint32_t>(out.solve_samples.size());
+        for (const Sample& s : faces) out.solve_samples.push_back(turned_around(s));
+      }
+      out.cages.push_back(carry);
     }
   }
   return out;

@@ -1,4 +1,5 @@
-// Where the samples go (issue 2's placement; proxy meshes and subdivision cages come later).
+// Where the samples go (issue 2's placement; subdivision cages, slide 18, in gi/cage_samples.h;
+// proxy meshes come later).
 //
 // Uniform remeshing: every primitive's triangles are split into n x n smaller triangles
 // (n per primitive, from the primitive's longest edge and a target spacing h), and every vertex
@@ -35,6 +36,13 @@ namespace pbgi::gi {
 
 inline constexpr std::uint32_t kNoBackSamples = 0xffffffffu;
 
+// A primitive solved on its subdivision cage's face samples (gi/cage_samples.h).
+struct CageCarry {
+  std::size_t primitive = 0;                     // index into SampledScene::primitives
+  std::uint32_t first_solve = 0;                 // its face samples in solve_samples, in CageGi order
+  std::uint32_t back_first_solve = kNoBackSamples;  // their backs, for a double-sided material
+};
+
 struct SampledScene {
   // Refined copies of the scene's primitives, in the scene's order. Vertex v of primitive p is
   // sample first_sample[p] + v. After the primitives' samples come the samples of the scene's
@@ -52,8 +60,11 @@ struct SampledScene {
   // runs on a subset instead: every k-th surface sample (area x k) plus every emissive one and
   // the lights; the render vertices then gather from the solved subset (gi::gather_at). Empty
   // when every sample takes part in the solve.
+  // Primitives with a scenes::CageGi put their cage's face samples into solve_samples instead of
+  // their vertices (gi/cage_samples.h); a scene with any has solve_samples set.
   std::vector<Sample> solve_samples;
   std::size_t subset_stride = 1;
+  std::vector<CageCarry> cages;
 };
 
 // `lights` are the punctual lights to add as samples (the scene's, or the default light).

@@ -20,6 +20,7 @@ add_library(pbgi_scenes
   group_extras.cpp
   scene.cpp
   skinning.cpp
+  subdivision_extras.cpp
   subsurface_material.cpp
   tangent_frame.cpp
   tangent_generation.cpp

@@ -185,6 +185,9 @@ class AssetReader {
         if (read_primitive(model_.meshes[m].primitives[p], where, default_material, prim))
           primitives.push_back(std::move(prim));
       }
+      // A subdivision cage (scenes/subdivision_extras.h): every primitive of the mesh.
+      const auto mark = read_subdivision_mark(model_.meshes[m].extras, file_ + ": " + indexed("meshes", m));
+      for (PrimitiveAsset& prim : primitives) prim.mesh.subdivision = mark;
       a.meshes.push_back(std::move(primitives));
     }
     read_nodes(a);

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "core/math.h"
+#include "scenes/cage_gi.h"
+#include "scenes/subdivision_extras.h"
 #include "scenes/texture.h"
 #include "scenes/texture_transform.h"
 
@@ -90,6 +92,12 @@ struct Primitive {
   std::vector<std::uint32_t> indices;  // three per triangle
   std::uint32_t material = 0;          // index into Scene::materials
   std::uint32_t group = 0;             // index into Scene::group_names (scenes/group_extras.h)
+  // Set: a tessellated subdivision surface whose GI is solved on its cage's faces and carried
+  // to these vertices (slide 18, scenes/cage_gi.h); shared, so posing copies no maps.
+  std::shared_ptr<const CageGi> cage_gi;
+  // Set: a glTF subdivision cage (mesh extras pbgi_subdivision) still to be tessellated by
+  // scenes/subdivision/gltf_subdivision.h.
+  std::optional<SubdivisionMark> subdivision;
 };
 
 struct Camera {

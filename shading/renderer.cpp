@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "gi/cage_samples.h"
 #include "gi/hierarchical_solver.h"
 #include "gi/irradiance_basis.h"
 #include "gi/light_samples.h"
@@ -119,13 +120,16 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   gi::HierarchicalSolver hierarchical;
   // A subset solve's values gathered at every render vertex; the light samples' entries stay zero
   // (they are not drawn).
+  // Cage primitives' vertices take the values carried from their face samples (gi/cage_samples.h).
   auto gather_at_vertices = [&](std::span<const gi::SampleIrradiance> subset_irradiance) {
     std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
-    std::vector<gi::SampleIrradiance> irradiance =
-        settings.brute_force
-            ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies)
-            : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
+    std::vector<gi::SampleIrradiance> irradiance;
+    if (!gi::only_cage_vertices(sampled))
+      irradiance = settings.brute_force
+                       ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies)
+                       : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
     irradiance.resize(sampled.samples.size());
+    gi::carry_cage_irradiance(sampled, subset_irradiance, irradiance);
     return irradiance;
   };
   gi::IterationCallback per_iteration;

@@ -2,6 +2,7 @@
 //
 // The pipeline, and who owns each step:
 //   1. gi/sample_placement.h  refines the scene's triangles; one sample per refined vertex;
+//                             a subdivision cage solves on its faces (gi/cage_samples.h);
 //   2. gi/hierarchical_solver.h three irradiance values per sample (W/m^2), or the brute-force
 //                             gi/solver.h when RenderSettings::brute_force is set;
 //   3. this file              the vertex stream: world position, frame, ir / pi per vertex;

@@ -15,6 +15,7 @@
 #include "scenes/default_scene.h"
 #include "scenes/gltf_loader.h"
 #include "scenes/subdivision/cage_scene.h"
+#include "scenes/subdivision/gltf_subdivision.h"
 #include "scenes/subdivision/obj_cage.h"
 #include "shading/renderer.h"
 
@@ -71,6 +72,7 @@ inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
   selection.time = g.time;
   scenes::Scene scene = g.scene.empty() ? scenes::load_default_scene(quiet, selection)
                                         : scenes::load_gltf_file(g.scene, quiet, selection);
+  scenes::subdivision::GltfSubdivision().apply(scene);  // as the program does: glTF subdivision meshes
   // As the program does: a missing camera frames the scene posed at time 0.
   scenes::Camera camera;
   if (scene.camera) {

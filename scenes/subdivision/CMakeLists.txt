@@ -13,9 +13,11 @@ target_link_libraries(pbgi_opensubdiv INTERFACE ${OSD_CPU_LIBRARY})
 
 add_library(pbgi_subdivision
   cage.cpp
+  cage_gi_builder.cpp
   cage_scene.cpp
   cage_validation.cpp
   edge_rates.cpp
+  gltf_subdivision.cpp
   limit_tessellation.cpp
   obj_cage.cpp
   subdivision_surface.cpp)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/detmath.h"
+#include "scenes/subdivision/cage_gi_builder.h"
 #include "scenes/subdivision/obj_cage.h"
 
 namespace pbgi::scenes::subdivision {
@@ -45,6 +46,26 @@ Primitive to_primitive(const TessellatedMesh& mesh, std::string name, std::uint3
   return primitive;
 }
 
+Primitive cage_area_light(const Bounds& bounds, std::vector<Material>& materials) {
+  const vec3 centre = bounds.empty ? vec3(0) : (bounds.lo + bounds.hi) * 0.5f;
+  const float r = bounds.empty ? 1.0f : std::max(glm::length(bounds.hi - bounds.lo) * 0.5f, 1e-6f);
+  const vec3 at = centre + r * vec3(-1.0f, 0.6f, 1.2f);
+  const vec3 facing = glm::normalize(centre - at);
+  const vec3 u = glm::normalize(glm::cross(vec3(0, 0, 1), facing));
+  const vec3 v = glm::cross(facing, u);  // u x v = facing: counter-clockwise seen from the front
+  Primitive light;
+  light.name = "cage area light";
+  for (const vec2& corner : {vec2(-1, -1), vec2(1, -1), vec2(1, 1), vec2(-1, 1)}) {
+    light.positions.push_back(at + 0.5f * r * (corner.x * u + corner.y * v));
+    light.normals.push_back(facing);
+    light.tangents.push_back(vec4(u, 1.0f));
+  }
+  light.indices = {0, 1, 2, 0, 2, 3};
+  light.material = static_cast<std::uint32_t>(materials.size());
+  materials.push_back(plain_material("cage area light", vec3(0.0f), 0.0f, 1.0f, vec3(6.0f)));
+  return light;
+}
+
 CageShot cage_shot(const std::string& path, float aspect, int height, const CageSceneOptions& options,
                    const WarningFn& warn) {
   const SubdivisionSurface surface(read_obj_cage_file(path, warn, options.scheme));
@@ -54,8 +75,11 @@ CageShot cage_shot(const std::string& path, float aspect, int height, const Cage
                                                    : adaptive_edge_rates(surface, shot.camera, height, options.adaptive);
   shot.scene.source = path;
   shot.scene.materials.push_back(cage_material());
-  shot.scene.primitives.push_back(
-      to_primitive(tessellate_limit(surface, rates), std::string(scheme_name(surface.cage().scheme)) + " limit surface", 0));
+  const TessellatedMesh mesh = tessellate_limit(surface, rates);
+  Primitive primitive = to_primitive(mesh, std::string(scheme_name(surface.cage().scheme)) + " limit surface", 0);
+  if (options.gi_on_cage) primitive.cage_gi = std::make_shared<const CageGi>(build_cage_gi(surface, mesh));
+  shot.scene.primitives.push_back(std::move(primitive));
+  shot.scene.primitives.push_back(cage_area_light(cage_bounds(surface.cage()), shot.scene.materials));
   return shot;
 }
 

@@ -1,10 +1,12 @@
 // A subdivision cage as a scene the renderer draws, the way `pbgi cage.obj` renders it: the limit
 // surface tessellated (adaptively for the image by default) into one scenes::Primitive with a
-// plain material, no lights (so the renderer's default light applies) and a camera framing the
-// cage (cage_framing_camera). The camera frames the cage's bounds, which contain the limit
+// plain material, lit by an area light (cage_area_light) and seen by a camera framing the cage
+// (cage_framing_camera). The camera frames the cage's bounds, which contain the limit
 // surface (it lies inside the cage's hull), so it is known before tessellating and the adaptive
 // rates are those of the camera that renders.
-// GI samples come from the renderer's usual placement on the tessellated triangles.
+// GI is solved on the cage, one sample per face, and carried to the tessellated vertices (slide
+// 18; scenes/subdivision/cage_gi_builder.h); gi_on_cage = false solves at the tessellated
+// vertices instead (the renderer's usual placement), for comparison.
 #pragma once
 
 #include <optional>
@@ -21,6 +23,7 @@ struct CageSceneOptions {
   std::optional<Scheme> scheme;  // overrides the file's (scenes/subdivision/obj_cage.h)
   int uniform_rate = 0;          // > 0: every cage edge cut into this many segments; 0: adaptive
   AdaptiveRateOptions adaptive;
+  bool gi_on_cage = true;
 };
 
 // The cage's surface: base colour 0.8 grey, dielectric, roughness 0.5 (a clay-like look; glTF's
@@ -37,6 +40,12 @@ Bounds cage_bounds(const Cage& cage);
 Camera cage_framing_camera(const Bounds& bounds, float aspect);
 
 Primitive to_primitive(const TessellatedMesh& mesh, std::string name, std::uint32_t material);
+
+// The cage scenes' light: a square emitter of side r (r = half the bounds' diagonal), its centre
+// r * (-1, 0.6, 1.2) from the bounds' centre (above, left of and behind the cage as the framing
+// camera sees it, outside its view), facing the centre; emitted radiance 6, black, single-sided.
+// Returns the primitive and appends its material to `materials`.
+Primitive cage_area_light(const Bounds& bounds, std::vector<Material>& materials);
 
 struct CageShot {
   Scene scene;

@@ -15,17 +15,18 @@ namespace {
 namespace Bfr = OpenSubdiv::Bfr;
 namespace Far = OpenSubdiv::Far;
 
-// The limit points on cage vertices and cage edges, filled by the first face that evaluates them.
+// The tessellated vertex first evaluated on each cage vertex and at each interior point of each
+// cage edge; later faces copy its position (and stencil).
 struct SharedBoundary {
-  std::vector<std::optional<dvec3>> on_vertex;        // per cage vertex
-  std::vector<std::vector<std::optional<dvec3>>> on_edge;  // per cage edge: interior points from its first end
-
-  // The position to use for a point first evaluated at `p`.
-  dvec3 share(std::optional<dvec3>& slot, const dvec3& p) {
-    if (!slot) slot = p;
-    return *slot;
-  }
+  std::vector<std::optional<std::uint32_t>> on_vertex;                // per cage vertex
+  std::vector<std::vector<std::optional<std::uint32_t>>> on_edge;     // per cage edge: interior points from its first end
 };
+
+void append_row(scenes::SparseRows& rows, const std::vector<int>& columns, const std::vector<double>& weights) {
+  for (int c : columns) rows.columns.push_back(static_cast<std::uint32_t>(c));
+  rows.weights.insert(rows.weights.end(), weights.begin(), weights.end());
+  rows.offsets.push_back(static_cast<std::uint32_t>(rows.columns.size()));
+}
 
 vec3 unit_or(const dvec3& v, const vec3& fallback) {
   const double length = glm::length(v);
@@ -67,6 +68,9 @@ TessellatedMesh tessellate_limit(const SubdivisionSurface& surface, const EdgeRa
   const Bfr::Surface<double>::PointDescriptor xyz(3);
   std::vector<double> patch_points, coords;
   std::vector<int> facets, face_rates;
+  std::vector<std::optional<std::uint32_t>*> slots;
+  std::vector<int> control, shared_columns;
+  std::vector<double> stencil, shared_weights;
   for (int f = 0; f < base.GetNumFaces(); ++f) {
     // A face without a limit surface (a hole) leaves a hole.
     if (!factory.InitVertexSurface<double>(f, &limit)) continue;
@@ -85,34 +89,49 @@ TessellatedMesh tessellate_limit(const SubdivisionSurface& surface, const EdgeRa
     facets.resize(3 * pattern.GetNumFacets());
     pattern.GetFacets(facets.data());
 
-    // Evaluate the limit surface at every point.
+    // Which boundary points an earlier face already evaluated. Boundary points come first, in
+    // order: corner i, then edge i's interior points, for each i.
+    const std::uint32_t first = static_cast<std::uint32_t>(mesh.positions.size());
+    slots.assign(pattern.GetNumCoords(), nullptr);
+    int b = 0;
+    for (int i = 0; i < n; ++i) {
+      slots[b++] = &shared.on_vertex[verts[i]];
+      const int e = edges[i];
+      const bool along = base.GetEdgeVertices(e)[0] == verts[i];
+      for (int k = 1; k < face_rates[i]; ++k) slots[b++] = &shared.on_edge[e][(along ? k : face_rates[i] - k) - 1];
+    }
+    PBGI_ASSERT(b == pattern.GetNumBoundaryCoords());
+
+    // Evaluate the limit surface at every point; a shared point keeps its first position and stencil.
     patch_points.resize(3 * limit.GetNumPatchPoints());
     limit.PreparePatchPoints(&cage.positions[0].x, xyz, patch_points.data(), xyz);
+    control.resize(limit.GetNumControlPoints());
+    limit.GetControlPointIndices(control.data());
+    stencil.resize(control.size());
     const vec3 fallback_normal = cage_face_normal(cage, verts);
-    const std::uint32_t first = static_cast<std::uint32_t>(mesh.positions.size());
     for (int c = 0; c < pattern.GetNumCoords(); ++c) {
       dvec3 p, du, dv;
       limit.Evaluate(&coords[2 * c], patch_points.data(), xyz, &p.x, &du.x, &dv.x);
       const vec3 normal = unit_or(glm::cross(du, dv), fallback_normal);
       const vec3 tangent = unit_or(du, perpendicular(normal));
-      mesh.positions.push_back(p);
+      const std::uint32_t id = first + static_cast<std::uint32_t>(c);
+      std::optional<std::uint32_t>* slot = slots[c];
+      if (slot && *slot) {
+        const std::uint32_t from = **slot;
+        mesh.positions.push_back(mesh.positions[from]);
+        const scenes::SparseRows& rows = mesh.stencils;
+        shared_columns.assign(rows.columns.begin() + rows.offsets[from], rows.columns.begin() + rows.offsets[from + 1]);
+        shared_weights.assign(rows.weights.begin() + rows.offsets[from], rows.weights.begin() + rows.offsets[from + 1]);
+        append_row(mesh.stencils, shared_columns, shared_weights);
+      } else {
+        if (slot) *slot = id;
+        mesh.positions.push_back(p);
+        limit.EvaluateStencil(&coords[2 * c], stencil.data());
+        append_row(mesh.stencils, control, stencil);
+      }
       mesh.normals.push_back(normal);
       mesh.tangents.push_back(vec4(tangent, 1.0f));
     }
-
-    // Boundary points come first, in order: corner i, then edge i's interior points, for each i.
-    int b = 0;
-    for (int i = 0; i < n; ++i) {
-      dvec3& corner = mesh.positions[first + b++];
-      corner = shared.share(shared.on_vertex[verts[i]], corner);
-      const int e = edges[i];
-      const bool along = base.GetEdgeVertices(e)[0] == verts[i];
-      for (int k = 1; k < face_rates[i]; ++k) {
-        dvec3& point = mesh.positions[first + b++];
-        point = shared.share(shared.on_edge[e][(along ? k : face_rates[i] - k) - 1], point);
-      }
-    }
-    PBGI_ASSERT(b == pattern.GetNumBoundaryCoords());
 
     for (int t = 0; t < pattern.GetNumFacets(); ++t) {
       for (int j = 0; j < 3; ++j) mesh.indices.push_back(first + static_cast<std::uint32_t>(facets[3 * t + j]));

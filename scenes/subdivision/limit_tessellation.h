@@ -13,12 +13,16 @@
 //    counter-clockwise faces); tangent = normalize(dP/du) with w = +1, so
 //    cross(normal, tangent) follows dP/dv. Where a derivative vanishes the face's own cage
 //    normal stands in.
+//  - stencils: per vertex, the weights of the cage vertices that give its limit position (Bfr's
+//    EvaluateStencil), for carrying other per-cage-vertex values the same way (scenes/cage_gi.h);
+//    a shared point copies its first face's stencil with its position.
 //  - Holes, and faces without a limit surface (boundary interpolation none), produce nothing.
 //  - Single-threaded and deterministic (see scenes/subdivision/subdivision_surface.h).
 #pragma once
 
 #include <cstdint>
 
+#include "scenes/cage_gi.h"
 #include "scenes/subdivision/edge_rates.h"
 #include "scenes/subdivision/subdivision_surface.h"
 
@@ -31,6 +35,7 @@ struct TessellatedMesh {
   std::vector<vec4> tangents;
   std::vector<std::uint32_t> indices;       // three per triangle
   std::vector<int> triangle_faces;          // the cage face of each triangle
+  scenes::SparseRows stencils;              // row per vertex, columns index cage vertices
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 

@@ -81,6 +81,11 @@ SubdivisionSurface::SubdivisionSurface(Cage cage) : cage_(std::move(cage)) {
   if (!refiner_) throw InputError(cage_.source + ": OpenSubdiv could not build the cage's topology");
 }
 
+void SubdivisionSurface::set_positions(std::vector<dvec3> positions) {
+  PBGI_ASSERT(positions.size() == cage_.positions.size());
+  cage_.positions = std::move(positions);
+}
+
 ControlMesh SubdivisionSurface::refine_uniform(int level) const {
   if (level < 0 || level > kMaxUniformLevel)
     throw InputError(cage_.source + ": subdivision level " + std::to_string(level) + " is out of range (0 to " +

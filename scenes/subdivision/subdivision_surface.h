@@ -45,6 +45,10 @@ class SubdivisionSurface {
   // outside 0..kMaxUniformLevel.
   ControlMesh refine_uniform(int level) const;
 
+  // New control point positions for the same topology (a deforming cage): the refiner is kept.
+  // PBGI_ASSERT: one per cage vertex.
+  void set_positions(std::vector<dvec3> positions);
+
  private:
   Cage cage_;
   std::shared_ptr<const OpenSubdiv::Far::TopologyRefiner> refiner_;

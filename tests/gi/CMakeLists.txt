@@ -12,3 +12,6 @@ pbgi_add_test(NAME gi_tests
     subsurface_test.cpp
     two_rooms_test.cpp
   LIBS pbgi_gi)
+
+# GI on subdivision cages needs OpenSubdiv (the cages) and the renderer (the solve).
+pbgi_add_test(NAME cage_gi_tests SOURCES cage_samples_test.cpp LIBS pbgi_shading pbgi_subdivision)

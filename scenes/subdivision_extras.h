@@ -8,7 +8,8 @@
 //    for triangles; "catmark" takes the triangles as Catmull-Clark faces (each becomes three
 //    quads), "bilinear" keeps them flat. There is no quad rebuilding from triangle pairs.
 //  - "level": 0..6, the uniform tessellation: every cage edge is cut into 2^level segments.
-//  - Both keys are optional ("loop", 2); any other key, a scheme not listed, a level that is not
+//  - Both keys are optional ("loop", 2), but the object must name one: tinygltf drops an empty
+//    object from extras, so {"pbgi_subdivision": {}} marks nothing. Any other key, a scheme not listed, a level that is not
 //    an integer in range, or a pbgi_subdivision that is not an object is an InputError naming
 //    the file and the mesh.
 //  - The primitive keeps its material (factors only: the tessellation carries no texture

@@ -55,9 +55,13 @@ TEST_CASE("glTF subdivision: the extras mark every primitive of the mesh, with d
   REQUIRE(marked.primitives[0].subdivision);
   CHECK(marked.primitives[0].subdivision->scheme == "catmark");
   CHECK(marked.primitives[0].subdivision->level == 3);
-  const scenes::Scene defaults = load("{\"pbgi_subdivision\":{}}");
-  CHECK(defaults.primitives[0].subdivision->scheme == "loop");
-  CHECK(defaults.primitives[0].subdivision->level == 2);
+  // tinygltf drops empty objects from extras, so a mark names at least one key.
+  const scenes::Scene default_scheme = load("{\"pbgi_subdivision\":{\"level\":1}}");
+  REQUIRE(default_scheme.primitives[0].subdivision);
+  CHECK(default_scheme.primitives[0].subdivision->scheme == "loop");
+  const scenes::Scene default_level = load("{\"pbgi_subdivision\":{\"scheme\":\"bilinear\"}}");
+  REQUIRE(default_level.primitives[0].subdivision);
+  CHECK(default_level.primitives[0].subdivision->level == 2);
 }
 
 TEST_CASE("glTF subdivision: bad extras are one InputError naming the file, the mesh and the key") {

@@ -16,6 +16,7 @@
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
 #include "scenes/subdivision/cage_scene.h"
+#include "scenes/subdivision/gltf_subdivision.h"
 #include "scenes/subdivision/obj_cage.h"
 #include "shading/frame_coherence.h"
 #include "shading/renderer.h"
@@ -148,10 +149,12 @@ int run(int argc, char** argv) {
     coherence.emplace();
     coherence->iterations_per_frame = options.coherence;
   }
+  pbgi::scenes::subdivision::GltfSubdivision subdivision;
   if (cage) framing = cage->camera;
   for (int frame = first; frame <= last; ++frame) {
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
     pbgi::scenes::Scene scene = cage ? cage->scene : pbgi::scenes::instantiate(asset, selection);
+    if (!cage) subdivision.apply(scene);  // glTF subdivision meshes; their topology is cached across frames
     if (frame == first && scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
     pbgi::scenes::Camera camera;
     if (scene.camera) {

@@ -130,7 +130,9 @@ int run(int argc, char** argv) {
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;
   settings.solve.damping = options.damping;
-  settings.brute_force = options.brute_force;
+  using Solver = pbgi::shading::RenderSettings::Solver;
+  settings.solver = options.solver == "brute" ? Solver::brute_force
+                    : options.solver == "hierarchy" ? Solver::hierarchy : Solver::automatic;
   if (options.hierarchy_error >= 0.0f) settings.solve.hierarchy.error = options.hierarchy_error;
   pbgi::ThreadPool pool(options.threads);
 

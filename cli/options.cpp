@@ -69,7 +69,8 @@ std::string usage_text() {
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
          "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
          "  --solver S            hierarchy: the cluster-tree solver; brute: every sample gathers from\n"
-         "                        every other, O(N^2), the reference [hierarchy]\n"
+         "                        every other, O(N^2), the reference; auto: brute below 32768 solve\n"
+         "                        samples, where it is faster, else hierarchy [auto]\n"
          "  --hierarchy-error A   largest angle (radians) a cluster may subtend and stand for its\n"
          "                        samples; smaller is slower and closer to brute force [0.2]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
@@ -131,10 +132,9 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
     else if (arg == "--damping") o.damping = parse_number<float>(arg, value(), 0.01f, 1.0f);
     else if (arg == "--solver") {
-      const std::string solver = value();
-      if (solver != "hierarchy" && solver != "brute")
-        throw InputError(arg + " " + solver + ": must be hierarchy or brute");
-      o.brute_force = solver == "brute";
+      o.solver = value();
+      if (o.solver != "auto" && o.solver != "hierarchy" && o.solver != "brute")
+        throw InputError(arg + " " + o.solver + ": must be auto, hierarchy or brute");
     }
     else if (arg == "--hierarchy-error") o.hierarchy_error = parse_number<float>(arg, value(), 0.0f, 1.0f);
     else if (arg == "--exposure") o.exposure = parse_number<float>(arg, value(), 0.0f, 1e9f);

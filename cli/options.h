@@ -35,7 +35,7 @@ struct Options {
   int max_iterations = 200;
   float tolerance = 1e-4f;
   float damping = 1.0f;
-  bool brute_force = false;         // --solver brute
+  std::string solver = "auto";      // --solver auto|hierarchy|brute
   float hierarchy_error = -1.0f;    // --hierarchy-error; < 0: gi::HierarchyOptions' default
   std::size_t samples = 4096;
   float exposure = 1.0f;

@@ -122,6 +122,11 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   if (settings.use_groups) solve_options.dependencies = gi::group_dependencies(scene);
   gi::HierarchicalSolver local_solver;
   gi::HierarchicalSolver& hierarchical = coherence ? coherence->solver : local_solver;
+  // More vertices than samples: solve the subset, then every render vertex gathers from it.
+  const std::span<const gi::Sample> solve_samples = subset ? sampled.solve_samples : sampled.samples;
+  const bool brute_force = settings.solver == RenderSettings::Solver::brute_force ||
+                           (settings.solver == RenderSettings::Solver::automatic &&
+                            solve_samples.size() < kHierarchyFromSamples);
   // A subset solve's values gathered at every render vertex; the light samples' entries stay zero
   // (they are not drawn).
   // Cage primitives' vertices take the values carried from their face samples (gi/cage_samples.h).
@@ -129,7 +134,7 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
     std::vector<gi::SampleIrradiance> irradiance;
     if (!gi::only_cage_vertices(sampled))
-      irradiance = settings.brute_force
+      irradiance = brute_force
                        ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies)
                        : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
     irradiance.resize(sampled.samples.size());
@@ -142,8 +147,6 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
       if (subset) on_iteration(iteration, sampled, gather_at_vertices(current));
       else on_iteration(iteration, sampled, current);
     };
-  // More vertices than samples: solve the subset, then every render vertex gathers from it.
-  const std::span<const gi::Sample> solve_samples = subset ? sampled.solve_samples : sampled.samples;
   // Coherence: start from the last frame's result when it has one value per sample.
   std::span<const gi::SampleIrradiance> initial;
   if (coherence && coherence->last.size() == solve_samples.size() && !solve_samples.empty()) {
@@ -151,7 +154,7 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     stats.warm_start = true;
     if (coherence->iterations_per_frame > 0) solve_options.fixed_iterations = coherence->iterations_per_frame;
   }
-  gi::SolveResult solution = settings.brute_force
+  gi::SolveResult solution = brute_force
                                  ? gi::solve(solve_samples, solve_options, pool, per_iteration, initial)
                                  : hierarchical.solve(solve_samples, solve_options, pool, per_iteration, initial);
   if (coherence) {

@@ -4,7 +4,7 @@
 //   1. gi/sample_placement.h  refines the scene's triangles; one sample per refined vertex;
 //                             a subdivision cage solves on its faces (gi/cage_samples.h);
 //   2. gi/hierarchical_solver.h three irradiance values per sample (W/m^2), or the brute-force
-//                             gi/solver.h when RenderSettings::brute_force is set;
+//                             gi/solver.h (RenderSettings::solver; automatic by sample count);
 //   3. this file              the vertex stream: world position, frame, ir / pi per vertex;
 //                             clip positions from shading/projection.h; one draw per primitive;
 //   4. raster/rasterizer.h    visibility per tile (triangle id and barycentrics per pixel);
@@ -33,14 +33,21 @@ namespace pbgi::shading {
 
 struct FrameCoherence;
 
+// Below this many solve samples the automatic choice is brute force: on this CPU code brute force
+// is faster there (one iteration at 10 000 samples: 0.3x; at 100 000 the hierarchy is 4-9x
+// faster; bench/hierarchy_bench). The choice depends only on the sample count.
+inline constexpr std::size_t kHierarchyFromSamples = 32768;
+
 struct RenderSettings {
   int width = 512;
   int height = 512;
   std::size_t target_samples = 4096;
   gi::SolveOptions solve;
-  // The O(n^2) reference solver (gi/solver.h) instead of the hierarchical one
-  // (gi/hierarchical_solver.h, accuracy set by solve.hierarchy).
-  bool brute_force = false;
+  // Which solver: the O(n^2) brute force (gi/solver.h), the hierarchical one
+  // (gi/hierarchical_solver.h, accuracy set by solve.hierarchy), or automatic: brute force below
+  // kHierarchyFromSamples solve samples, where it is faster (bench/README.md), else the hierarchy.
+  enum class Solver { automatic, hierarchy, brute_force };
+  Solver solver = Solver::automatic;
   // Apply the scene's group dependencies (slides 33-34); false (--no-groups) lets every sample
   // see every other, to measure the leaks they prevent. Replaces solve.dependencies when true.
   bool use_groups = true;

@@ -35,7 +35,8 @@ shading::RenderSettings small_settings(std::size_t samples, bool brute_force) {
   settings.width = 40;
   settings.height = 40;
   settings.target_samples = samples;
-  settings.brute_force = brute_force;
+  settings.solver = brute_force ? shading::RenderSettings::Solver::brute_force
+                                : shading::RenderSettings::Solver::hierarchy;
   return settings;
 }
 

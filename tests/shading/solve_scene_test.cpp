@@ -2,6 +2,7 @@
 // irradiance): together they are render(), and the per-iteration values end at the solution.
 #include <doctest/doctest.h>
 
+#include <cstring>
 #include <string>
 
 #include "core/thread_pool.h"
@@ -60,4 +61,24 @@ TEST_CASE("solve_scene: one callback per iteration 1..N, the last one's image is
       CHECK(r.images.back().pixels == final_image.pixels);
       CHECK(r.images.front().pixels != final_image.pixels);
     }
+}
+
+TEST_CASE("solve_scene: the automatic solver is brute force below kHierarchyFromSamples samples") {
+  const scenes::Scene scene = scenes::load_default_scene([](const std::string&) {});
+  ThreadPool pool(2);
+  auto solved_with = [&](shading::RenderSettings::Solver solver) {
+    shading::RenderSettings settings = small_settings(600);
+    settings.solver = solver;
+    return shading::solve_scene(scene, settings, pool).irradiance;
+  };
+  using Solver = shading::RenderSettings::Solver;
+  const auto automatic = solved_with(Solver::automatic);
+  REQUIRE(automatic.size() < shading::kHierarchyFromSamples);
+  const auto brute = solved_with(Solver::brute_force);
+  const auto tree = solved_with(Solver::hierarchy);
+  auto same = [](const std::vector<gi::SampleIrradiance>& a, const std::vector<gi::SampleIrradiance>& b) {
+    return std::memcmp(a.data(), b.data(), a.size() * sizeof(gi::SampleIrradiance)) == 0;
+  };
+  CHECK(same(automatic, brute));
+  CHECK_FALSE(same(automatic, tree));  // the hierarchy's far field differs in the last bits
 }

@@ -39,7 +39,7 @@ std::uint32_t normal_bin(const vec3& n) {
 std::uint64_t segment_of(std::uint64_t key) { return key >> kMortonBits; }
 std::uint32_t group_of_key(std::uint64_t key) { return static_cast<std::uint32_t>(key >> (kMortonBits + 4)); }
 
-// sin(angle(a) + angle(b)) for angles in [0, 90] degrees given by their sines; 1 when the sum
+// The sine of angle(a) + angle(b) for angles in [0, 90] degrees given by their sines; 1 when the sum
 // reaches 90 degrees.
 float add_cone_angles(float cos_a, float sin_a, float sin_b) {
   if (cos_a <= 0.0f || sin_b >= 1.0f) return 1.0f;

@@ -37,13 +37,18 @@ std::vector<PacketRange> leaf_packets(const ClusterTree& tree) {
   return packets;
 }
 
+// Gathers (unscaled) for one packet: sums[l] for receiver samples[index(packet.first + l)],
+// whose index lands in receiver_index[l].
 template <class Index>
-void load_packet(const PacketRange& packet, std::span<const Sample> samples, Index index,
-                 Sample (&packet_samples)[kPacketSize], std::size_t (&packet_index)[kPacketSize]) {
+void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
+                      const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],
+                      std::size_t (&receiver_index)[kPacketSize]) {
+  Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {
-    packet_index[l] = index(packet.first + l);
-    packet_samples[l] = samples[packet_index[l]];
+    receiver_index[l] = index(packet.first + l);
+    receivers[l] = samples[receiver_index[l]];
   }
+  emitters.gather_packet(std::span<const Sample>(receivers, packet.count), sums);
 }
 
 // 1 / max(1, net form-factor sum) per receiver (gi/solver.h "Net form-factor sums"), through the tree.
@@ -54,13 +59,10 @@ std::vector<float> net_sum_scales(std::span<const Sample> receivers, const std::
   std::vector<float> scale(n, 1.0f);
   emitters.set_unit_radiance();
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
-    Sample packet_samples[kPacketSize];
-    std::size_t packet_index[kPacketSize];
-    load_packet(packets[p], receivers, index, packet_samples, packet_index);
-    const std::size_t count = packets[p].count;
     SampleIrradiance sums[kPacketSize];
-    emitters.gather_packet(std::span<const Sample>(packet_samples, count), sums);
-    for (std::size_t l = 0; l < count; ++l) {
+    std::size_t packet_index[kPacketSize];
+    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index);
+    for (std::size_t l = 0; l < packets[p].count; ++l) {
       const float form_factor_sum = received_along_normal(sums[l]).x;
       if (form_factor_sum > 1.0f) scale[packet_index[l]] = 1.0f / form_factor_sum;
     }
@@ -98,13 +100,10 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
       n, packets.size(), options, pool, on_iteration, initial,
       [&](std::span<const SampleIrradiance> current) { emitters.set_radiance(current); },
       [&](std::size_t p, auto&& store) {
-        Sample packet_samples[kPacketSize];
-        std::size_t packet_index[kPacketSize];
-        load_packet(packets[p], samples, tree_index, packet_samples, packet_index);
-        const std::size_t count = packets[p].count;
         SampleIrradiance gathered[kPacketSize];
-        emitters.gather_packet(std::span<const Sample>(packet_samples, count), gathered);
-        for (std::size_t l = 0; l < count; ++l) {
+        std::size_t packet_index[kPacketSize];
+        gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index);
+        for (std::size_t l = 0; l < packets[p].count; ++l) {
           const std::size_t i = packet_index[l];
           if (scale[i] != 1.0f)
             for (int k = 0; k < 3; ++k) gathered[l].ir[k] *= scale[i];
@@ -129,14 +128,15 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   const std::vector<float> scale = net_sum_scales(receivers, packets, identity, emitters, pool);
   emitters.set_radiance(solved);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
-    Sample packet_samples[kPacketSize];
+    SampleIrradiance gathered[kPacketSize];
     std::size_t packet_index[kPacketSize];
-    load_packet(packets[p], receivers, identity, packet_samples, packet_index);
-    const std::size_t count = packets[p].count;
-    emitters.gather_packet(std::span<const Sample>(packet_samples, count), &out[packets[p].first]);
-    for (std::size_t l = 0; l < count; ++l)
-      if (scale[packet_index[l]] != 1.0f)
-        for (int k = 0; k < 3; ++k) out[packet_index[l]].ir[k] *= scale[packet_index[l]];
+    gather_packet_at(packets[p], receivers, identity, emitters, gathered, packet_index);
+    for (std::size_t l = 0; l < packets[p].count; ++l) {
+      const std::size_t i = packet_index[l];
+      out[i] = gathered[l];
+      if (scale[i] != 1.0f)
+        for (int k = 0; k < 3; ++k) out[i].ir[k] *= scale[i];
+    }
   });
   return out;
 }

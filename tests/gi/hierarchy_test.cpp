@@ -107,6 +107,25 @@ TEST_CASE("Hierarchy: group dependencies weight whole subtrees exactly as brute 
   CHECK(e.rms < 0.02);
 }
 
+TEST_CASE("Hierarchy: gather_at other receivers matches brute force's gather_at") {
+  const std::vector<Sample> samples = cornell_samples(800);
+  std::vector<Sample> receivers = cornell_samples(1500);  // a finer placement of the same scene
+  receivers.resize(receivers.size() / 2);
+  ThreadPool pool(2);
+  SolveOptions options;
+  options.fixed_iterations = 3;
+  const SolveResult solved = solve(samples, options, pool);
+  const std::vector<SampleIrradiance> brute = gather_at(receivers, samples, solved.irradiance, pool);
+  for (float error : {0.0f, HierarchyOptions{}.error}) {
+    CAPTURE(error);
+    options.hierarchy.error = error;
+    HierarchicalSolver solver;
+    solver.solve(samples, options, pool);  // builds the tree gather_at uses
+    const Error e = error_against(brute, solver.gather_at(receivers, samples, solved.irradiance, options, pool));
+    CHECK(e.rms < (error == 0.0f ? 1e-6 : 0.01));
+  }
+}
+
 TEST_CASE("Hierarchy: the same bits for any thread count and either kernel build") {
   const std::vector<Sample> samples = cornell_samples(1500);
   SolveOptions options;

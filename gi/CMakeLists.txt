@@ -5,8 +5,12 @@ add_library(pbgi_gi
   hierarchical_solver.cpp
   hierarchy.cpp
   light_samples.cpp
+  proxy_mesh.cpp
+  proxy_placement.cpp
+  proxy_upsampling.cpp
   sample_placement.cpp
   solver.cpp
   subsurface.cpp
 )
-target_link_libraries(pbgi_gi PUBLIC pbgi_core pbgi_scenes)
+find_package(meshoptimizer REQUIRED)  # Debian's libmeshoptimizer-dev: proxy meshes (gi/proxy_mesh.h)
+target_link_libraries(pbgi_gi PUBLIC pbgi_core pbgi_scenes PRIVATE meshoptimizer::meshoptimizer)

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "gi/group_dependencies.h"
@@ -34,6 +35,8 @@
 namespace pbgi::gi {
 
 inline constexpr std::uint32_t kNoBackSamples = 0xffffffffu;
+
+struct ProxyScene;  // gi/proxy_placement.h
 
 struct SampledScene {
   // Refined copies of the scene's primitives, in the scene's order. Vertex v of primitive p is
@@ -54,6 +57,9 @@ struct SampledScene {
   // when every sample takes part in the solve.
   std::vector<Sample> solve_samples;
   std::size_t subset_stride = 1;
+  // Set by gi::place_proxy_samples: solve_samples are the proxy meshes' vertices, and render
+  // vertices take their values by up-sampling (gi/proxy_placement.h) instead of gather_at.
+  std::shared_ptr<const ProxyScene> proxy;
 };
 
 // `lights` are the punctual lights to add as samples (the scene's, or the default light).

@@ -12,12 +12,14 @@ add_custom_command(
 
 add_library(pbgi_scenes
   animation.cpp
+  area_light.cpp
   default_scene.cpp
   gltf_accessor.cpp
   gltf_asset.cpp
   gltf_instance.cpp
   gltf_loader.cpp
   group_extras.cpp
+  pbgi_extras.cpp
   scene.cpp
   skinning.cpp
   subsurface_material.cpp

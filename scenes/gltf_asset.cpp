@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "scenes/gltf_accessor.h"
+#include "scenes/pbgi_extras.h"
 #include "scenes/subsurface_material.h"
 #include "scenes/tangent_frame.h"
 #include "scenes/tangent_generation.h"
@@ -167,6 +168,7 @@ class AssetReader {
     for (std::size_t m = 0; m < model_.materials.size(); ++m) {
       a.materials.push_back(convert_material(model_.materials[m]));
       a.materials.back().subsurface = read_subsurface(model_.materials[m], file_ + ": " + indexed("materials", m));
+      read_pbgi_extras(model_.materials[m], a.materials.back(), file_ + ": " + indexed("materials", m));
       const Material& mat = a.materials.back();
       for (const TextureRef* ref : {&mat.base_colour_texture, &mat.emissive_texture, &mat.metallic_roughness_texture,
                                     &mat.normal_texture, &mat.occlusion_texture})

@@ -66,6 +66,12 @@ struct Material {
   float alpha_cutoff = 0.5f;
   float base_alpha = 1.0f;  // baseColorFactor's alpha
   std::optional<Subsurface> subsurface;  // set: translucent (gi/subsurface.h)
+  // extras.pbgi_per_pixel (scenes/pbgi_extras.h): irradiance gathered at every pixel from the
+  // sample cloud instead of interpolated from the vertices (slide 19).
+  bool per_pixel_gi = false;
+  // extras.pbgi_proxy_ratio in (0, 1]: the proxy ratio of meshes with this material when proxy
+  // meshes are on (gi/proxy_placement.h); 0: the --proxy-ratio.
+  float proxy_ratio = 0.0f;
 };
 
 // A material from its factors alone (no textures), for code and tests that build scenes.

@@ -7,6 +7,8 @@ pbgi_add_test(NAME gi_tests
     furnace_test.cpp
     group_solver_test.cpp
     light_samples_test.cpp
+    normal_map_test.cpp
+    proxy_test.cpp
     shadow_test.cpp
     solver_test.cpp
     subsurface_test.cpp

@@ -13,6 +13,7 @@
 #include "raster/rasterizer.h"
 #include "scenes/material_textures.h"
 #include "shading/material_model.h"
+#include "shading/per_pixel_gi.h"
 #include "shading/projection.h"
 #include "shading/shader.h"
 
@@ -34,6 +35,7 @@ struct VertexStream {
   std::vector<vec3> subsurface, back_subsurface;      // the fourth colour: dipole exitance M_o, W/m^2
   std::vector<std::uint32_t> indices;             // global vertex ids, three per triangle
   std::vector<std::uint32_t> triangle_material;
+  std::vector<std::uint32_t> triangle_group;  // the primitive's group, for per-pixel gathers
   std::vector<vec4> clip;
   std::size_t uv_sets = 0;             // the most any primitive has (at most kMaxUvSets)
   std::vector<vec2> uvs[4];            // per set, zero where a primitive lacks the set
@@ -53,6 +55,7 @@ VertexStream build_stream(const gi::SampledScene& sampled, std::span<const gi::S
     s.tangents.insert(s.tangents.end(), prim.tangents.begin(), prim.tangents.end());
     for (std::uint32_t index : prim.indices) s.indices.push_back(base + index);
     s.triangle_material.insert(s.triangle_material.end(), prim.indices.size() / 3, prim.material);
+    s.triangle_group.insert(s.triangle_group.end(), prim.indices.size() / 3, prim.group);
     s.uv_sets = std::max(s.uv_sets, std::min(prim.uvs.size(), kMaxUvSets));
   }
   // Texture coordinates and colours, padded so every vertex has every set.
@@ -92,6 +95,57 @@ vec3 normalized(const vec3& v) {
   return len2 > 0 ? v / std::sqrt(len2) : v;
 }
 
+std::size_t pixel_index(const raster::TileView& tile, int x, int y, int width) {
+  return static_cast<std::size_t>(tile.y0 + y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(tile.x0 + x);
+}
+
+// A fragment's surface point and shading frame, interpolated from the vertex stream.
+SurfaceFrame surface_at(const VertexStream& stream, const raster::Fragment& f, vec3& position) {
+  const std::uint32_t* v = &stream.indices[3 * static_cast<std::size_t>(f.triangle)];
+  auto lerp3 = [&](const std::vector<vec3>& a) { return a[v[0]] * f.b[0] + a[v[1]] * f.b[1] + a[v[2]] * f.b[2]; };
+  position = lerp3(stream.positions);
+  vec3 normal = normalized(lerp3(stream.normals));
+  vec4 t4 = stream.tangents[v[0]] * f.b[0] + stream.tangents[v[1]] * f.b[1] + stream.tangents[v[2]] * f.b[2];
+  float handedness = stream.tangents[v[0]].w < 0 ? -1.0f : 1.0f;
+  if (!f.front_facing) normal = -normal;  // the back of a double-sided surface
+  SurfaceFrame frame;
+  frame.normal = normal;
+  frame.tangent = normalized(vec3(t4) - normal * glm::dot(normal, vec3(t4)));
+  frame.bitangent = glm::cross(normal, frame.tangent) * handedness;
+  return frame;
+}
+
+// Per-pixel GI (shading/per_pixel_gi.h): a visibility pass records a receiver at every visible
+// pixel of a flagged material, then they gather from every sample. Empty when nothing is flagged.
+PixelGather per_pixel_pass(const scenes::Scene& scene, const gi::SampledScene& sampled,
+                           std::span<const gi::SampleIrradiance> irradiance, const VertexStream& stream,
+                           std::span<const raster::DrawCall> draws, const RenderSettings& settings, ThreadPool& pool) {
+  bool any = false;
+  for (const auto& prim : sampled.primitives) any = any || scene.materials[prim.material].per_pixel_gi;
+  if (!settings.per_pixel || !any) return {};
+  const std::size_t count = static_cast<std::size_t>(settings.width) * static_cast<std::size_t>(settings.height);
+  std::vector<gi::Sample> receivers(count);
+  std::vector<std::uint8_t> wanted(count, 0);
+  rasterize(draws, settings, pool, [&](const raster::TileView& tile, unsigned) {
+    for (int y = 0; y < tile.height; ++y)
+      for (int x = 0; x < tile.width; ++x) {
+        const raster::Fragment& f = tile.fragments[y * tile.stride + x];
+        if (f.triangle == raster::kNoTriangle || !scene.materials[stream.triangle_material[f.triangle]].per_pixel_gi)
+          continue;
+        const std::size_t p = pixel_index(tile, x, y, settings.width);
+        gi::Sample& r = receivers[p];
+        const SurfaceFrame frame = surface_at(stream, f, r.position);
+        r.normal = frame.normal;
+        r.tangent = frame.tangent;
+        r.bitangent = frame.bitangent;  // with the tangent's handedness, as the vertex samples
+        r.group = stream.triangle_group[f.triangle];
+        wanted[p] = 1;
+      }
+  });
+  const gi::GroupDependencies dependencies = settings.use_groups ? gi::group_dependencies(scene) : gi::GroupDependencies{};
+  return gather_per_pixel(receivers, wanted, sampled.samples, irradiance, dependencies, pool);
+}
+
 }  // namespace
 
 SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settings, ThreadPool& pool,
@@ -108,7 +162,9 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     lights.push_back(gi::default_light());
     stats.used_default_light = true;
   }
-  sampled = gi::place_samples(scene, settings.target_samples, lights);
+  sampled = settings.proxy_ratio > 0
+                ? gi::place_proxy_samples(scene, settings.proxy_ratio, lights, pool, settings.proxy_cache.get())
+                : gi::place_samples(scene, settings.target_samples, lights);
   stats.placement_seconds = seconds_since(start);
 
   // Solve.
@@ -120,6 +176,7 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   // A subset solve's values gathered at every render vertex; the light samples' entries stay zero
   // (they are not drawn).
   auto gather_at_vertices = [&](std::span<const gi::SampleIrradiance> subset_irradiance) {
+    if (sampled.proxy) return gi::upsample_to_vertices(sampled, subset_irradiance);  // proxy meshes
     std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
     std::vector<gi::SampleIrradiance> irradiance =
         settings.brute_force
@@ -211,6 +268,9 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
   for (const auto& m : scene.materials)
     materials.push_back(settings.light_only ? shading_material(vec3(1.0f), 0.0f, 1.0f) : shading_material(m));
 
+  // Per-pixel GI: find the flagged materials' visible points, then gather at them.
+  const PixelGather pixels = per_pixel_pass(scene, sampled, irradiance, stream, draws, settings, pool);
+
   // Rasterize and shade each tile.
   Image image(settings.width, settings.height);
   const vec3 ic = flat_irradiance_coefficients();
@@ -224,21 +284,15 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
           continue;
         }
         const std::uint32_t* v = &stream.indices[3 * static_cast<std::size_t>(f.triangle)];
-        auto lerp3 = [&](const std::vector<vec3>& a) { return a[v[0]] * f.b[0] + a[v[1]] * f.b[1] + a[v[2]] * f.b[2]; };
-        vec3 position = lerp3(stream.positions);
-        vec3 normal = normalized(lerp3(stream.normals));
-        vec4 t4 = stream.tangents[v[0]] * f.b[0] + stream.tangents[v[1]] * f.b[1] + stream.tangents[v[2]] * f.b[2];
-        float handedness = stream.tangents[v[0]].w < 0 ? -1.0f : 1.0f;
-        if (!f.front_facing) normal = -normal;  // the back of a double-sided surface
-        SurfaceFrame frame;
-        frame.normal = normal;
-        frame.tangent = normalized(vec3(t4) - normal * glm::dot(normal, vec3(t4)));
-        frame.bitangent = glm::cross(normal, frame.tangent) * handedness;
-        // The back of a double-sided surface shows its back samples' light.
+        vec3 position;
+        const SurfaceFrame frame = surface_at(stream, f, position);
+        // The back of a double-sided surface shows its back samples' light; per-pixel GI its own.
         const std::vector<gi::SampleIrradiance>& side = f.front_facing ? stream.irradiance : stream.back_irradiance;
         vec3 ir[3];
+        const std::uint32_t slot = pixels.slot.empty() ? kNotGathered : pixels.slot[pixel_index(tile, x, y, settings.width)];
         for (int k = 0; k < 3; ++k)
-          ir[k] = side[v[0]].ir[k] * f.b[0] + side[v[1]].ir[k] * f.b[1] + side[v[2]].ir[k] * f.b[2];
+          ir[k] = slot != kNotGathered ? pixels.irradiance[slot].ir[k]
+                                       : side[v[0]].ir[k] * f.b[0] + side[v[1]].ir[k] * f.b[1] + side[v[2]].ir[k] * f.b[2];
         vec3 view = projection.orthographic ? -projection.forward : normalized(projection.eye - position);
         const std::uint32_t material = stream.triangle_material[f.triangle];
         const scenes::Material& m = scene.materials[material];

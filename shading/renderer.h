@@ -18,11 +18,13 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "core/image.h"
 #include "core/thread_pool.h"
+#include "gi/proxy_placement.h"
 #include "gi/sample_placement.h"
 #include "gi/solver.h"
 #include "raster/rasterizer.h"
@@ -47,6 +49,16 @@ struct RenderSettings {
   // texture colour, no emission), keeping normal maps, occlusion and alpha masks, so a pixel
   // shows the irradiance it receives / pi.
   bool light_only = false;
+  // Proxy meshes (slide 36, gi/proxy_placement.h): > 0 solves at the vertices of proxies keeping
+  // about this fraction of each mesh's triangles and up-samples to the unrefined render meshes;
+  // target_samples is then not used. 0: uniform refinement (gi/sample_placement.h).
+  float proxy_ratio = 0.0f;
+  // Keeps proxies and up-sampling data between frames (may be null: rebuilt every frame).
+  std::shared_ptr<gi::ProxyCache> proxy_cache;
+  // Per-pixel GI (slide 19) for materials with extras.pbgi_per_pixel; false (--no-per-pixel)
+  // interpolates vertex values everywhere. Costs a second rasterization and one brute-force
+  // gather over every sample per such pixel (README "Per-pixel GI").
+  bool per_pixel = true;
 };
 
 struct RenderStats {

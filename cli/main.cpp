@@ -11,6 +11,7 @@
 #include "cli/sequence.h"
 #include "core/error.h"
 #include "core/fp_environment.h"
+#include "scenes/area_light.h"
 #include "core/image_io.h"
 #include "core/thread_pool.h"
 #include "scenes/default_scene.h"
@@ -122,6 +123,9 @@ int run(int argc, char** argv) {
   settings.exposure = options.exposure;
   settings.light_only = options.view == pbgi::cli::View::Irradiance;
   settings.use_groups = options.use_groups;
+  settings.proxy_ratio = options.proxy_ratio;
+  settings.per_pixel = options.per_pixel;
+  if (options.proxy_ratio > 0) settings.proxy_cache = std::make_shared<pbgi::gi::ProxyCache>();  // kept across frames
   settings.solve.fixed_iterations = options.iterations;
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;
@@ -161,6 +165,7 @@ int run(int argc, char** argv) {
       }
       camera = *framing;
     }
+    if (options.area_light) pbgi::scenes::add_area_light(scene, camera);
     pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool);
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");

@@ -72,6 +72,12 @@ std::string usage_text() {
          "  --subdiv-rate N       cut every cage edge into N segments, 1..64 [adaptive]\n"
          "  --subdiv-pixels P     adaptive: cut cage edges into segments of about P pixels [4]\n"
          "  --no-groups           ignore the scene's group dependencies: every sample sees every other\n"
+         "  --proxy-ratio R       solve GI at the vertices of proxy meshes keeping about R (0.0001..1)\n"
+         "                        of each mesh's triangles (meshoptimizer), up-sampled to the\n"
+         "                        unrefined render meshes; --samples is then not used [off]\n"
+         "  --no-per-pixel        interpolate vertex GI on materials flagged extras.pbgi_per_pixel\n"
+         "  --area-light          add an emitting square above the camera facing the scene\n"
+         "                        (scenes/area_light.h), e.g. to light an asset that has no light\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -134,6 +140,9 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--subdiv-rate") o.subdiv_rate = parse_number<int>(arg, value(), 1, 64);
     else if (arg == "--subdiv-pixels") o.subdiv_pixels = parse_number<float>(arg, value(), 0.25f, 10000.0f);
     else if (arg == "--no-groups") o.use_groups = false;
+    else if (arg == "--proxy-ratio") o.proxy_ratio = parse_number<float>(arg, value(), 0.0001f, 1.0f);
+    else if (arg == "--no-per-pixel") o.per_pixel = false;
+    else if (arg == "--area-light") o.area_light = true;
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {

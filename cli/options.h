@@ -46,6 +46,9 @@ struct Options {
   int subdiv_rate = 0;              // --subdiv-rate: segments per cage edge; 0: adaptive
   float subdiv_pixels = 4.0f;       // --subdiv-pixels: adaptive target segment length on screen
   bool use_groups = true;           // --no-groups: ignore the scene's group dependencies
+  float proxy_ratio = 0.0f;         // --proxy-ratio; 0: off (shading::RenderSettings::proxy_ratio)
+  bool per_pixel = true;            // --no-per-pixel: vertex GI on flagged materials too
+  bool area_light = false;          // --area-light: scenes::add_area_light
   bool help = false;
 };
 

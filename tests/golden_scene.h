@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/thread_pool.h"
+#include "scenes/area_light.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_loader.h"
 #include "scenes/subdivision/cage_scene.h"
@@ -26,7 +27,12 @@ struct GoldenScene {
   int width = 0, height = 0;
   std::size_t samples = 0;
   float time = 0.0f;  // seconds into the file's first animation (optional sixth column)
-  bool use_groups = true;  // false: "no-groups" in the optional seventh column (--no-groups)
+  // Options after the time, any of: "no-groups" (--no-groups), "no-per-pixel" (--no-per-pixel),
+  // "proxy=R" (--proxy-ratio R), "area-light" (--area-light).
+  bool use_groups = true;
+  bool per_pixel = true;
+  float proxy_ratio = 0.0f;
+  bool area_light = false;
 };
 
 inline std::vector<GoldenScene> read_golden_manifest(const std::string& source_dir) {
@@ -42,10 +48,12 @@ inline std::vector<GoldenScene> read_golden_manifest(const std::string& source_d
     fields >> g.name >> g.scene >> g.width >> g.height >> g.samples;
     if (!fields) throw InputError(path + ": malformed line: " + line);
     if (!(fields >> g.time)) g.time = 0.0f;
-    std::string option;
-    if (fields >> option) {
-      if (option != "no-groups") throw InputError(path + ": unknown option '" + option + "' in line: " + line);
-      g.use_groups = false;
+    for (std::string option; fields >> option;) {
+      if (option == "no-groups") g.use_groups = false;
+      else if (option == "no-per-pixel") g.per_pixel = false;
+      else if (option == "area-light") g.area_light = true;
+      else if (option.rfind("proxy=", 0) == 0) g.proxy_ratio = std::stof(option.substr(6));
+      else throw InputError(path + ": unknown option '" + option + "' in line: " + line);
     }
     g.scene = g.scene == "-" ? "" : source_dir + "/" + g.scene;
     out.push_back(g);
@@ -60,6 +68,8 @@ inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
   settings.height = g.height;
   settings.target_samples = g.samples;
   settings.use_groups = g.use_groups;
+  settings.per_pixel = g.per_pixel;
+  settings.proxy_ratio = g.proxy_ratio;
   ThreadPool pool(threads);
   float aspect = static_cast<float>(g.width) / static_cast<float>(g.height);
   // As the program does: an OBJ subdivision cage, tessellated for its own framing camera.
@@ -81,6 +91,7 @@ inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
     scenes::Scene rest = g.scene.empty() ? scenes::load_default_scene(quiet, at_zero) : scenes::load_gltf_file(g.scene, quiet, at_zero);
     camera = scenes::framing_camera(rest.bounds(), aspect);
   }
+  if (g.area_light) scenes::add_area_light(scene, camera);
   return shading::render(scene, camera, settings, pool).image;
 }
 

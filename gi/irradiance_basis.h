@@ -46,7 +46,10 @@ inline const vec3 kBasisReflections[3] = {
 
 // Coefficients c_k such that E(d) ~= c_1 ir_1 + c_2 ir_2 + c_3 ir_3 for the unit tangent-space
 // direction normal_ts (the talk's VtoICmap, computed instead of looked up). A flat normal (0,0,1)
-// gives (1/3, 1/3, 1/3): the average.
+// gives (1/3, 1/3, 1/3): the average. For unit normals with z >= 0, c_k lies in [-2/3, 0.745] (the top: the length of (2/3, 0, 1/3)),
+// so a texture decoded as the slide does (tex * 2 - 1/3, range [-1/3, 5/3]) could not hold it
+// below -1/3; the closed form needs no table. Error against a direct gather along tilted
+// normals in a real scene: tests/gi/normal_map_test.cpp.
 inline vec3 irradiance_coefficients(vec3 normal_ts) {
   const float third = 1.0f / 3.0f;
   const float two_thirds = 2.0f / 3.0f;

@@ -21,3 +21,9 @@ target_link_libraries(subsurface_bench PRIVATE pbgi_gi pbgi_core)
 add_executable(tessellate_bench tessellate_bench.cpp)
 target_compile_definitions(tessellate_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(tessellate_bench PRIVATE pbgi_subdivision)
+
+# proxy_bench: proxy meshes' GI error and solve time against GI on every render vertex, and the
+# cost of per-pixel GI per pixel (README "Proxy meshes and per-pixel GI").
+add_executable(proxy_bench proxy_bench.cpp)
+target_compile_definitions(proxy_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(proxy_bench PRIVATE pbgi_shading pbgi_subdivision)

@@ -1,9 +1,9 @@
-"""Shared by the scene generators (cornell/, translucent/): quads to a glTF mesh in one buffer.
+"""Shared by the scene generators (cornell/, translucent/, per_pixel_floor/): quads to a glTF mesh in one buffer.
 
 Each quad becomes two triangles (0,1,2), (0,2,3) with the flat normal of its first triangle and a
 tangent along its first edge, so it must be wound counter-clockwise seen from its front.
 """
-import base64, struct
+import base64, json, struct
 
 from vec3 import cross, dot, normalize, sub  # noqa: F401  (scenes/vec3.py; re-exported for the generators)
 
@@ -52,3 +52,32 @@ class GltfWriter:
     def buffers(self):
         return [{"byteLength": len(self.buffer),
                  "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(self.buffer)).decode()}]
+
+
+def material(name, rgb, emission=None, strength=1.0, extras=None):
+    """A rough dielectric glTF material; emissive with KHR_materials_emissive_strength if `emission`."""
+    m = {"name": name, "pbrMetallicRoughness": {"baseColorFactor": rgb + [1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}}
+    if emission:
+        m["emissiveFactor"] = emission
+        m["extensions"] = {"KHR_materials_emissive_strength": {"emissiveStrength": strength}}
+    if extras: m["extras"] = extras
+    return m
+
+
+def write_gltf(path, generator, writer, materials, cameras):
+    """One scene of every node of `writer`, emissive strength declared as used."""
+    gltf = {
+        "asset": {"version": "2.0", "generator": generator},
+        "extensionsUsed": ["KHR_materials_emissive_strength"],
+        "scene": 0,
+        "scenes": [{"nodes": list(range(len(writer.nodes)))}],
+        "nodes": writer.nodes,
+        "cameras": cameras,
+        "meshes": writer.meshes,
+        "materials": materials,
+        "accessors": writer.accessors,
+        "bufferViews": writer.buffer_views,
+        "buffers": writer.buffers(),
+    }
+    with open(path, "w") as f:
+        json.dump(gltf, f, indent=1)

@@ -6,25 +6,16 @@ it was made. Units are metres. The floor's material has extras.pbgi_per_pixel (s
 light's pool on it is much smaller than the floor's sample spacing, so vertex interpolation draws
 it as a coarse, blocky patch, and per-pixel GI as a round pool (pbgi --no-per-pixel shows the first).
 """
-import json, os, sys
+import os, sys
 
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from gltf_writer import GltfWriter  # noqa: E402
+from gltf_writer import GltfWriter, material, write_gltf  # noqa: E402
 
 FLOOR = 2.0          # half size of the floor square, in x and z
 LIGHT_HEIGHT = 0.15  # of the emitting square above the floor
 LIGHT_SIZE = 0.08    # its half size
 BLOCK = (0.35, 0.0, 0.1, 0.12)  # a red block beside the light: centre x, z, half size, height
-
-
-def material(name, rgb, emission=None, strength=1.0, extras=None):
-    m = {"name": name, "pbrMetallicRoughness": {"baseColorFactor": rgb + [1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}}
-    if emission:
-        m["emissiveFactor"] = emission
-        m["extensions"] = {"KHR_materials_emissive_strength": {"emissiveStrength": strength}}
-    if extras: m["extras"] = extras
-    return m
 
 
 def box(cx, cz, h, height):
@@ -55,18 +46,5 @@ writer.add_mesh("light", [[(x, y, z), (x + d, y, z), (x + d, y, z + d), (x, y, z
 writer.nodes.append({"name": "camera", "camera": 0, "translation": [0.0, 0.9, 0.75],
                      "rotation": [-0.4226183, 0.0, 0.0, 0.9063078]})
 
-gltf = {
-    "asset": {"version": "2.0", "generator": "scenes/per_pixel_floor/make_floor_gltf.py"},
-    "extensionsUsed": ["KHR_materials_emissive_strength"],
-    "scene": 0,
-    "scenes": [{"nodes": list(range(len(writer.nodes)))}],
-    "nodes": writer.nodes,
-    "cameras": [{"name": "above", "type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.05}}],
-    "meshes": writer.meshes,
-    "materials": materials,
-    "accessors": writer.accessors,
-    "bufferViews": writer.buffer_views,
-    "buffers": writer.buffers(),
-}
-with open("per_pixel_floor.gltf", "w") as f:
-    json.dump(gltf, f, indent=1)
+write_gltf("per_pixel_floor.gltf", "scenes/per_pixel_floor/make_floor_gltf.py", writer, materials,
+           [{"name": "above", "type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.05}}])

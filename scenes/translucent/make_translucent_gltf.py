@@ -6,11 +6,11 @@ how it was made. Units are metres. Quads are wound counter-clockwise seen from t
 points to (../gltf_writer.py makes them triangles with flat normals); the slabs' thin side faces are
 split into squares so that sample placement spends few samples on them.
 """
-import json, os, sys
+import os, sys
 
 sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from gltf_writer import GltfWriter  # noqa: E402
+from gltf_writer import GltfWriter, material, write_gltf  # noqa: E402
 
 THICKNESS = 0.06   # of both slabs, along z
 SIZE = 0.8         # slab width and height
@@ -57,17 +57,6 @@ def square(centre, u, v):
 
 writer = GltfWriter()
 add_mesh, nodes = writer.add_mesh, writer.nodes
-
-
-def material(name, rgb, emission=None, strength=1.0, extras=None):
-    m = {"name": name, "pbrMetallicRoughness": {"baseColorFactor": rgb + [1.0], "metallicFactor": 0.0, "roughnessFactor": 1.0}}
-    if emission:
-        m["emissiveFactor"] = emission
-        m["extensions"] = {"KHR_materials_emissive_strength": {"emissiveStrength": strength}}
-    if extras: m["extras"] = extras
-    return m
-
-
 materials = [
     material("wax", BASE, extras={"pbgi_subsurface": {"mean_free_path": MEAN_FREE_PATH, "albedo": ALBEDO, "ior": 1.3}}),
     material("plaster", BASE),
@@ -84,18 +73,5 @@ add_mesh("fill_light", square((0.0, 1.2, 1.5), (0.5, 0, 0), (0, -0.156, 0.125)),
 # The camera: at (0, 0, 3) looking along -z (the glTF camera's own direction) at the unlit sides.
 nodes.append({"name": "camera", "camera": 0, "translation": [0.0, 0.0, 3.0]})
 
-gltf = {
-    "asset": {"version": "2.0", "generator": "scenes/translucent/make_translucent_gltf.py"},
-    "extensionsUsed": ["KHR_materials_emissive_strength"],
-    "scene": 0,
-    "scenes": [{"nodes": list(range(len(nodes)))}],
-    "nodes": nodes,
-    "cameras": [{"name": "front", "type": "perspective", "perspective": {"yfov": 0.65, "znear": 0.05}}],
-    "meshes": writer.meshes,
-    "materials": materials,
-    "accessors": writer.accessors,
-    "bufferViews": writer.buffer_views,
-    "buffers": writer.buffers(),
-}
-with open("translucent_slabs.gltf", "w") as f:
-    json.dump(gltf, f, indent=1)
+write_gltf("translucent_slabs.gltf", "scenes/translucent/make_translucent_gltf.py", writer, materials,
+           [{"name": "front", "type": "perspective", "perspective": {"yfov": 0.65, "znear": 0.05}}])

@@ -23,11 +23,15 @@ TEST_CASE("Options: defaults render the built-in scene to render.png") {
   CHECK(o.width == 512);
   CHECK(o.iterations == 0);
   CHECK(o.use_groups);
+  CHECK(o.proxy_ratio == 0.0f);
+  CHECK(o.per_pixel);
+  CHECK(!o.area_light);
 }
 
 TEST_CASE("Options: values are parsed") {
   cli::Options o = parse({"scene.glb", "-o", "x.exr", "--width", "640", "--height", "480", "--threads", "3",
-                          "--iterations", "6", "--samples", "9000", "--exposure", "0.5", "--no-groups"});
+                          "--iterations", "6", "--samples", "9000", "--exposure", "0.5", "--no-groups",
+                          "--proxy-ratio", "0.25", "--no-per-pixel", "--area-light"});
   CHECK(o.scene == "scene.glb");
   CHECK(o.output == "x.exr");
   CHECK(o.width == 640);
@@ -37,6 +41,9 @@ TEST_CASE("Options: values are parsed") {
   CHECK(o.samples == 9000);
   CHECK(o.exposure == 0.5f);
   CHECK(!o.use_groups);
+  CHECK(o.proxy_ratio == 0.25f);
+  CHECK(!o.per_pixel);
+  CHECK(o.area_light);
 }
 
 TEST_CASE("Options: bad input is rejected with a message naming the option") {
@@ -49,4 +56,6 @@ TEST_CASE("Options: bad input is rejected with a message naming the option") {
   CHECK_THROWS_WITH_AS(parse({"a.gltf", "b.gltf"}), doctest::Contains("only one scene"), InputError);
   CHECK_THROWS_WITH_AS(parse({"--width", "16384", "--height", "16384"}), doctest::Contains("more than"), InputError);
   CHECK_THROWS_AS(parse({"--iterations", "0"}), InputError);
+  CHECK_THROWS_WITH_AS(parse({"--proxy-ratio", "0"}), doctest::Contains("--proxy-ratio 0"), InputError);
+  CHECK_THROWS_WITH_AS(parse({"--proxy-ratio", "2"}), doctest::Contains("--proxy-ratio 2"), InputError);
 }

@@ -4,6 +4,8 @@
 #include <functional>
 #include <string>
 
+#include "scenes/gltf_loader.h"
+
 #include "core/error.h"
 
 namespace pbgi::scenes::test {
@@ -33,6 +35,12 @@ inline std::string triangle_gltf(const std::string& positions_b64 = kTrianglePos
          "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}],"
          "\"buffers\":[{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64," +
          positions_b64 + "\"}]}";
+}
+
+// The first material of a one-triangle file `file` whose materials array is `materials`.
+inline Material load_first_material(const std::string& materials, const std::string& file) {
+  const std::string text = triangle_gltf(kTrianglePositions, "\"materials\":[" + materials + "],");
+  return load_gltf_text(text, file, "", [](const std::string&) {}).materials.at(0);
 }
 
 }  // namespace pbgi::scenes::test

@@ -11,15 +11,10 @@
 
 using namespace pbgi;
 using scenes::test::error_of;
-using scenes::test::triangle_gltf;
 
 namespace {
 
-// The first material of a one-triangle file whose materials array is `materials`.
-scenes::Material load_material(const std::string& materials) {
-  const std::string text = triangle_gltf(scenes::test::kTrianglePositions, "\"materials\":[" + materials + "],");
-  return scenes::load_gltf_text(text, "slab.gltf", "", [](const std::string&) {}).materials.at(0);
-}
+scenes::Material load_material(const std::string& materials) { return scenes::test::load_first_material(materials, "slab.gltf"); }
 
 std::string load_error(const std::string& materials) {
   return error_of([&] { load_material(materials); });

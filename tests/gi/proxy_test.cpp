@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -132,49 +133,52 @@ TEST_CASE("Up-sampling: re-oriented values equal a gather in the new frame (slid
     }
 }
 
-// The Duck lit by the default light, GI on every render vertex (the reference) against GI on a
-// proxy at a quarter of the triangles, up-sampled.
+// The Duck lit by the default light: GI on every render vertex (the reference, solved once)
+// against GI on proxies, up-sampled; area-weighted relative RMS of the three values.
 struct DuckGi {
   double relative_rms = 0;
   std::size_t proxy_samples = 0, render_samples = 0;
 };
 
-DuckGi duck_proxy_error(float ratio) {
+std::vector<DuckGi> duck_proxy_errors(std::initializer_list<float> ratios) {
   ThreadPool pool(2);
   const scenes::Scene scene =
       scenes::load_gltf_file(PBGI_SOURCE_DIR "/../shared/assets/khronos/Duck/glTF-Binary/Duck.glb", ignore, {});
   const std::vector<scenes::Light> lights = {default_light()};
   SolveOptions options;
-  // Reference: every render vertex is a sample.
   const SampledScene direct = place_samples(scene, 0, lights);
   HierarchicalSolver solver;
   const std::vector<SampleIrradiance> reference = solver.solve(direct.samples, options, pool).irradiance;
-  // Proxy: solve at the proxy's vertices, up-sample.
-  const SampledScene proxied = place_proxy_samples(scene, ratio, lights, pool);
-  HierarchicalSolver proxy_solver;
-  const std::vector<SampleIrradiance> up =
-      upsample_to_vertices(proxied, proxy_solver.solve(proxied.solve_samples, options, pool).irradiance);
-  REQUIRE(up.size() == reference.size());
-  double err = 0, norm = 0;
-  for (std::size_t i = 0; i < direct.light_sample_begin; ++i)
-    for (int k = 0; k < 3; ++k) {
-      const vec3 d = up[i].ir[k] - reference[i].ir[k];
-      err += glm::dot(d, d) * direct.samples[i].area;
-      norm += glm::dot(reference[i].ir[k], reference[i].ir[k]) * direct.samples[i].area;
-    }
-  return {std::sqrt(err / norm), proxied.solve_samples.size() - lights.size() * kSamplesPerLight,
-          direct.light_sample_begin};
+  std::vector<DuckGi> out;
+  for (float ratio : ratios) {
+    const SampledScene proxied = place_proxy_samples(scene, ratio, lights, pool);
+    HierarchicalSolver proxy_solver;
+    const std::vector<SampleIrradiance> up =
+        upsample_to_vertices(proxied, proxy_solver.solve(proxied.solve_samples, options, pool).irradiance);
+    REQUIRE(up.size() == reference.size());
+    double err = 0, norm = 0;
+    for (std::size_t i = 0; i < direct.light_sample_begin; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const vec3 d = up[i].ir[k] - reference[i].ir[k];
+        err += glm::dot(d, d) * direct.samples[i].area;
+        norm += glm::dot(reference[i].ir[k], reference[i].ir[k]) * direct.samples[i].area;
+      }
+    out.push_back({std::sqrt(err / norm), proxied.solve_samples.size() - lights.size() * kSamplesPerLight,
+                   direct.light_sample_begin});
+  }
+  return out;
 }
 
-// Measured (bench/proxy_bench): relative RMS 0.071 at ratio 0.5 and 0.29 at ratio 0.05.
-TEST_CASE("Proxy placement: the Duck's GI error grows as the proxy gets coarser, 7% at half the triangles") {
-  const DuckGi half = duck_proxy_error(0.5f), coarse = duck_proxy_error(0.05f);
-  MESSAGE("Duck: ratio 0.5: " << half.proxy_samples << " proxy samples for " << half.render_samples
-                              << " render vertices, relative RMS " << half.relative_rms << "; ratio 0.05: "
-                              << coarse.proxy_samples << " samples, " << coarse.relative_rms);
-  CHECK(half.proxy_samples < half.render_samples / 2);
-  CHECK(half.relative_rms < 0.09);
-  CHECK(coarse.relative_rms > half.relative_rms);
+// Measured (bench/proxy_bench): relative RMS 0.12 at ratio 0.25 and 0.29 at ratio 0.05.
+TEST_CASE("Proxy placement: the Duck's GI error grows as the proxy gets coarser, 12% at a quarter of the triangles") {
+  const std::vector<DuckGi> gi = duck_proxy_errors({0.25f, 0.05f});
+  const DuckGi &quarter = gi[0], &coarse = gi[1];
+  MESSAGE("Duck: ratio 0.25: " << quarter.proxy_samples << " proxy samples for " << quarter.render_samples
+                               << " render vertices, relative RMS " << quarter.relative_rms << "; ratio 0.05: "
+                               << coarse.proxy_samples << " samples, " << coarse.relative_rms);
+  CHECK(quarter.proxy_samples < quarter.render_samples / 4);
+  CHECK(quarter.relative_rms < 0.16);
+  CHECK(coarse.relative_rms > quarter.relative_rms);
   CHECK(coarse.relative_rms < 0.35);
 }
 

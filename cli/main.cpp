@@ -11,9 +11,10 @@
 #include "cli/sequence.h"
 #include "core/error.h"
 #include "core/fp_environment.h"
-#include "scenes/area_light.h"
 #include "core/image_io.h"
 #include "core/thread_pool.h"
+#include "gi/proxy_placement.h"
+#include "scenes/area_light.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
 #include "scenes/subdivision/cage_scene.h"
@@ -125,7 +126,6 @@ int run(int argc, char** argv) {
   settings.use_groups = options.use_groups;
   settings.proxy_ratio = options.proxy_ratio;
   settings.per_pixel = options.per_pixel;
-  if (options.proxy_ratio > 0) settings.proxy_cache = std::make_shared<pbgi::gi::ProxyCache>();  // kept across frames
   settings.solve.fixed_iterations = options.iterations;
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;
@@ -133,6 +133,15 @@ int run(int argc, char** argv) {
   settings.brute_force = options.brute_force;
   if (options.hierarchy_error >= 0.0f) settings.solve.hierarchy.error = options.hierarchy_error;
   pbgi::ThreadPool pool(options.threads);
+  if (options.proxy_ratio > 0) {
+    // Proxies and up-sampling data from the scene posed at time 0, whatever the frame, kept for
+    // every frame: a frame rendered alone equals the same frame of a sequence.
+    settings.proxy_cache = std::make_shared<pbgi::gi::ProxyCache>();
+    pbgi::scenes::SceneSelection at_zero = selection;
+    at_zero.time = 0.0f;
+    const pbgi::scenes::Scene rest = cage ? cage->scene : pbgi::scenes::instantiate(asset, at_zero);
+    pbgi::gi::place_proxy_samples(rest, options.proxy_ratio, {}, pool, settings.proxy_cache.get());
+  }
 
   std::FILE* stats = nullptr;
   if (!options.stats_json.empty()) {

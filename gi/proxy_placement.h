@@ -14,6 +14,8 @@
 //  - Caching: a ProxyCache keeps each mesh's proxy and up-sampling data by topology (the index
 //    buffer and vertex count) and ratio, built from the first pose it sees; later frames of a
 //    deforming mesh reuse them, and only the proxy samples' positions and frames are re-read.
+//    The program fills its cache from the scene posed at time 0 before the first frame, so a
+//    frame rendered alone equals the same frame of a sequence.
 #pragma once
 
 #include <cstdint>

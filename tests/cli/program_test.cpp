@@ -152,6 +152,15 @@ TEST_CASE("Program: a frame rendered alone is identical to the same frame inside
   CHECK(pbgi::read_png8((dir / "seq_0000.png").string()).rgb != alone.rgb);
 }
 
+TEST_CASE("Program: with proxy meshes too, a frame rendered alone is identical to the same frame of a sequence") {
+  fs::path dir = scratch("alone-proxy");
+  const std::string scene = "'" PBGI_SOURCE_DIR "/../shared/assets/khronos/CesiumMan/glTF-Binary/CesiumMan.glb'";
+  const std::string common = " --width 32 --height 32 --proxy-ratio 0.25 --quiet";
+  REQUIRE(run(scene + " --frames 0:1 --fps 1 -o seq.png" + common, dir).exit_code == 0);
+  REQUIRE(run(scene + " --time 1 -o alone.png" + common, dir).exit_code == 0);
+  CHECK(pbgi::read_png8((dir / "seq_0001.png").string()).rgb == pbgi::read_png8((dir / "alone.png").string()).rgb);
+}
+
 TEST_CASE("Program: bad sequence options are one-line errors") {
   fs::path dir = scratch("bad-sequence");
   for (const char* args : {"--frames 5:2", "--frames 1-3", "--fps 0 --frames 0:1", "-o 'x_%d_%d.png' --frames 0:1",

@@ -1,14 +1,16 @@
 // One frame from a scene: place samples, solve PBGI, rasterize in tiles, shade every pixel.
 //
 // The pipeline, and who owns each step:
-//   1. gi/sample_placement.h  refines the scene's triangles; one sample per refined vertex;
+//   1. gi/sample_placement.h  refines the scene's triangles; one sample per refined vertex (or
+//                             gi/proxy_placement.h: samples on proxies, RenderSettings::proxy_ratio);
 //   2. gi/hierarchical_solver.h three irradiance values per sample (W/m^2), or the brute-force
 //                             gi/solver.h when RenderSettings::brute_force is set;
 //   3. this file              the vertex stream: world position, frame, ir / pi per vertex;
 //                             clip positions from shading/projection.h; one draw per primitive;
 //   4. raster/rasterizer.h    visibility per tile (triangle id and barycentrics per pixel);
-//   5. shading/shader.h       per pixel: interpolate the vertex stream, the talk's shader,
-//                             plus the material's emitted radiance; background black.
+//   5. shading/shader.h       per pixel: interpolate the vertex stream (or, for materials
+//                             flagged per pixel, gather at the pixel: shading/per_pixel_gi.h),
+//                             the talk's shader, plus the material's emitted radiance; background black.
 // render() runs all five; steps 1-2 (solve_scene) and 3-5 (shade_scene) are also callable alone,
 // so an image can be made from any per-sample irradiance (after each iteration, say) without
 // placing the samples again.

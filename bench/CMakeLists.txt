@@ -28,3 +28,9 @@ add_executable(coherence_bench coherence_bench.cpp)
 target_link_libraries(coherence_bench PRIVATE pbgi_shading pbgi_core)
 target_compile_definitions(coherence_bench PRIVATE PBGI_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets"
                                                    PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# proxy_bench: proxy meshes' GI error and solve time against GI on every render vertex, and the
+# cost of per-pixel GI per pixel (README "Proxy meshes and per-pixel GI").
+add_executable(proxy_bench proxy_bench.cpp)
+target_compile_definitions(proxy_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(proxy_bench PRIVATE pbgi_shading pbgi_subdivision)

@@ -13,6 +13,8 @@
 #include "core/fp_environment.h"
 #include "core/image_io.h"
 #include "core/thread_pool.h"
+#include "gi/proxy_placement.h"
+#include "scenes/area_light.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
 #include "scenes/subdivision/cage_scene.h"
@@ -126,6 +128,8 @@ int run(int argc, char** argv) {
   settings.exposure = options.exposure;
   settings.light_only = options.view == pbgi::cli::View::Irradiance;
   settings.use_groups = options.use_groups;
+  settings.proxy_ratio = options.proxy_ratio;
+  settings.per_pixel = options.per_pixel;
   settings.solve.fixed_iterations = options.iterations;
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;
@@ -135,6 +139,15 @@ int run(int argc, char** argv) {
                     : options.solver == "hierarchy" ? Solver::hierarchy : Solver::automatic;
   if (options.hierarchy_error >= 0.0f) settings.solve.hierarchy.error = options.hierarchy_error;
   pbgi::ThreadPool pool(options.threads);
+  if (options.proxy_ratio > 0) {
+    // Proxies and up-sampling data from the scene posed at time 0, whatever the frame, kept for
+    // every frame: a frame rendered alone equals the same frame of a sequence.
+    settings.proxy_cache = std::make_shared<pbgi::gi::ProxyCache>();
+    pbgi::scenes::SceneSelection at_zero = selection;
+    at_zero.time = 0.0f;
+    const pbgi::scenes::Scene rest = cage ? cage->scene : pbgi::scenes::instantiate(asset, at_zero);
+    pbgi::gi::place_proxy_samples(rest, options.proxy_ratio, {}, pool, settings.proxy_cache.get());
+  }
 
   std::FILE* stats = nullptr;
   if (!options.stats_json.empty()) {
@@ -175,6 +188,7 @@ int run(int argc, char** argv) {
       }
       camera = *framing;
     }
+    if (options.area_light) pbgi::scenes::add_area_light(scene, camera);
     pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");

@@ -26,6 +26,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "gi/group_dependencies.h"
@@ -43,6 +44,7 @@ struct CageCarry {
   std::uint32_t first_solve = 0;                 // its face samples in solve_samples, in CageGi order
   std::uint32_t back_first_solve = kNoBackSamples;  // their backs, for a double-sided material
 };
+struct ProxyScene;  // gi/proxy_placement.h
 
 struct SampledScene {
   // Refined copies of the scene's primitives, in the scene's order. Vertex v of primitive p is
@@ -66,6 +68,9 @@ struct SampledScene {
   std::vector<Sample> solve_samples;
   std::size_t subset_stride = 1;
   std::vector<CageCarry> cages;
+  // Set by gi::place_proxy_samples: solve_samples are the proxy meshes' vertices, and render
+  // vertices take their values by up-sampling (gi/proxy_placement.h) instead of gather_at.
+  std::shared_ptr<const ProxyScene> proxy;
 };
 
 // `lights` are the punctual lights to add as samples (the scene's, or the default light). With a

@@ -2,14 +2,16 @@
 //
 // The pipeline, and who owns each step:
 //   1. gi/sample_placement.h  refines the scene's triangles; one sample per refined vertex;
-//                             a subdivision cage solves on its faces (gi/cage_samples.h);
+//                             a subdivision cage solves on its faces (gi/cage_samples.h); or
+//                             gi/proxy_placement.h: samples on proxies (RenderSettings::proxy_ratio);
 //   2. gi/hierarchical_solver.h three irradiance values per sample (W/m^2), or the brute-force
 //                             gi/solver.h (RenderSettings::solver; automatic by sample count);
 //   3. this file              the vertex stream: world position, frame, ir / pi per vertex;
 //                             clip positions from shading/projection.h; one draw per primitive;
 //   4. raster/rasterizer.h    visibility per tile (triangle id and barycentrics per pixel);
-//   5. shading/shader.h       per pixel: interpolate the vertex stream, the talk's shader,
-//                             plus the material's emitted radiance; background black.
+//   5. shading/shader.h       per pixel: interpolate the vertex stream (or, for materials
+//                             flagged per pixel, gather at the pixel: shading/per_pixel_gi.h),
+//                             the talk's shader, plus the material's emitted radiance; background black.
 // render() runs all five; steps 1-2 (solve_scene) and 3-5 (shade_scene) are also callable alone,
 // so an image can be made from any per-sample irradiance (after each iteration, say) without
 // placing the samples again.
@@ -19,11 +21,13 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "core/image.h"
 #include "core/thread_pool.h"
+#include "gi/proxy_placement.h"
 #include "gi/sample_placement.h"
 #include "gi/solver.h"
 #include "raster/rasterizer.h"
@@ -57,6 +61,16 @@ struct RenderSettings {
   // texture colour, no emission), keeping normal maps, occlusion and alpha masks, so a pixel
   // shows the irradiance it receives / pi.
   bool light_only = false;
+  // Proxy meshes (slide 36, gi/proxy_placement.h): > 0 solves at the vertices of proxies keeping
+  // about this fraction of each mesh's triangles and up-samples to the unrefined render meshes;
+  // target_samples is then not used. 0: uniform refinement (gi/sample_placement.h).
+  float proxy_ratio = 0.0f;
+  // Keeps proxies and up-sampling data between frames (may be null: rebuilt every frame).
+  std::shared_ptr<gi::ProxyCache> proxy_cache;
+  // Per-pixel GI (slide 19) for materials with extras.pbgi_per_pixel; false (--no-per-pixel)
+  // interpolates vertex values everywhere. Costs a second rasterization and one brute-force
+  // gather over every sample per such pixel (README "Per-pixel GI").
+  bool per_pixel = true;
 };
 
 struct RenderStats {

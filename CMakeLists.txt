@@ -24,7 +24,7 @@ endif()
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 foreach(flags_var CMAKE_CXX_FLAGS CMAKE_C_FLAGS CMAKE_CXX_FLAGS_RELEASE CMAKE_CXX_FLAGS_DEBUG
                   CMAKE_CXX_FLAGS_RELWITHDEBINFO)
-  if("${${flags_var}}" MATCHES "fast-math|-O[f]ast|ffp-contract=(fast|on)")
+  if("${${flags_var}}" MATCHES "f[a]st-math|-O[f]ast|ffp-contract=(f[a]st|on)")
     message(FATAL_ERROR "${flags_var}='${${flags_var}}' breaks bit-identical images")
   endif()
 endforeach()

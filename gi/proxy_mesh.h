@@ -19,7 +19,8 @@
 //    and ldexpf (exact); the amd64 build contains no FMA instructions (objdump). Its collapse
 //    order is a counting sort on the top bits of each collapse's float error, stable in edge
 //    order, so the same input bits give the same proxy. Caveat: Debian builds the arm64 library with GCC's default
-//    contraction (-ffp-contract=fast), which may fuse products there (see README "Proxy meshes").
+//    contraction (fused multiply-adds), and there it picks other collapses: measured, README
+//    "Determinism: what is guaranteed".
 //  - Proxy vertex areas: sum over adjacent proxy triangles of area / 3 (pbgi.md section 1).
 #pragma once
 

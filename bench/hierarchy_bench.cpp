@@ -109,9 +109,8 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
       pbgi::gi::SolveOptions options;
       options.fixed_iterations = 1;
       pbgi::gi::HierarchicalSolver solver;
-      double t0 = now_seconds();
       solver.solve(samples, options, pool);  // builds the tree (and warms up)
-      const double first = now_seconds() - t0;
+      double t0 = 0;
       std::vector<double> iteration_ms, refit_ms;
       const int repeats = n <= 100000 ? 5 : 2;
       // Each later solve refits the tree; a two-iteration solve minus a one-iteration solve
@@ -137,7 +136,6 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
       pbgi::gi::ClusterTree fresh;
       fresh.build(samples, 1);
       const double build_ms = 1e3 * (now_seconds() - t0);
-      (void)first;
 
       // Interactions per receiver, counted on one thread
       pbgi::gi::HierarchicalEmitters emitters(solver.tree(), samples, options.hierarchy, options.dependencies);

@@ -44,6 +44,7 @@ endif()
 
 enable_testing()
 
+add_subdirectory(third_party/meshoptimizer)  # built here with our flags: see its CMakeLists.txt
 add_subdirectory(core)
 add_subdirectory(scenes)
 add_subdirectory(scenes/subdivision)

@@ -14,5 +14,6 @@ add_library(pbgi_gi
   solver.cpp
   subsurface.cpp
 )
-find_package(meshoptimizer REQUIRED)  # Debian's libmeshoptimizer-dev: proxy meshes (gi/proxy_mesh.h)
-target_link_libraries(pbgi_gi PUBLIC pbgi_core pbgi_scenes PRIVATE meshoptimizer::meshoptimizer)
+# meshoptimizer's simplifier (proxy meshes, gi/proxy_mesh.h) is built from source in
+# third_party/meshoptimizer, with the project's floating-point flags.
+target_link_libraries(pbgi_gi PUBLIC pbgi_core pbgi_scenes PRIVATE pbgi_meshoptimizer)

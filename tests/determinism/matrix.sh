@@ -37,7 +37,7 @@ if [ "$mode" = full ]; then
   if ! dpkg --print-foreign-architectures | grep -qx arm64; then
     dpkg --add-architecture arm64
   fi
-  for p in g++-aarch64-linux-gnu qemu-user libtinygltf-dev:arm64 libosd-dev:arm64 libmeshoptimizer-dev:arm64; do
+  for p in g++-aarch64-linux-gnu qemu-user libtinygltf-dev:arm64 libosd-dev:arm64; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need="$need $p"
   done
 fi

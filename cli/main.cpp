@@ -203,9 +203,9 @@ int run(int argc, char** argv) {
       const auto& s = result.stats;
       std::fprintf(stderr,
                    "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
-                   "solve=%.3fs raster=%.3fs\n",
+                   "bounded=%zu solve=%.3fs raster=%.3fs\n",
                    scene.source.c_str(), output.c_str(), options.width, options.height, pool.size(), s.samples,
-                   s.triangles, s.iterations, s.residual, s.solve_seconds, s.raster_seconds);
+                   s.triangles, s.iterations, s.residual, s.bounded_rows, s.solve_seconds, s.raster_seconds);
     }
   }
   progress.finish();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "gi/gather_scaling.h"
 #include "gi/hierarchy.h"
 #include "gi/jacobi.h"
 
@@ -51,23 +52,35 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
   emitters.gather_packet(std::span<const Sample>(receivers, packet.count), sums);
 }
 
-// 1 / max(1, net form-factor sum) per receiver (gi/solver.h "Net form-factor sums"), through the tree.
+// Net form-factor sums and absolute row sums per receiver, and the direct light of the receivers
+// whose bounce the bound scales (gi/gather_scaling.h), through the tree. Leaves the emitters'
+// radiance undefined.
 template <class Index>
-std::vector<float> net_sum_scales(std::span<const Sample> receivers, const std::vector<PacketRange>& packets,
-                                  Index index, HierarchicalEmitters& emitters, ThreadPool& pool) {
-  const std::size_t n = receivers.size();
-  std::vector<float> scale(n, 1.0f);
+GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const std::vector<PacketRange>& packets,
+                                     Index index, HierarchicalEmitters& emitters, std::size_t emitter_count,
+                                     bool bound_row_sums, ThreadPool& pool) {
+  GatherScaling scaling(receivers.size(), bound_row_sums);
   emitters.set_unit_radiance();
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance sums[kPacketSize];
     std::size_t packet_index[kPacketSize];
     gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index);
-    for (std::size_t l = 0; l < packets[p].count; ++l) {
-      const float form_factor_sum = received_along_normal(sums[l]).x;
-      if (form_factor_sum > 1.0f) scale[packet_index[l]] = 1.0f / form_factor_sum;
-    }
+    for (std::size_t l = 0; l < packets[p].count; ++l) scaling.measure(packet_index[l], sums[l]);
   });
-  return scale;
+  // Direct light: the gather of B+ = E, B- = 0, which R = 0 gives. A lane's result does not
+  // depend on the other lanes of its packet, so the bounded receivers make their own packets
+  const std::vector<std::size_t>& bounded = scaling.collect_bounded();
+  if (bounded.empty()) return scaling;
+  emitters.set_radiance(std::vector<SampleIrradiance>(emitter_count));
+  const std::vector<PacketRange> direct_packets = fixed_packets(bounded.size());
+  auto bounded_index = [&](std::size_t k) { return bounded[k]; };
+  pool.parallel_for(direct_packets.size(), [&](std::size_t p, unsigned) {
+    SampleIrradiance direct[kPacketSize];
+    std::size_t packet_index[kPacketSize];
+    gather_packet_at(direct_packets[p], receivers, bounded_index, emitters, direct, packet_index);
+    for (std::size_t l = 0; l < direct_packets[p].count; ++l) scaling.set_direct(direct_packets[p].first + l, direct[l]);
+  });
+  return scaling;
 }
 
 }  // namespace
@@ -94,7 +107,8 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   const std::vector<std::uint32_t>& order = tree_.order();
   auto tree_index = [&](std::size_t k) { return static_cast<std::size_t>(order[k]); };
   const std::vector<PacketRange> packets = leaf_packets(tree_);
-  const std::vector<float> scale = net_sum_scales(samples, packets, tree_index, emitters, pool);
+  const GatherScaling scaling =
+      measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool);
 
   SolveResult result = jacobi_solve(
       n, packets.size(), options, pool, on_iteration, initial,
@@ -104,12 +118,11 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
         std::size_t packet_index[kPacketSize];
         gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index);
         for (std::size_t l = 0; l < packets[p].count; ++l) {
-          const std::size_t i = packet_index[l];
-          if (scale[i] != 1.0f)
-            for (int k = 0; k < 3; ++k) gathered[l].ir[k] *= scale[i];
-          store(i, gathered[l]);
+          scaling.apply(packet_index[l], gathered[l]);
+          store(packet_index[l], gathered[l]);
         }
       });
+  result.stats.bounded_rows = scaling.bounded_count();
   result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -125,7 +138,8 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   HierarchicalEmitters emitters(tree_, samples, options.hierarchy, options.dependencies, options.vector_width);
   auto identity = [](std::size_t k) { return k; };
   const std::vector<PacketRange> packets = fixed_packets(n);
-  const std::vector<float> scale = net_sum_scales(receivers, packets, identity, emitters, pool);
+  const GatherScaling scaling =
+      measure_gather_scaling(receivers, packets, identity, emitters, samples.size(), options.bound_row_sums, pool);
   emitters.set_radiance(solved);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance gathered[kPacketSize];
@@ -134,8 +148,7 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
     for (std::size_t l = 0; l < packets[p].count; ++l) {
       const std::size_t i = packet_index[l];
       out[i] = gathered[l];
-      if (scale[i] != 1.0f)
-        for (int k = 0; k < 3; ++k) out[i].ir[k] *= scale[i];
+      scaling.apply(i, out[i]);
     }
   });
   return out;

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "gi/form_factor.h"
+#include "gi/gather_scaling.h"
 #include "gi/irradiance_basis.h"
 #include "gi/solver.h"
 
@@ -59,10 +60,10 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
 void HierarchicalEmitters::set_unit_radiance() {
   for (std::size_t k = 0; k < members_.size(); ++k) {
     Member& m = members_[k];
-    const float shadow = samples_[tree_.order()[k]].shadow;
+    const RowSumRadiance unit = row_sum_radiance(samples_[tree_.order()[k]]);
     for (int c = 0; c < 3; ++c) {
-      m.front[c] = m.a;
-      m.back[c] = -shadow * m.a;
+      m.front[c] = unit.front[c] * m.a;
+      m.back[c] = unit.back[c] * m.a;
     }
   }
   refit_radiance();

@@ -68,7 +68,11 @@ class HierarchicalEmitters {
   HierarchicalEmitters(const ClusterTree& tree, std::span<const Sample> samples, const HierarchyOptions& options,
                        const GroupDependencies& dependencies, int vector_width = 0);
 
-  // B+ = 1, B- = -s for every sample: a gather then gives net form-factor sums (gi/solver.h).
+  // gi/gather_scaling.h's row_sum_radiance for every sample: a gather then gives net form-factor
+  // sums and absolute row sums (gi/solver.h). A cluster's absolute sum is its usual far-field
+  // term with these positive radiances: F from its members' fronts, K from their backs, used
+  // apart (in front of the cluster F, behind it K), which is the sum of the members' |terms|
+  // wherever they all show the receiver one side, as the cut requires (t_emitter).
   void set_unit_radiance();
   // B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples).
   void set_radiance(std::span<const SampleIrradiance> current);

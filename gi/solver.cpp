@@ -27,6 +27,7 @@
 
 #include "core/error.h"
 #include "gi/form_factor.h"
+#include "gi/gather_scaling.h"
 #include "gi/jacobi.h"
 
 namespace pbgi::gi {
@@ -89,14 +90,16 @@ struct Emitters {
     }
   }
 
-  // Unit radiance forward and its shadow backward (B+ = 1, B- = -s): a gather then yields each
-  // receiver's net form-factor sum, the light it would get from surroundings of radiosity 1.
-  void set_unit_radiance(std::span<const Sample> samples) {
+  // The row-sum radiance of gi/gather_scaling.h: a gather then yields each receiver's net
+  // form-factor sum (channel 0, the light it would get from surroundings of radiosity 1) and
+  // the absolute row sum of the iteration (channel 1).
+  void set_row_sum_radiance(std::span<const Sample> samples) {
     for (std::size_t j = 0; j < samples.size(); ++j) {
       const std::size_t b = j / kLanes, l = j % kLanes;
+      const RowSumRadiance unit = row_sum_radiance(samples[j]);
       for (int c = 0; c < 3; ++c) {
-        light.front[c][b].v[l] = a[b].v[l];
-        light.back[c][b].v[l] = -samples[j].shadow * a[b].v[l];
+        light.front[c][b].v[l] = unit.front[c] * a[b].v[l];
+        light.back[c][b].v[l] = unit.back[c] * a[b].v[l];
       }
     }
   }
@@ -355,37 +358,46 @@ SampleIrradiance gather(const Sample& receiver, const Emitters& em, const Groupe
   return out;
 }
 
-// 1 / max(1, net form-factor sum) per receiver (gi/solver.h "Net form-factor sums").
-std::vector<float> net_sum_scales(std::span<const Sample> receivers, std::span<const Sample> emitter_samples,
-                                  Emitters& emitters, GroupedRadiance& light, GatherKernel kernel,
-                                  ThreadPool& pool) {
+// Net form-factor sums and absolute row sums per receiver, and the direct light of the receivers
+// whose bounce the bound scales (gi/gather_scaling.h). Leaves the emitters' radiance undefined.
+GatherScaling measure_gather_scaling(std::span<const Sample> receivers, std::span<const Sample> emitter_samples,
+                                     Emitters& emitters, GroupedRadiance& light, GatherKernel kernel,
+                                     bool bound_row_sums, ThreadPool& pool) {
   const std::size_t n = receivers.size();
-  std::vector<float> scale(n, 1.0f);
-  emitters.set_unit_radiance(emitter_samples);
+  GatherScaling scaling(n, bound_row_sums);
+  emitters.set_row_sum_radiance(emitter_samples);
   light.update(emitters.light);
   pool.parallel_for((n + kReceiverBlock - 1) / kReceiverBlock, [&](std::size_t block, unsigned) {
     const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
-    for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
-      const float form_factor_sum = received_along_normal(gather(receivers[i], emitters, light, kernel)).x;
-      // NaN-safe: only a sum known to exceed 1 rescales.
-      if (form_factor_sum > 1.0f) scale[i] = 1.0f / form_factor_sum;
-    }
+    for (std::size_t i = block * kReceiverBlock; i < end; ++i)
+      scaling.measure(i, gather(receivers[i], emitters, light, kernel));
   });
-  return scale;
+  // Direct light: the gather of B+ = E, B- = 0, which R = 0 gives
+  const std::vector<std::size_t>& bounded = scaling.collect_bounded();
+  if (bounded.empty()) return scaling;
+  emitters.set_radiance(emitter_samples, std::vector<SampleIrradiance>(emitter_samples.size()));
+  light.update(emitters.light);
+  pool.parallel_for((bounded.size() + kReceiverBlock - 1) / kReceiverBlock, [&](std::size_t block, unsigned) {
+    const std::size_t end = std::min(bounded.size(), (block + 1) * kReceiverBlock);
+    for (std::size_t k = block * kReceiverBlock; k < end; ++k)
+      scaling.set_direct(k, gather(receivers[bounded[k]], emitters, light, kernel));
+  });
+  return scaling;
 }
 
 }  // namespace
 
 std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::span<const Sample> samples,
                                         std::span<const SampleIrradiance> solved, ThreadPool& pool,
-                                        const GroupDependencies& dependencies, int vector_width) {
+                                        const GroupDependencies& dependencies, int vector_width, bool bound_row_sums) {
   PBGI_ASSERT(solved.size() == samples.size());
   std::vector<SampleIrradiance> out(receivers.size());
   if (samples.empty()) return out;
   Emitters emitters(samples);
   GroupedRadiance light(receivers, samples, dependencies, emitters.blocks);
   const GatherKernel kernel = pick_kernel(vector_width);
-  const std::vector<float> scale = net_sum_scales(receivers, samples, emitters, light, kernel, pool);
+  const GatherScaling scaling =
+      measure_gather_scaling(receivers, samples, emitters, light, kernel, bound_row_sums, pool);
   emitters.set_radiance(samples, solved);
   light.update(emitters.light);
   const std::size_t n = receivers.size();
@@ -393,8 +405,7 @@ std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::
     const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
     for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
       out[i] = gather(receivers[i], emitters, light, kernel);
-      if (scale[i] != 1.0f)
-        for (int k = 0; k < 3; ++k) out[i].ir[k] *= scale[i];
+      scaling.apply(i, out[i]);
     }
   });
   return out;
@@ -411,9 +422,11 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
   GroupedRadiance light(samples, samples, options.dependencies, emitters.blocks);
   const GatherKernel kernel = pick_kernel(options.vector_width);
 
-  // Net form-factor sums: where the disk approximation lets a receiver see more than its whole
-  // hemisphere (disks larger than their distance to it), scale its gather down to a sum of 1
-  const std::vector<float> gather_scale = net_sum_scales(samples, samples, emitters, light, kernel, pool);
+  // Net form-factor sums and absolute row sums: where the disk approximation lets a receiver see
+  // more than its whole hemisphere (disks larger than their distance to it), scale its gather
+  // down to a net sum of 1, and its bounce down to an absolute row sum of kRowSumBound
+  const GatherScaling scaling =
+      measure_gather_scaling(samples, samples, emitters, light, kernel, options.bound_row_sums, pool);
 
   SolveResult result = jacobi_solve(
       n, (n + kReceiverBlock - 1) / kReceiverBlock, options, pool, on_iteration, initial,
@@ -425,11 +438,11 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
         const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
         for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
           SampleIrradiance gathered = gather(samples[i], emitters, light, kernel);
-          if (gather_scale[i] != 1.0f)
-            for (int k = 0; k < 3; ++k) gathered.ir[k] *= gather_scale[i];
+          scaling.apply(i, gathered);
           store(i, gathered);
         }
       });
+  result.stats.bounded_rows = scaling.bounded_count();
   result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -29,9 +29,31 @@
 //    (tests/gi/solver_test.cpp "Form-factor sums"). So each
 //    receiver's gather is scaled by 1 / max(1, N_i), measured once per solve. This changes
 //    nothing where N_i <= 1 (the furnace, most of the Cornell box).
+//  - Absolute row sums. Per colour channel the iteration is R_i <- D_i + sum_j M_ij R_j, with
+//    D_i the direct light (the E_j gathered) and M_ij = g_ij c_i rho_j where j shows i its front,
+//    -g_ij c_i s_j where it shows its back. Jacobi converges when M's spectral radius is below 1;
+//    Gershgorin bounds that radius by the largest absolute row sum A_i = sum_j |M_ij|, which the
+//    net scaling does not bound: fronts and backs can both overshoot and cancel in N_i. Khronos
+//    BoxAnimated at 0 s has its inner box 0.014 from the outer box's inner walls, whose disks
+//    have radius 0.23: a wall sample gathers 1.84 from fronts and 2.06 from backs, N_i = 0.76
+//    but A_i = 3.9, 290 of 872 samples have A_i > 1, and the irradiance grew without bound
+//    (brute force and hierarchy alike; README "Frame-to-frame coherence"). So A_i is measured in
+//    the same gather as N_i (gi/gather_scaling.h; with max_c rho_j,c, an upper bound of every
+//    channel's sum), and where scale_i A_i > kRowSumBound = 1 - 1/64, scale_i = 1 / max(1, N_i),
+//    the receiver keeps its direct light scale_i D_i and multiplies the rest of its gather, the
+//    bounce and the negative light, by kRowSumBound / A_i. Every row sum is then at most 63/64,
+//    so the iteration converges (an error shrinks by at least 63/64 per iteration; the
+//    spectral radius is usually far smaller). 63/64 is close to 1 so that a bounded receiver
+//    loses as little as possible, exact in float, and bounds the worst case at 64 times the
+//    direct light. The cost: a bounded receiver's reflected light and its shadows are both
+//    scaled down by kRowSumBound / (scale_i A_i) (light is not conserved there; it is darker
+//    where it gathers more light than shadow). A receiver without negative light has
+//    A_i <= max rho min(N_i, 1), so the bound touches it only if rho > 63/64: the furnace
+//    (rho = 0.5, tests/gi/furnace_test.cpp) is exact. Where the bound does not apply nothing is
+//    multiplied: those receivers keep the bits of SolveOptions::bound_row_sums = false.
 //  - Groups (slides 33-34, gi/group_dependencies.h): a receiver of group g gathers emitter j's
-//    a_j B+_j and a_j B-_j times weight(g, group_j), in the iterations and in the net form-factor
-//    sums alike (a group that sees nothing of another is not scaled down for it either). An empty
+//    a_j B+_j and a_j B-_j times weight(g, group_j), in the iterations and in the row sums
+//    (net and absolute) alike (a group that sees nothing of another is not scaled down for it either). An empty
 //    table, or a row of ones, gives exactly the bits of the solve without groups; emitter blocks
 //    of 8 whose weights are all 0 are skipped (a sum that is exactly zero may then be +0 not -0).
 //  - Iteration: Jacobi. R starts at 0, or at a caller-supplied previous result (frame-to-frame
@@ -82,6 +104,9 @@ struct SolveOptions {
   int vector_width = 0;
   // Who gathers from whom (gi/group_dependencies.h); empty: everyone from everyone.
   GroupDependencies dependencies;
+  // Bound the absolute row sums (above). false: the net form-factor scaling only, which diverges
+  // where thin gaps separate large disks; for tests and comparisons.
+  bool bound_row_sums = true;
   // Accuracy of the far-field approximation of gi::HierarchicalSolver (gi/hierarchy.h); the
   // brute-force solve() ignores it.
   HierarchyOptions hierarchy;
@@ -90,6 +115,7 @@ struct SolveOptions {
 struct SolveStats {
   int iterations = 0;
   float residual = 0;  // of the last iteration
+  std::size_t bounded_rows = 0;  // receivers whose bounce the absolute row-sum bound scales
   double seconds = 0;  // wall time of the whole solve
 };
 
@@ -109,11 +135,12 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
 // The irradiance a solved sample cloud sends to other receivers (points that did not take part in
 // the solve, e.g. render vertices when a scene has more vertices than samples): one gather of
 // the converged B+ and B- of `samples` (`solved` their irradiance), with the same transfer and
-// net form-factor scaling as the solve, and the receivers' groups weighting what they gather.
-// Deterministic like the solve.
+// net form-factor scaling and row-sum bound as the solve, and the receivers' groups weighting what
+// they gather. Deterministic like the solve.
 std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::span<const Sample> samples,
                                         std::span<const SampleIrradiance> solved, ThreadPool& pool,
-                                        const GroupDependencies& dependencies = {}, int vector_width = 0);
+                                        const GroupDependencies& dependencies = {}, int vector_width = 0,
+                                        bool bound_row_sums = true);
 
 // Irradiance along the sample's normal: the average of the three values (slide 23).
 inline vec3 received_along_normal(const SampleIrradiance& s) {

@@ -228,6 +228,7 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   stats.solve_seconds = seconds_since(start);
   stats.iterations = solution.stats.iterations;
   stats.residual = solution.stats.residual;
+  stats.bounded_rows = solution.stats.bounded_rows;
   return solved;
 }
 

@@ -41,16 +41,22 @@
 //    the same gather as N_i (gi/gather_scaling.h; with max_c rho_j,c, an upper bound of every
 //    channel's sum), and where scale_i A_i > kRowSumBound = 1 - 1/64, scale_i = 1 / max(1, N_i),
 //    the receiver keeps its direct light scale_i D_i and multiplies the rest of its gather, the
-//    bounce and the negative light, by kRowSumBound / A_i. Every row sum is then at most 63/64,
-//    so the iteration converges (an error shrinks by at least 63/64 per iteration; the
-//    spectral radius is usually far smaller). 63/64 is close to 1 so that a bounded receiver
-//    loses as little as possible, exact in float, and bounds the worst case at 64 times the
-//    direct light. The cost: a bounded receiver's reflected light and its shadows are both
-//    scaled down by kRowSumBound / (scale_i A_i) (light is not conserved there; it is darker
-//    where it gathers more light than shadow). A receiver without negative light has
-//    A_i <= max rho min(N_i, 1), so the bound touches it only if rho > 63/64: the furnace
-//    (rho = 0.5, tests/gi/furnace_test.cpp) is exact. Where the bound does not apply nothing is
-//    multiplied: those receivers keep the bits of SolveOptions::bound_row_sums = false.
+//    bounce and the negative light, by kRowSumBound / A_i (D_i: one more gather per solve, of
+//    the bounded receivers only; the hierarchy measures A_i through its cut, gi/hierarchy.h).
+//    Every row sum is then at most 63/64, so the iteration converges: an error shrinks by at
+//    least 63/64 per iteration (BoxAnimated at 0 s: 18 iterations, 448 of 872 samples bounded).
+//    63/64 is close to 1 so that a bounded receiver loses little, exact in float, and bounds
+//    any result by 64 times the direct light. The cost: a bounded receiver's reflected light
+//    and its shadows are both scaled by kRowSumBound / (scale_i A_i) (light is not conserved
+//    there; it is darker where it gathers more light than shadow), and the bound applies
+//    wherever A_i is large, not only where Jacobi would diverge: a receiver that sees an
+//    occluder's front and back over a fraction F of its view adds (rho + s) F, so rooms with
+//    objects in them have many bounded samples (golden two_rooms_0s: 515 of 1408, 7/255 darker
+//    on average; README "Frame-to-frame coherence"). Without negative light,
+//    scale_i A_i <= max rho min(N_i, 1), so the bound touches such a receiver only if
+//    rho > 63/64: the furnace (rho = 0.5, tests/gi/furnace_test.cpp) stays exact. Where the
+//    bound does not apply nothing is multiplied: those receivers keep the bits of
+//    SolveOptions::bound_row_sums = false.
 //  - Groups (slides 33-34, gi/group_dependencies.h): a receiver of group g gathers emitter j's
 //    a_j B+_j and a_j B-_j times weight(g, group_j), in the iterations and in the row sums
 //    (net and absolute) alike (a group that sees nothing of another is not scaled down for it either). An empty

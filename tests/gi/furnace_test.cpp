@@ -59,6 +59,9 @@ TEST_CASE("Furnace: a closed box converges to E / (1 - rho) within the form-fact
   options.tolerance = 1e-6f;
   const SolveResult result = solve(samples, options, pool);
   CHECK(result.stats.residual < options.tolerance);
+  // No negative light reaches a receiver here, so every absolute row sum is rho F_i <= 0.51:
+  // the row-sum bound (gi/solver.h) must leave the furnace exact
+  CHECK(result.stats.bounded_rows == 0);
   MESSAGE("converged in " << result.stats.iterations << " iterations, residual " << result.stats.residual);
 
   // The exact fixed point of the same discrete system, in double (contraction factor rho F_max)

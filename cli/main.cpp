@@ -59,22 +59,24 @@ pbgi::shading::RenderResult render_frame(const pbgi::cli::Options& options, cons
                                          const pbgi::scenes::Camera& camera,
                                          const pbgi::shading::RenderSettings& settings, pbgi::ThreadPool& pool,
                                          pbgi::shading::FrameCoherence* coherence) {
-  auto view = [&](const pbgi::gi::SampledScene& sampled, std::span<const pbgi::gi::SampleIrradiance> irradiance) {
+  auto view = [&](const pbgi::gi::SampledScene& sampled, std::span<const pbgi::gi::SampleIrradiance> irradiance,
+                  std::span<const pbgi::gi::SampleIrradiance> solved) {
     return options.view == pbgi::cli::View::Samples
                ? pbgi::shading::render_sample_view(sampled, irradiance, camera, settings, pool)
-               : pbgi::shading::shade_scene(scene, camera, sampled, irradiance, settings, pool);
+               : pbgi::shading::shade_scene(scene, camera, sampled, irradiance, settings, pool, solved);
   };
   pbgi::shading::SceneIterationCallback write_iteration;
   if (!options.iteration_images.empty())
     write_iteration = [&](int iteration, const pbgi::gi::SampledScene& sampled,
-                          std::span<const pbgi::gi::SampleIrradiance> irradiance) {
-      pbgi::write_image(pbgi::cli::frame_output_name(options.iteration_images, iteration), view(sampled, irradiance));
+                          std::span<const pbgi::gi::SampleIrradiance> irradiance,
+                          std::span<const pbgi::gi::SampleIrradiance> solved) {
+      pbgi::write_image(pbgi::cli::frame_output_name(options.iteration_images, iteration), view(sampled, irradiance, solved));
     };
   pbgi::shading::SolvedScene solved = pbgi::shading::solve_scene(scene, settings, pool, write_iteration, coherence);
   pbgi::shading::RenderResult result;
   result.stats = solved.stats;
   const auto start = std::chrono::steady_clock::now();
-  result.image = view(solved.sampled, solved.irradiance);
+  result.image = view(solved.sampled, solved.irradiance, solved.solve_irradiance);
   result.stats.raster_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.stats.triangles = pbgi::shading::rendered_triangles(solved.sampled);
   return result;

@@ -39,7 +39,7 @@ std::vector<TranslucentSet> translucent_sets(const scenes::Scene& scene, const S
     if (!scene.materials[material].subsurface) continue;
     if (set_of_material[material] == SIZE_MAX) {
       set_of_material[material] = sets.size();
-      sets.push_back({make_dipole(*scene.materials[material].subsurface), {}});
+      sets.push_back({make_dipole(*scene.materials[material].subsurface), {}, material});
     }
     std::vector<std::uint32_t>& members = sets[set_of_material[material]].samples;
     const auto vertices = static_cast<std::uint32_t>(sampled.primitives[p].positions.size());

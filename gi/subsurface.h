@@ -39,6 +39,7 @@ namespace pbgi::gi {
 struct TranslucentSet {
   DipoleRgb medium;
   std::vector<std::uint32_t> samples;  // indices into the sample array
+  std::uint32_t material = 0;          // whose medium it is: an index into scenes::Scene::materials
 };
 
 // One set per translucent material of `scene`, holding its primitives' front and back samples

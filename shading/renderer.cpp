@@ -10,7 +10,6 @@
 #include "gi/irradiance_basis.h"
 #include "gi/light_samples.h"
 #include "gi/sample_placement.h"
-#include "gi/subsurface.h"
 #include "raster/rasterizer.h"
 #include "scenes/material_textures.h"
 #include "shading/frame_coherence.h"
@@ -201,8 +200,8 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   gi::IterationCallback per_iteration;
   if (on_iteration)
     per_iteration = [&](int iteration, std::span<const gi::SampleIrradiance> current) {
-      if (subset) on_iteration(iteration, sampled, gather_at_vertices(current));
-      else on_iteration(iteration, sampled, current);
+      if (subset) on_iteration(iteration, sampled, gather_at_vertices(current), current);
+      else on_iteration(iteration, sampled, current, {});
     };
   // Coherence: start from the last frame's result when it has one value per sample.
   std::span<const gi::SampleIrradiance> initial;
@@ -223,6 +222,7 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     stats.samples = sampled.samples.size();
   } else {
     solved.irradiance = gather_at_vertices(solution.irradiance);
+    solved.solve_irradiance = std::move(solution.irradiance);
     stats.samples = sampled.solve_samples.size();
   }
   stats.solve_seconds = seconds_since(start);
@@ -238,15 +238,16 @@ std::size_t rendered_triangles(const gi::SampledScene& sampled) {
 }
 
 Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, const gi::SampledScene& sampled,
-                  std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool) {
+                  std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool,
+                  std::span<const gi::SampleIrradiance> solved) {
   PBGI_ASSERT(irradiance.size() == sampled.samples.size());
   // Build the vertex stream and the draws.
   float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   Projection projection = make_projection(camera, aspect);
   // The fourth colour: light diffused through translucent materials (gi/subsurface.h), from the
-  // irradiance being shown (so iteration images show it at their iteration).
-  const std::vector<vec3> subsurface =
-      gi::subsurface_exitance(sampled.samples, irradiance, gi::translucent_sets(scene, sampled), pool);
+  // irradiance being shown (so iteration images show it at their iteration); on a cage's face
+  // samples, carried to its vertices (gi/cage_samples.h).
+  const std::vector<vec3> subsurface = gi::subsurface_with_cages(scene, sampled, irradiance, solved, pool);
   VertexStream stream = build_stream(sampled, irradiance, subsurface, projection.world_to_clip);
   std::vector<raster::DrawCall> draws;
   // glTF alphaMode MASK: the rasterizer's alpha test keeps a fragment iff base colour factor alpha
@@ -371,7 +372,7 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
   RenderResult result;
   result.stats = solved.stats;
   const auto start = std::chrono::steady_clock::now();
-  result.image = shade_scene(scene, camera, solved.sampled, solved.irradiance, settings, pool);
+  result.image = shade_scene(scene, camera, solved.sampled, solved.irradiance, settings, pool, solved.solve_irradiance);
   result.stats.raster_seconds = seconds_since(start);
   result.stats.triangles = rendered_triangles(solved.sampled);
   return result;

@@ -95,14 +95,19 @@ struct RenderResult {
 struct SolvedScene {
   gi::SampledScene sampled;
   std::vector<gi::SampleIrradiance> irradiance;  // one per sampled.samples entry, W/m^2
+  // One per sampled.solve_samples entry when the solve ran on them (else empty): shade_scene
+  // computes a translucent cage's subsurface colour on its face samples from these.
+  std::vector<gi::SampleIrradiance> solve_irradiance;
   RenderStats stats;                             // placement and solve figures filled in
 };
 
 // Called after each solver iteration n = 1, 2, ... with that iteration's irradiance for every
-// sample of sampled.samples (when the solve ran on a subset, already gathered at every vertex).
-// The last call's values are exactly SolvedScene::irradiance.
+// sample of sampled.samples (when the solve ran on a subset, already gathered at every vertex)
+// and per sampled.solve_samples entry (`solved`; empty when the solve ran on every sample).
+// The last call's values are exactly SolvedScene::irradiance and solve_irradiance.
 using SceneIterationCallback =
-    std::function<void(int iteration, const gi::SampledScene& sampled, std::span<const gi::SampleIrradiance> irradiance)>;
+    std::function<void(int iteration, const gi::SampledScene& sampled, std::span<const gi::SampleIrradiance> irradiance,
+                       std::span<const gi::SampleIrradiance> solved)>;
 
 // With `coherence` (shading/frame_coherence.h), the solve continues from that state's last frame
 // and updates it; without, every call is independent (and gives the same bits as before).
@@ -110,8 +115,11 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
                         const SceneIterationCallback& on_iteration = {}, FrameCoherence* coherence = nullptr);
 
 // Steps 3-5: the image of `sampled` (placed from `scene`) lit by `irradiance` (one per sample).
+// `solved` (one per sampled.solve_samples entry, SolvedScene::solve_irradiance) is required when
+// a subdivision cage is translucent: its subsurface colour is computed on the face samples.
 Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, const gi::SampledScene& sampled,
-                  std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool);
+                  std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool,
+                  std::span<const gi::SampleIrradiance> solved = {});
 
 // Steps 4-5 for any draws: rasterizes them at the settings' size and tile size, calling
 // shade_tile once per tile (raster/rasterizer.h). Shared by shade_scene and the sample view.

@@ -1,7 +1,8 @@
 // tests gi/cage_samples.h and scenes/subdivision/cage_gi_builder.h: GI on the cage (slide 18):
 // one sample per cage face, values carried to the tessellated vertices exactly for constants and
 // continuously across faces, and the renderer's solve on the cage against the solve on the
-// tessellated vertices.
+// tessellated vertices; the fourth colour (subsurface) computed on the cage samples and carried
+// the same way.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -11,6 +12,8 @@
 
 #include "core/thread_pool.h"
 #include "gi/cage_samples.h"
+#include "gi/subsurface.h"
+#include "scenes/subsurface_material.h"
 #include "scenes/subdivision/cage_gi_builder.h"
 #include "scenes/subdivision/cage_scene.h"
 #include "shading/renderer.h"
@@ -80,9 +83,13 @@ TEST_CASE("Cage samples: a constant per-face value is carried exactly to every t
     c.ir[1] = vec3(0.1f, 0.2f, 0.7f);
     c.ir[2] = vec3(3.0f, 1e-3f, 0.0f);
     const std::vector<gi::SampleIrradiance> carried = carry_to_vertices(gi, std::vector<gi::SampleIrradiance>(gi.samples.size(), c));
+    const vec3 sss(0.25f, 3.5f, 1e-4f);
+    const std::vector<vec3> carried_sss = gi::carry_to_vertices(gi, std::vector<vec3>(gi.samples.size(), sss));
     int inexact = 0;
     for (const auto& v : carried)
       for (int k = 0; k < 3; ++k) inexact += v.ir[k] != c.ir[k] ? 1 : 0;
+    for (const vec3& v : carried_sss) inexact += v != sss ? 1 : 0;
+    CHECK(carried_sss.size() == carried.size());
     CHECK(inexact == 0);
   }
 }
@@ -160,4 +167,57 @@ TEST_CASE("Cage samples: the pawn solved on its cage: sample count, threads, and
   // Measured 0.16 at rate 2 and target 8000 (the README's figure): 588 disks resolve the
   // pawn's self-shadowing more coarsely than thousands. A wrong area or frame is far off.
   CHECK(relative < 0.25);
+}
+
+TEST_CASE("Cage samples: a translucent cage's subsurface colour is the dipole gather on its face samples, carried by the stencils") {
+  CageSceneOptions options;
+  options.uniform_rate = 2;
+  CageShot shot = cage_shot(kOsdAssets + "/shapes/catmark_pawn.obj", 1.0f, 128, options, ignore_warning);
+  // A mean free path of a tenth of the pawn's height, so light spreads over many cage faces.
+  const scenes::Bounds bounds = cage_bounds(shape_cage("catmark_pawn"));
+  const float height = bounds.hi.z - bounds.lo.z;
+  scenes::Material& material = shot.scene.materials[shot.scene.primitives[0].material];
+  material.subsurface = scenes::subsurface_from_mean_free_path(vec3(0.1f, 0.05f, 0.03f) * height, vec3(0.95f), 1.3f);
+  shading::RenderSettings settings;
+  settings.target_samples = 3500;
+  ThreadPool pool(2);
+  const shading::SolvedScene solved = shading::solve_scene(shot.scene, settings, pool);
+  const gi::SampledScene& sampled = solved.sampled;
+  REQUIRE(sampled.cages.size() == 1);
+  const gi::CageCarry& cage = sampled.cages[0];
+  const scenes::Primitive& pawn = sampled.primitives[cage.primitive];
+  REQUIRE(cage.back_first_solve == gi::kNoBackSamples);
+  const std::vector<vec3> shown = gi::subsurface_with_cages(shot.scene, sampled, solved.irradiance, solved.solve_irradiance, pool);
+  REQUIRE(shown.size() == sampled.samples.size());
+
+  // The oracle: the pawn is the only translucent primitive, so its set is its face samples alone.
+  const std::size_t faces = pawn.cage_gi->samples.size();
+  std::vector<gi::TranslucentSet> sets(1);
+  sets[0].medium = gi::make_dipole(*material.subsurface);
+  for (std::uint32_t i = 0; i < faces; ++i) sets[0].samples.push_back(i);
+  const std::vector<vec3> on_faces =
+      gi::subsurface_exitance(std::span<const gi::Sample>(sampled.solve_samples).subspan(cage.first_solve, faces),
+                              std::span<const gi::SampleIrradiance>(solved.solve_irradiance).subspan(cage.first_solve, faces),
+                              sets, pool);
+  const std::vector<vec3> carried = gi::carry_to_vertices(*pawn.cage_gi, on_faces);
+  REQUIRE(carried.size() == pawn.positions.size());
+  int different = 0;
+  double lit = 0.0, cage_total = 0.0, vertex_error = 0.0;
+  // What the renderer showed before the colour was carried: the gather at the tessellated vertices.
+  const std::vector<vec3> at_vertices =
+      gi::subsurface_exitance(sampled.samples, solved.irradiance, gi::translucent_sets(shot.scene, sampled), pool);
+  for (std::size_t v = 0; v < carried.size(); ++v) {
+    const std::size_t i = sampled.first_sample[cage.primitive] + v;
+    different += shown[i] != carried[v] ? 1 : 0;
+    lit += shown[i].y > 0.0f ? 1 : 0;
+    cage_total += shown[i].y;
+    vertex_error += std::fabs(shown[i].y - at_vertices[i].y);
+  }
+  CHECK(different == 0);
+  CHECK(lit > 0.9 * static_cast<double>(carried.size()));
+  // The two estimates of one integral, from 588 disks and from 5 292: close, not equal.
+  const double relative = vertex_error / cage_total;
+  std::printf("subsurface on catmark_pawn, rate 2: mean |M_cage - M_vertices| / mean M = %.4f\n", relative);
+  CHECK(relative > 0.0);
+  CHECK(relative < 0.3);
 }

@@ -30,9 +30,10 @@ struct Recorded {
 
 Recorded record(const scenes::Scene& scene, const shading::RenderSettings& settings, ThreadPool& pool) {
   Recorded r;
-  auto on_iteration = [&](int n, const gi::SampledScene& sampled, std::span<const gi::SampleIrradiance> irradiance) {
+  auto on_iteration = [&](int n, const gi::SampledScene& sampled, std::span<const gi::SampleIrradiance> irradiance,
+                          std::span<const gi::SampleIrradiance> solved) {
     r.iterations.push_back(n);
-    r.images.push_back(shading::shade_scene(scene, *scene.camera, sampled, irradiance, settings, pool));
+    r.images.push_back(shading::shade_scene(scene, *scene.camera, sampled, irradiance, settings, pool, solved));
   };
   r.solved = shading::solve_scene(scene, settings, pool, on_iteration);
   return r;

@@ -22,3 +22,8 @@ add_library(pbgi_subdivision
   obj_cage.cpp
   subdivision_surface.cpp)
 target_link_libraries(pbgi_subdivision PUBLIC pbgi_scenes pbgi_opensubdiv)
+
+# Deterministic cos, sin, cosf, sincos, sincosf for libosdCPU.so (osd_trigonometry.h): compiled
+# into every target that links pbgi_subdivision, as its own object, so each executable defines
+# and exports them and the dynamic linker binds OpenSubdiv's calls there instead of glibc's.
+target_sources(pbgi_subdivision INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/osd_trigonometry.cpp)

@@ -64,7 +64,7 @@ def material(name, rgb, emission=None, strength=1.0, extras=None):
     return m
 
 
-def write_gltf(path, generator, writer, materials, cameras):
+def write_gltf(path, generator, writer, materials, cameras, animations=None):
     """One scene of every node of `writer`, emissive strength declared as used."""
     gltf = {
         "asset": {"version": "2.0", "generator": generator},
@@ -79,5 +79,6 @@ def write_gltf(path, generator, writer, materials, cameras):
         "bufferViews": writer.buffer_views,
         "buffers": writer.buffers(),
     }
+    if animations: gltf["animations"] = animations
     with open(path, "w") as f:
         json.dump(gltf, f, indent=1)

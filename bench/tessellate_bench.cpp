@@ -1,7 +1,8 @@
 // tessellate_bench: how long OpenSubdiv takes on a cage: building the topology (once per cage),
 // uniform refinement of the control points, Bfr limit tessellation at several rates, and one
 // frame of a deforming cage (new positions, tessellation and the cage's GI maps,
-// scenes/subdivision/cage_gi_builder.h) with the cached topology against building it anew.
+// scenes/subdivision/cage_gi_builder.h) with the cached topology against building it anew, and
+// that frame's tessellation on 1 and 2 threads.
 // Prints the median of a few runs per figure; not a test.
 //   build/bench/tessellate_bench [CAGE.obj ...]   [../shared/assets/opensubdiv/shapes/catmark_pawn.obj]
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/thread_pool.h"
 #include "scenes/subdivision/cage_gi_builder.h"
 #include "scenes/subdivision/limit_tessellation.h"
 #include "scenes/subdivision/obj_cage.h"
@@ -80,6 +82,22 @@ int main(int argc, char** argv) {
         });
         std::printf("  deforming frame, level %d (rate %2d): %8zu triangles, %zu cage samples  cached topology %8.3f ms  from scratch %8.3f ms\n",
                     level, rate, triangles, samples, reuse_ms, scratch_ms);
+      }
+      // The deforming frame's tessellation alone (new positions, then Bfr), on 1 and 2 threads.
+      pbgi::ThreadPool two(2);
+      for (int level = 1; level <= 4; ++level) {
+        const sd::EdgeRates rates = sd::uniform_edge_rates(cached, 1 << level);
+        std::size_t triangles = 0;
+        double ms[2];
+        for (int t = 0; t < 2; ++t)
+          ms[t] = median_ms(5, [&] {
+            sd::Cage c = cage;
+            for (pbgi::dvec3& p : c.positions) p.z *= 0.9 + 0.01 * level;
+            cached.set_positions(c.positions);
+            triangles = sd::tessellate_limit(cached, rates, t == 0 ? nullptr : &two).triangle_count();
+          });
+        std::printf("  deforming frame tessellation, level %d: %8zu triangles  1 thread %8.3f ms  2 threads %8.3f ms  (%.2fx)\n",
+                    level, triangles, ms[0], ms[1], ms[0] / ms[1]);
       }
     }
   } catch (const pbgi::InputError& e) {

@@ -4,7 +4,9 @@
 #include <opensubdiv/bfr/surface.h>
 #include <opensubdiv/bfr/tessellation.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 
 #include "core/error.h"
@@ -14,6 +16,9 @@ namespace {
 
 namespace Bfr = OpenSubdiv::Bfr;
 namespace Far = OpenSubdiv::Far;
+
+// Faces per parallel task: enough work to amortise a task, few enough to balance two threads.
+constexpr std::size_t kFacesPerTask = 16;
 
 // The tessellated vertex first evaluated on each cage vertex and at each interior point of each
 // cage edge; later faces copy its position (and stencil).
@@ -50,94 +55,146 @@ vec3 perpendicular(const vec3& n) {
   return glm::normalize(glm::cross(axis, n));
 }
 
-}  // namespace
+// One face's part of the mesh, evaluated on its own (by any thread): every point's position,
+// frame and stencil, its triangles in local indices, and the shared-boundary slot of each
+// boundary point. The merge decides, in face order, which of those points are copies.
+struct FaceBlock {
+  bool has_surface = false;
+  std::vector<dvec3> positions;
+  std::vector<vec3> normals;
+  std::vector<vec4> tangents;
+  scenes::SparseRows stencils;
+  std::vector<int> facets;
+  std::vector<std::optional<std::uint32_t>*> slots;  // per point: its SharedBoundary entry, or null
+};
 
-TessellatedMesh tessellate_limit(const SubdivisionSurface& surface, const EdgeRates& rates) {
+// Per thread: a factory (its cache holds only topology, so what it returns does not depend on
+// which faces it saw before), a surface and scratch space.
+struct FaceEvaluator {
+  explicit FaceEvaluator(const Far::TopologyRefiner& refiner) : factory(refiner, Bfr::SurfaceFactory::Options()) {}
+  Bfr::RefinerSurfaceFactory<> factory;
+  Bfr::Surface<double> limit;
+  std::vector<double> patch_points, coords, stencil;
+  std::vector<int> face_rates, control;
+};
+
+void evaluate_face(const SubdivisionSurface& surface, const EdgeRates& rates, SharedBoundary& shared, int f,
+                   FaceEvaluator& ev, FaceBlock& block) {
   const Cage& cage = surface.cage();
   const Far::TopologyLevel& base = surface.refiner().GetLevel(0);
-  PBGI_ASSERT(static_cast<int>(rates.size()) == base.GetNumEdges());
+  const Bfr::Surface<double>::PointDescriptor xyz(3);
+  // A face without a limit surface (a hole) leaves a hole.
+  block.has_surface = ev.factory.InitVertexSurface<double>(f, &ev.limit);
+  if (!block.has_surface) return;
+  const Far::ConstIndexArray verts = base.GetFaceVertices(f);
+  const Far::ConstIndexArray edges = base.GetFaceEdges(f);
+  const int n = verts.size();
 
-  Bfr::RefinerSurfaceFactory<> factory(surface.refiner(), Bfr::SurfaceFactory::Options());
+  // The tessellation pattern from the edges' rates (edge i runs from face vertex i to i + 1).
+  ev.face_rates.assign(n, 1);
+  for (int i = 0; i < n; ++i) ev.face_rates[i] = rates[edges[i]];
+  Bfr::Tessellation pattern(ev.limit.GetParameterization(), n, ev.face_rates.data(),
+                            Bfr::Tessellation::Options().SetFacetSize(3));
+  PBGI_ASSERT(pattern.IsValid());
+  ev.coords.resize(2 * pattern.GetNumCoords());
+  pattern.GetCoords(ev.coords.data());
+  block.facets.resize(3 * pattern.GetNumFacets());
+  pattern.GetFacets(block.facets.data());
+
+  // Boundary points come first, in order: corner i, then edge i's interior points, for each i.
+  block.slots.assign(pattern.GetNumCoords(), nullptr);
+  int b = 0;
+  for (int i = 0; i < n; ++i) {
+    block.slots[b++] = &shared.on_vertex[verts[i]];
+    const int e = edges[i];
+    const bool along = base.GetEdgeVertices(e)[0] == verts[i];
+    for (int k = 1; k < ev.face_rates[i]; ++k) block.slots[b++] = &shared.on_edge[e][(along ? k : ev.face_rates[i] - k) - 1];
+  }
+  PBGI_ASSERT(b == pattern.GetNumBoundaryCoords());
+
+  // Evaluate the limit surface, its frame and its stencil at every point.
+  ev.patch_points.resize(3 * ev.limit.GetNumPatchPoints());
+  ev.limit.PreparePatchPoints(&cage.positions[0].x, xyz, ev.patch_points.data(), xyz);
+  ev.control.resize(ev.limit.GetNumControlPoints());
+  ev.limit.GetControlPointIndices(ev.control.data());
+  ev.stencil.resize(ev.control.size());
+  const vec3 fallback_normal = cage_face_normal(cage, verts);
+  for (int c = 0; c < pattern.GetNumCoords(); ++c) {
+    dvec3 p, du, dv;
+    ev.limit.Evaluate(&ev.coords[2 * c], ev.patch_points.data(), xyz, &p.x, &du.x, &dv.x);
+    const vec3 normal = unit_or(glm::cross(du, dv), fallback_normal);
+    block.positions.push_back(p);
+    block.normals.push_back(normal);
+    block.tangents.push_back(vec4(unit_or(du, perpendicular(normal)), 1.0f));
+    ev.limit.EvaluateStencil(&ev.coords[2 * c], ev.stencil.data());
+    append_row(block.stencils, ev.control, ev.stencil);
+  }
+}
+
+// Row `row` of `from` appended to `to`; `from` may be `to` (element by element, no iterators kept).
+void append_stencil_row(scenes::SparseRows& to, const scenes::SparseRows& from, std::uint32_t row) {
+  const std::uint32_t begin = from.offsets[row], end = from.offsets[row + 1];
+  for (std::uint32_t i = begin; i < end; ++i) {
+    to.columns.push_back(from.columns[i]);
+    to.weights.push_back(from.weights[i]);
+  }
+  to.offsets.push_back(static_cast<std::uint32_t>(to.columns.size()));
+}
+
+// Appends face f's block to the mesh: a boundary point an earlier face already placed takes
+// that face's position and stencil (watertight), every other point its own.
+void merge_face(const FaceBlock& block, int f, TessellatedMesh& mesh) {
+  const std::uint32_t first = static_cast<std::uint32_t>(mesh.positions.size());
+  for (std::size_t c = 0; c < block.positions.size(); ++c) {
+    const std::uint32_t id = first + static_cast<std::uint32_t>(c);
+    std::optional<std::uint32_t>* slot = c < block.slots.size() ? block.slots[c] : nullptr;
+    if (slot && *slot) {
+      const std::uint32_t from = **slot;
+      mesh.positions.push_back(mesh.positions[from]);
+      append_stencil_row(mesh.stencils, mesh.stencils, from);
+    } else {
+      if (slot) *slot = id;
+      mesh.positions.push_back(block.positions[c]);
+      append_stencil_row(mesh.stencils, block.stencils, static_cast<std::uint32_t>(c));
+    }
+  }
+  mesh.normals.insert(mesh.normals.end(), block.normals.begin(), block.normals.end());
+  mesh.tangents.insert(mesh.tangents.end(), block.tangents.begin(), block.tangents.end());
+  for (std::size_t t = 0; t < block.facets.size() / 3; ++t) {
+    for (int j = 0; j < 3; ++j) mesh.indices.push_back(first + static_cast<std::uint32_t>(block.facets[3 * t + j]));
+    mesh.triangle_faces.push_back(f);
+  }
+}
+
+}  // namespace
+
+TessellatedMesh tessellate_limit(const SubdivisionSurface& surface, const EdgeRates& rates, ThreadPool* pool) {
+  const Far::TopologyLevel& base = surface.refiner().GetLevel(0);
+  PBGI_ASSERT(static_cast<int>(rates.size()) == base.GetNumEdges());
   SharedBoundary shared;
   shared.on_vertex.resize(base.GetNumVertices());
   shared.on_edge.resize(base.GetNumEdges());
   for (int e = 0; e < base.GetNumEdges(); ++e) shared.on_edge[e].resize(rates[e] - 1);
 
+  // Evaluate the faces in blocks of consecutive faces, each block by one thread.
+  const std::size_t faces = static_cast<std::size_t>(base.GetNumFaces());
+  std::vector<FaceBlock> blocks(faces);
+  const unsigned threads = pool ? pool->size() : 1;
+  std::vector<std::unique_ptr<FaceEvaluator>> evaluators(threads);
+  auto run = [&](std::size_t task, unsigned worker) {
+    if (!evaluators[worker]) evaluators[worker] = std::make_unique<FaceEvaluator>(surface.refiner());
+    const std::size_t end = std::min(faces, (task + 1) * kFacesPerTask);
+    for (std::size_t f = task * kFacesPerTask; f < end; ++f)
+      evaluate_face(surface, rates, shared, static_cast<int>(f), *evaluators[worker], blocks[f]);
+  };
+  const std::size_t tasks = (faces + kFacesPerTask - 1) / kFacesPerTask;
+  if (pool) pool->parallel_for(tasks, run);
+  else for (std::size_t t = 0; t < tasks; ++t) run(t, 0);
+
+  // Merge them in face order.
   TessellatedMesh mesh;
-  Bfr::Surface<double> limit;
-  const Bfr::Surface<double>::PointDescriptor xyz(3);
-  std::vector<double> patch_points, coords;
-  std::vector<int> facets, face_rates;
-  std::vector<std::optional<std::uint32_t>*> slots;
-  std::vector<int> control, shared_columns;
-  std::vector<double> stencil, shared_weights;
-  for (int f = 0; f < base.GetNumFaces(); ++f) {
-    // A face without a limit surface (a hole) leaves a hole.
-    if (!factory.InitVertexSurface<double>(f, &limit)) continue;
-    const Far::ConstIndexArray verts = base.GetFaceVertices(f);
-    const Far::ConstIndexArray edges = base.GetFaceEdges(f);
-    const int n = verts.size();
-
-    // The tessellation pattern from the edges' rates (edge i runs from face vertex i to i + 1).
-    face_rates.assign(n, 1);
-    for (int i = 0; i < n; ++i) face_rates[i] = rates[edges[i]];
-    Bfr::Tessellation pattern(limit.GetParameterization(), n, face_rates.data(),
-                              Bfr::Tessellation::Options().SetFacetSize(3));
-    PBGI_ASSERT(pattern.IsValid());
-    coords.resize(2 * pattern.GetNumCoords());
-    pattern.GetCoords(coords.data());
-    facets.resize(3 * pattern.GetNumFacets());
-    pattern.GetFacets(facets.data());
-
-    // Which boundary points an earlier face already evaluated. Boundary points come first, in
-    // order: corner i, then edge i's interior points, for each i.
-    const std::uint32_t first = static_cast<std::uint32_t>(mesh.positions.size());
-    slots.assign(pattern.GetNumCoords(), nullptr);
-    int b = 0;
-    for (int i = 0; i < n; ++i) {
-      slots[b++] = &shared.on_vertex[verts[i]];
-      const int e = edges[i];
-      const bool along = base.GetEdgeVertices(e)[0] == verts[i];
-      for (int k = 1; k < face_rates[i]; ++k) slots[b++] = &shared.on_edge[e][(along ? k : face_rates[i] - k) - 1];
-    }
-    PBGI_ASSERT(b == pattern.GetNumBoundaryCoords());
-
-    // Evaluate the limit surface at every point; a shared point keeps its first position and stencil.
-    patch_points.resize(3 * limit.GetNumPatchPoints());
-    limit.PreparePatchPoints(&cage.positions[0].x, xyz, patch_points.data(), xyz);
-    control.resize(limit.GetNumControlPoints());
-    limit.GetControlPointIndices(control.data());
-    stencil.resize(control.size());
-    const vec3 fallback_normal = cage_face_normal(cage, verts);
-    for (int c = 0; c < pattern.GetNumCoords(); ++c) {
-      dvec3 p, du, dv;
-      limit.Evaluate(&coords[2 * c], patch_points.data(), xyz, &p.x, &du.x, &dv.x);
-      const vec3 normal = unit_or(glm::cross(du, dv), fallback_normal);
-      const vec3 tangent = unit_or(du, perpendicular(normal));
-      const std::uint32_t id = first + static_cast<std::uint32_t>(c);
-      std::optional<std::uint32_t>* slot = slots[c];
-      if (slot && *slot) {
-        const std::uint32_t from = **slot;
-        mesh.positions.push_back(mesh.positions[from]);
-        const scenes::SparseRows& rows = mesh.stencils;
-        shared_columns.assign(rows.columns.begin() + rows.offsets[from], rows.columns.begin() + rows.offsets[from + 1]);
-        shared_weights.assign(rows.weights.begin() + rows.offsets[from], rows.weights.begin() + rows.offsets[from + 1]);
-        append_row(mesh.stencils, shared_columns, shared_weights);
-      } else {
-        if (slot) *slot = id;
-        mesh.positions.push_back(p);
-        limit.EvaluateStencil(&coords[2 * c], stencil.data());
-        append_row(mesh.stencils, control, stencil);
-      }
-      mesh.normals.push_back(normal);
-      mesh.tangents.push_back(vec4(tangent, 1.0f));
-    }
-
-    for (int t = 0; t < pattern.GetNumFacets(); ++t) {
-      for (int j = 0; j < 3; ++j) mesh.indices.push_back(first + static_cast<std::uint32_t>(facets[3 * t + j]));
-      mesh.triangle_faces.push_back(f);
-    }
-  }
+  for (std::size_t f = 0; f < faces; ++f)
+    if (blocks[f].has_surface) merge_face(blocks[f], static_cast<int>(f), mesh);
   return mesh;
 }
 

@@ -17,11 +17,16 @@
 //    EvaluateStencil), for carrying other per-cage-vertex values the same way (scenes/cage_gi.h);
 //    a shared point copies its first face's stencil with its position.
 //  - Holes, and faces without a limit surface (boundary interpolation none), produce nothing.
-//  - Single-threaded and deterministic (see scenes/subdivision/subdivision_surface.h).
+//  - Threads: with a pool, faces are evaluated in parallel (blocks of consecutive faces, each
+//    face into its own buffers; one Bfr factory per thread), then merged in face order, where
+//    the shared points are resolved: the mesh is bit-identical for any thread count (tested).
+//    Without one, everything runs on the calling thread. Deterministic either way (see
+//    scenes/subdivision/subdivision_surface.h).
 #pragma once
 
 #include <cstdint>
 
+#include "core/thread_pool.h"
 #include "scenes/cage_gi.h"
 #include "scenes/subdivision/edge_rates.h"
 #include "scenes/subdivision/subdivision_surface.h"
@@ -39,7 +44,7 @@ struct TessellatedMesh {
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
-// `rates` must hold one rate per cage edge (PBGI_ASSERT).
-TessellatedMesh tessellate_limit(const SubdivisionSurface& surface, const EdgeRates& rates);
+// `rates` must hold one rate per cage edge (PBGI_ASSERT). `pool` may be null (one thread).
+TessellatedMesh tessellate_limit(const SubdivisionSurface& surface, const EdgeRates& rates, ThreadPool* pool = nullptr);
 
 }  // namespace pbgi::scenes::subdivision

@@ -1,12 +1,13 @@
 // tests scenes/subdivision/limit_tessellation.h: every shape tessellates, the limit surface lies
 // inside the cage's convex hull, infinitely sharp features stay on the cage, holes leave holes,
-// and faces of different rates meet without cracks.
+// faces of different rates meet without cracks, and any thread count gives the same mesh.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <map>
 #include <tuple>
 
+#include "core/thread_pool.h"
 #include "scenes/subdivision/limit_tessellation.h"
 #include "subdivision_test_util.h"
 
@@ -176,4 +177,25 @@ TEST_CASE("Limit tessellation: holes leave holes") {
   closed.holes.clear();
   const SubdivisionSurface whole(closed);
   CHECK(open_edges(tessellate_limit(whole, uniform_edge_rates(whole, 4))) == 0);
+}
+
+TEST_CASE("Limit tessellation: 1, 2 and 3 threads give the same mesh, bit for bit") {
+  pbgi::ThreadPool two(2), three(3);
+  for (const std::string& shape : kShapes) {
+    CAPTURE(shape);
+    const SubdivisionSurface surface(shape_cage(shape));
+    const EdgeRates rates = mixed_rates(surface);
+    const TessellatedMesh one = tessellate_limit(surface, rates);
+    for (pbgi::ThreadPool* pool : {&two, &three}) {
+      const TessellatedMesh many = tessellate_limit(surface, rates, pool);
+      CHECK(many.positions == one.positions);
+      CHECK(many.normals == one.normals);
+      CHECK(many.tangents == one.tangents);
+      CHECK(many.indices == one.indices);
+      CHECK(many.triangle_faces == one.triangle_faces);
+      CHECK(many.stencils.offsets == one.stencils.offsets);
+      CHECK(many.stencils.columns == one.stencils.columns);
+      CHECK(many.stencils.weights == one.stencils.weights);
+    }
+  }
 }

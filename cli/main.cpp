@@ -171,7 +171,7 @@ int run(int argc, char** argv) {
   for (int frame = first; frame <= last; ++frame) {
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
     pbgi::scenes::Scene scene = cage ? cage->scene : pbgi::scenes::instantiate(asset, selection);
-    if (!cage) subdivision.apply(scene);  // glTF subdivision meshes; their topology is cached across frames
+    if (!cage) subdivision.apply(scene, &pool);  // glTF subdivision meshes; their topology is cached across frames
     if (frame == first && scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
     pbgi::scenes::Camera camera;
     if (scene.camera) {

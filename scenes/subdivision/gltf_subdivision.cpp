@@ -51,7 +51,7 @@ GltfSubdivision::Entry& GltfSubdivision::entry(const Scene& scene, const Primiti
   return e;
 }
 
-void GltfSubdivision::apply(Scene& scene) {
+void GltfSubdivision::apply(Scene& scene, ThreadPool* pool) {
   for (Primitive& primitive : scene.primitives) {
     if (!primitive.subdivision) continue;
     Entry& e = entry(scene, primitive);
@@ -59,7 +59,7 @@ void GltfSubdivision::apply(Scene& scene) {
     std::vector<dvec3> positions;
     for (std::uint32_t r : e.representative) positions.push_back(dvec3(primitive.positions[r]));
     e.surface->set_positions(std::move(positions));
-    const TessellatedMesh mesh = tessellate_limit(*e.surface, uniform_edge_rates(*e.surface, 1 << primitive.subdivision->level));
+    const TessellatedMesh mesh = tessellate_limit(*e.surface, uniform_edge_rates(*e.surface, 1 << primitive.subdivision->level), pool);
     Primitive limit = to_primitive(mesh, primitive.name, primitive.material);
     limit.group = primitive.group;
     limit.cage_gi = std::make_shared<const CageGi>(build_cage_gi(*e.surface, mesh));

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/thread_pool.h"
 #include "scenes/scene.h"
 #include "scenes/subdivision/subdivision_surface.h"
 
@@ -28,7 +29,8 @@ namespace pbgi::scenes::subdivision {
 
 class GltfSubdivision {
  public:
-  void apply(Scene& scene);
+  // `pool` (may be null) tessellates each surface's faces in parallel; the result is the same.
+  void apply(Scene& scene, ThreadPool* pool = nullptr);
   // How many topologies were built so far (one per distinct marked primitive, when caching works).
   int topology_builds() const { return builds_; }
 

@@ -1,7 +1,7 @@
 // tests scenes/subdivision_extras.h and scenes/subdivision/gltf_subdivision.h: glTF meshes marked
 // as subdivision surfaces: the extras parse, bad values are one InputError, the cage is the
-// welded triangle mesh, and a deforming cage reuses its topology and matches a fresh build bit
-// for bit.
+// welded triangle mesh, and a deforming cage reuses its topology and matches a fresh build (on
+// any thread count) bit for bit.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -95,7 +95,7 @@ TEST_CASE("glTF subdivision: the cage is the welded triangle mesh, tessellated 2
   }
 }
 
-TEST_CASE("glTF subdivision: a deforming cage reuses its topology and matches a fresh build bit for bit") {
+TEST_CASE("glTF subdivision: a deforming cage reuses its topology and matches a fresh build on two threads bit for bit") {
   const std::string extras = "{\"pbgi_subdivision\":{\"scheme\":\"catmark\",\"level\":2}}";
   GltfSubdivision cached;
   scenes::Scene first = load(extras);
@@ -107,7 +107,8 @@ TEST_CASE("glTF subdivision: a deforming cage reuses its topology and matches a 
   cached.apply(deformed);
   CHECK(cached.topology_builds() == 1);
   GltfSubdivision fresh;
-  fresh.apply(fresh_scene);
+  ThreadPool two(2);
+  fresh.apply(fresh_scene, &two);
   CHECK(fresh.topology_builds() == 1);
   const scenes::Primitive &a = deformed.primitives[0], &b = fresh_scene.primitives[0];
   CHECK(a.positions == b.positions);

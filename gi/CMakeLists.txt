@@ -9,6 +9,7 @@ add_library(pbgi_gi
   placement_cache.cpp
   proxy_mesh.cpp
   proxy_placement.cpp
+  proxy_triangle_bvh.cpp
   proxy_upsampling.cpp
   sample_placement.cpp
   solver.cpp

@@ -5,9 +5,11 @@
 //    barycentric coordinates of the closest point on that triangle (Ericson, Real-Time Collision
 //    Detection 5.1.5). Only proxy triangles whose geometric normal faces the same side as the
 //    vertex normal (dot > 0) are candidates, so the two sides of a thin part do not swap; when no
-//    triangle qualifies, all are. Ties go to the lowest triangle index. Brute force over the
-//    proxy's triangles, parallel over render vertices (one writer each): O(V x T), computed once
-//    per mesh and cached (gi/proxy_placement.h).
+//    triangle qualifies, all are. Ties go to the lowest triangle index. The search uses a BVH
+//    over the proxy's triangles (gi/proxy_triangle_bvh.h), about O(V log T), and gives exactly
+//    the brute-force search's bits (find_upsampling_brute, O(V x T), kept as the test oracle);
+//    parallel over render vertices (one writer each); computed once per mesh and cached
+//    (gi/proxy_placement.h).
 //  - The data is topological (triangle index and weights), so it stays valid while the mesh
 //    deforms: each frame interpolates the posed proxy's values with the stored weights.
 //  - Re-orientation (slide 20: the three values extrapolate irradiance for another normal): a
@@ -33,9 +35,23 @@ struct Upsampling {
   std::vector<vec3> barycentric;        // weights of the triangle's three corners, >= 0, sum 1
 };
 
-// The nearest proxy triangle of every render vertex (positions and normals of the render mesh).
+// The nearest proxy triangle of every render vertex (positions and normals of the render mesh);
+// proxy vertex j is at proxy_positions[proxy.vertices[j]] (the render positions for a decimated
+// proxy, the artist proxy's own for gi/proxy_artist.h).
 Upsampling find_upsampling(const std::vector<vec3>& positions, const std::vector<vec3>& normals,
-                           const ProxyMesh& proxy, ThreadPool& pool);
+                           const std::vector<vec3>& proxy_positions, const ProxyMesh& proxy, ThreadPool& pool);
+inline Upsampling find_upsampling(const std::vector<vec3>& positions, const std::vector<vec3>& normals,
+                                  const ProxyMesh& proxy, ThreadPool& pool) {
+  return find_upsampling(positions, normals, positions, proxy, pool);
+}
+
+// The same by testing every proxy triangle for every vertex: the oracle of find_upsampling.
+Upsampling find_upsampling_brute(const std::vector<vec3>& positions, const std::vector<vec3>& normals,
+                                 const std::vector<vec3>& proxy_positions, const ProxyMesh& proxy, ThreadPool& pool);
+inline Upsampling find_upsampling_brute(const std::vector<vec3>& positions, const std::vector<vec3>& normals,
+                                        const ProxyMesh& proxy, ThreadPool& pool) {
+  return find_upsampling_brute(positions, normals, positions, proxy, pool);
+}
 
 // A sample's three values carried to the frame of `to` (position is not used).
 SampleIrradiance reoriented(const SampleIrradiance& ir, const Sample& from, const Sample& to);

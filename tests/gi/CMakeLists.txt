@@ -9,6 +9,7 @@ pbgi_add_test(NAME gi_tests
     light_samples_test.cpp
     normal_map_test.cpp
     proxy_test.cpp
+    proxy_triangle_bvh_test.cpp
     shadow_test.cpp
     solver_test.cpp
     subsurface_test.cpp

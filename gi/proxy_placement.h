@@ -9,6 +9,11 @@
 //    render vertex's attributes, the proxy's area), fronts of every primitive in order, then
 //    backs of double-sided ones, then the lights; SampledScene::proxy says where each part is.
 //    After the solve, upsample_to_vertices gives every render vertex (front and back) its values.
+//    Proxies take precedence over GI on subdivision cages (scenes::Primitive::cage_gi): in proxy
+//    mode a tessellated surface gets a proxy of its tessellation like any mesh.
+//  - A primitive with an artist proxy (scenes::Primitive::artist_proxy, gi/proxy_artist.h) uses
+//    it instead of a decimation, whatever the ratio; --proxy-ratio 1 then keeps every other mesh
+//    whole. Its samples sit in solve_samples where the decimated proxy's would.
 //  - Large flat surfaces keep their few vertices: where vertex interpolation is too coarse, the
 //    talk's answer is per-pixel GI (slides 18-19; scenes::Material::per_pixel_gi).
 //  - Caching: a ProxyCache keeps each mesh's proxy and up-sampling data by topology (the index
@@ -26,6 +31,7 @@
 #include <vector>
 
 #include "core/thread_pool.h"
+#include "gi/proxy_artist.h"
 #include "gi/proxy_mesh.h"
 #include "gi/proxy_upsampling.h"
 #include "gi/sample_placement.h"
@@ -49,12 +55,16 @@ class ProxyCache {
   struct Entry {
     std::shared_ptr<const ProxyMesh> mesh;
     std::shared_ptr<const Upsampling> upsampling;
+    std::shared_ptr<const Upsampling> attributes;  // artist proxies: artist_attribute_map
   };
   const Entry& get(const scenes::Primitive& primitive, float ratio, ThreadPool& pool);
+  // For primitive.artist_proxy (set), keyed by both topologies.
+  const Entry& get_artist(const scenes::Primitive& primitive, ThreadPool& pool);
   int builds() const { return builds_; }
 
  private:
-  using Key = std::tuple<std::uint64_t, std::size_t, std::size_t, float>;  // index hash, vertices, indices, ratio
+  // index hash, vertices, indices, ratio (-1 for an artist proxy, whose topology is in the hash)
+  using Key = std::tuple<std::uint64_t, std::size_t, std::size_t, float>;
   std::map<Key, Entry> entries_;
   int builds_ = 0;
 };

@@ -184,14 +184,17 @@ class AssetReader {
       for (std::size_t p = 0; p < model_.meshes[m].primitives.size(); ++p) {
         std::string where = indexed("meshes", m) + "." + indexed("primitives", p);
         PrimitiveAsset prim;
-        if (read_primitive(model_.meshes[m].primitives[p], where, default_material, prim))
+        if (read_primitive(model_.meshes[m].primitives[p], where, default_material, prim)) {
+          prim.proxy_mesh = read_proxy_mesh(model_.meshes[m].primitives[p].extras, m, model_.meshes.size(), file_ + ": " + where);
           primitives.push_back(std::move(prim));
+        }
       }
       // A subdivision cage (scenes/subdivision_extras.h): every primitive of the mesh.
       const auto mark = read_subdivision_mark(model_.meshes[m].extras, file_ + ": " + indexed("meshes", m));
       for (PrimitiveAsset& prim : primitives) prim.mesh.subdivision = mark;
       a.meshes.push_back(std::move(primitives));
     }
+    check_proxies(a);
     read_nodes(a);
     a.groups = read_groups(model_, a.parents, file_);
     for (std::size_t s = 0; s < model_.skins.size(); ++s) a.skins.push_back(read_skin(s, a));
@@ -228,6 +231,23 @@ class AssetReader {
       }
       a.textures.push_back(std::move(out));
     }
+  }
+
+  // Artist proxies (scenes/pbgi_extras.h): each names a mesh with triangles and no proxy of its own.
+  void check_proxies(GltfAsset& a) const {
+    a.proxy_only.assign(a.meshes.size(), false);
+    for (const auto& mesh : a.meshes)
+      for (const PrimitiveAsset& prim : mesh) {
+        if (prim.proxy_mesh < 0) continue;
+        const std::string at = file_ + ": " + prim.mesh.name + ": extras.pbgi_proxy_mesh: mesh " + std::to_string(prim.proxy_mesh);
+        std::size_t triangles = 0;
+        for (const PrimitiveAsset& proxy : a.meshes[prim.proxy_mesh]) {
+          if (proxy.proxy_mesh >= 0) throw InputError(at + " has a proxy itself");
+          triangles += proxy.mesh.indices.size() / 3;
+        }
+        if (triangles == 0) throw InputError(at + " has no triangles");
+        a.proxy_only[prim.proxy_mesh] = true;
+      }
   }
 
   bool read_primitive(const tinygltf::Primitive& prim, const std::string& where, std::uint32_t default_material,

@@ -34,6 +34,7 @@ struct PrimitiveAsset {
   std::vector<MorphTarget> targets;
   std::vector<SkinWeights> skin;
   bool flat_normals = false;  // NORMAL was absent: normals are recomputed after deformation
+  int proxy_mesh = -1;        // extras.pbgi_proxy_mesh: the mesh carrying its GI (scenes/pbgi_extras.h)
 };
 
 struct NodeAsset {
@@ -52,6 +53,7 @@ struct GltfAsset {
   std::vector<Material> materials;  // the file's, then the glTF default material
   std::vector<Texture> textures;    // glTF textures; a texture whose image failed to decode has no image
   std::vector<std::vector<PrimitiveAsset>> meshes;
+  std::vector<bool> proxy_only;     // per mesh: named as a proxy by a primitive, so never drawn
   std::vector<NodeAsset> nodes;
   std::vector<NodePose> rest_poses;  // per node
   std::vector<int> parents;          // per node, -1 for roots

@@ -108,7 +108,8 @@ class Instancer {
   void visit(int index, Scene& scene) {
     const NodeAsset& node = a_.nodes[index];
     const mat4& world = world_[index];
-    if (node.mesh >= 0)
+    const bool drawn = node.mesh >= 0 && !(static_cast<std::size_t>(node.mesh) < a_.proxy_only.size() && a_.proxy_only[node.mesh]);
+    if (drawn)
       for (const PrimitiveAsset& prim : a_.meshes[node.mesh]) {
         scene.primitives.push_back(pose(prim, node, index));
         scene.primitives.back().group = a_.groups.node_group[index];
@@ -148,7 +149,23 @@ class Instancer {
       transform_to_world(p, world_[node_index]);
     }
     if (prim.flat_normals) recompute_flat_normals(p);
+    if (prim.proxy_mesh >= 0) p.artist_proxy = std::make_shared<const Primitive>(posed_proxy(prim.proxy_mesh, node, node_index));
     return p;
+  }
+
+  // An artist proxy: its mesh's primitives posed by the render primitive's node, in one primitive.
+  Primitive posed_proxy(int mesh, const NodeAsset& node, int node_index) const {
+    Primitive out;
+    out.name = "meshes[" + std::to_string(mesh) + "]";
+    for (const PrimitiveAsset& part : a_.meshes[mesh]) {
+      const Primitive posed = pose(part, node, node_index);
+      const std::uint32_t offset = static_cast<std::uint32_t>(out.positions.size());
+      out.positions.insert(out.positions.end(), posed.positions.begin(), posed.positions.end());
+      out.normals.insert(out.normals.end(), posed.normals.begin(), posed.normals.end());
+      out.tangents.insert(out.tangents.end(), posed.tangents.begin(), posed.tangents.end());
+      for (std::uint32_t i : posed.indices) out.indices.push_back(offset + i);
+    }
+    return out;
   }
 
   const GltfAsset& a_;

@@ -6,14 +6,22 @@
 
 namespace pbgi::scenes {
 
+namespace {
+
+void read_flag(const tinygltf::Value& extras, const char* name, bool& flag, const std::string& where) {
+  if (!extras.Has(name)) return;
+  const tinygltf::Value& v = extras.Get(name);
+  if (!v.IsBool()) throw InputError(where + ": extras." + name + " must be true or false");
+  flag = v.Get<bool>();
+}
+
+}  // namespace
+
 void read_pbgi_extras(const tinygltf::Material& source, Material& material, const std::string& where) {
   const tinygltf::Value& extras = source.extras;
   if (!extras.IsObject()) return;
-  if (extras.Has("pbgi_per_pixel")) {
-    const tinygltf::Value& v = extras.Get("pbgi_per_pixel");
-    if (!v.IsBool()) throw InputError(where + ": extras.pbgi_per_pixel must be true or false");
-    material.per_pixel_gi = v.Get<bool>();
-  }
+  read_flag(extras, "pbgi_per_pixel", material.per_pixel_gi, where);
+  read_flag(extras, "pbgi_per_pixel_source", material.per_pixel_source, where);
   if (extras.Has("pbgi_proxy_ratio")) {
     const tinygltf::Value& v = extras.Get("pbgi_proxy_ratio");
     const double ratio = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
@@ -21,6 +29,20 @@ void read_pbgi_extras(const tinygltf::Material& source, Material& material, cons
       throw InputError(where + ": extras.pbgi_proxy_ratio must be a number in (0, 1]");
     material.proxy_ratio = static_cast<float>(ratio);
   }
+}
+
+int read_proxy_mesh(const tinygltf::Value& primitive_extras, std::size_t own_mesh, std::size_t mesh_count,
+                    const std::string& where) {
+  if (!primitive_extras.IsObject() || !primitive_extras.Has("pbgi_proxy_mesh")) return -1;
+  const tinygltf::Value& v = primitive_extras.Get("pbgi_proxy_mesh");
+  const std::string at = where + ": extras.pbgi_proxy_mesh";
+  if (!v.IsInt()) throw InputError(at + " must be a mesh index");
+  const int mesh = v.Get<int>();
+  if (mesh < 0 || static_cast<std::size_t>(mesh) >= mesh_count)
+    throw InputError(at + ": mesh " + std::to_string(mesh) + " does not exist (the file has " +
+                     std::to_string(mesh_count) + " meshes)");
+  if (static_cast<std::size_t>(mesh) == own_mesh) throw InputError(at + " names the primitive's own mesh");
+  return mesh;
 }
 
 }  // namespace pbgi::scenes

@@ -71,6 +71,9 @@ struct Material {
   // extras.pbgi_per_pixel (scenes/pbgi_extras.h): irradiance gathered at every pixel from the
   // sample cloud instead of interpolated from the vertices (slide 19).
   bool per_pixel_gi = false;
+  // extras.pbgi_per_pixel_source: per-pixel pixels gather only from the samples of materials so
+  // marked (and the punctual lights), when any material is (shading/per_pixel_gi.h).
+  bool per_pixel_source = false;
   // extras.pbgi_proxy_ratio in (0, 1]: the proxy ratio of meshes with this material when proxy
   // meshes are on (gi/proxy_placement.h); 0: the --proxy-ratio.
   float proxy_ratio = 0.0f;
@@ -104,6 +107,9 @@ struct Primitive {
   // Set: a glTF subdivision cage (mesh extras pbgi_subdivision) still to be tessellated by
   // scenes/subdivision/gltf_subdivision.h.
   std::optional<SubdivisionMark> subdivision;
+  // Set: an artist's proxy mesh (glTF primitive extras pbgi_proxy_mesh, scenes/pbgi_extras.h),
+  // posed like this primitive, whose vertices carry its GI in proxy mode (gi/proxy_placement.h).
+  std::shared_ptr<const Primitive> artist_proxy;
 };
 
 struct Camera {

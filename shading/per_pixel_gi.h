@@ -7,8 +7,12 @@
 //    normal and tangent, flipped on the back of a double-sided surface), found by a first
 //    rasterization pass; they gather, in pixel order, from every sample with its solved values
 //    (gi::gather_at, the brute-force gather: deterministic for any thread count, one writer per
-//    receiver) with the scene's group dependencies. The talk's artist-chosen subset of samples is
-//    not implemented: all samples are gathered.
+//    receiver) with the scene's group dependencies.
+//  - Sources (slide 19: "from the samples the artist marks as important, or all"): when any
+//    material has extras.pbgi_per_pixel_source (scenes::Material::per_pixel_source), pixels
+//    gather only from the samples of primitives with a marked material (front and back) and of
+//    the punctual lights, with the values the solve left them (which came from every sample);
+//    otherwise from all samples. Per pixel the cost is then proportional to the marked samples.
 //  - Values are stored divided by pi, as the vertex stream carries them (shading/shader.h).
 //  - Cost: a second rasterization plus (pixels x samples) transfers; see the README.
 #pragma once
@@ -20,7 +24,9 @@
 #include "core/thread_pool.h"
 #include "gi/group_dependencies.h"
 #include "gi/sample.h"
+#include "gi/sample_placement.h"
 #include "gi/solver.h"
+#include "scenes/scene.h"
 
 namespace pbgi::shading {
 
@@ -30,6 +36,14 @@ struct PixelGather {
   std::vector<std::uint32_t> slot;               // per pixel: index into irradiance, or kNotGathered
   std::vector<gi::SampleIrradiance> irradiance;  // ir / pi, one per gathered pixel
 };
+
+// The samples per-pixel GI gathers from, and their solved values (one per sampled.samples).
+struct PixelSources {
+  std::vector<gi::Sample> samples;
+  std::vector<gi::SampleIrradiance> solved;
+};
+PixelSources per_pixel_sources(const scenes::Scene& scene, const gi::SampledScene& sampled,
+                               std::span<const gi::SampleIrradiance> solved);
 
 // receivers[p] is pixel p's receiver where wanted[p] != 0.
 PixelGather gather_per_pixel(std::span<const gi::Sample> receivers, std::span<const std::uint8_t> wanted,

@@ -145,7 +145,8 @@ PixelGather per_pixel_pass(const scenes::Scene& scene, const gi::SampledScene& s
       }
   });
   const gi::GroupDependencies dependencies = settings.use_groups ? gi::group_dependencies(scene) : gi::GroupDependencies{};
-  return gather_per_pixel(receivers, wanted, sampled.samples, irradiance, dependencies, pool);
+  const PixelSources sources = per_pixel_sources(scene, sampled, irradiance);
+  return gather_per_pixel(receivers, wanted, sources.samples, sources.solved, dependencies, pool);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@ pbgi_add_test(NAME gi_tests
     group_solver_test.cpp
     light_samples_test.cpp
     normal_map_test.cpp
+    proxy_artist_test.cpp
     proxy_test.cpp
     proxy_triangle_bvh_test.cpp
     shadow_test.cpp

@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <initializer_list>
 #include <numbers>
 #include <string>
@@ -233,6 +235,26 @@ TEST_CASE("Proxy cache: data stored by topology stays valid when the mesh moves 
   const auto [bent_s, bent_ir] = solve_pose(bent);
   CHECK(cache.builds() == 2);
   CHECK(received_along_normal(bent_ir[bent_s.first_sample[0] + 10 * 21 + 10]).x > 0);
+}
+
+// Regression: a tessellated subdivision surface (scenes::Primitive::cage_gi) made place_samples
+// put its cage faces into solve_samples, and the proxies were appended after them, so every
+// proxy part pointed at the wrong samples (the pawn's proxy error was 0.95 at every ratio).
+TEST_CASE("Proxy placement: a primitive with GI on its cage gets a proxy like any mesh") {
+  ThreadPool pool(2);
+  scenes::Scene plain;
+  plain.materials.push_back(scenes::plain_material("grey", vec3(0.5f), 0, 1));
+  plain.primitives.push_back(bumpy_grid(16, 0.3f));
+  scenes::Scene caged = plain;
+  auto cage = std::make_shared<scenes::CageGi>();
+  cage->samples.resize(5);
+  caged.primitives[0].cage_gi = cage;
+  const std::vector<scenes::Light> lights = {default_light()};
+  const SampledScene a = place_proxy_samples(plain, 0.25f, lights, pool);
+  const SampledScene b = place_proxy_samples(caged, 0.25f, lights, pool);
+  CHECK(b.cages.empty());
+  REQUIRE(a.solve_samples.size() == b.solve_samples.size());
+  CHECK(std::memcmp(a.solve_samples.data(), b.solve_samples.data(), a.solve_samples.size() * sizeof(Sample)) == 0);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 
 #include "core/thread_pool.h"
 #include "scenes/gltf_loader.h"
+#include "gi/solver.h"
+#include "shading/per_pixel_gi.h"
 #include "shading/projection.h"
 #include "shading/renderer.h"
 
@@ -80,4 +82,58 @@ TEST_CASE("Per-pixel GI: the same pixels for any thread count") {
   const Image b = shading::render(scene, *scene.camera, floor_settings(true), three).image;
   REQUIRE(a.pixels.size() == b.pixels.size());
   CHECK(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(vec3)) == 0);
+}
+
+// Artist-marked sources (extras.pbgi_per_pixel_source): with only the red block marked, pixels
+// gather from the block's samples (and the punctual lights') alone. Oracle: gi::gather_at over
+// the samples picked by their red reflectance, a property the selection code does not use.
+TEST_CASE("Per-pixel GI: with marked sources, pixels gather from the marked samples only") {
+  scenes::Scene scene = scenes::load_gltf_file(kFloor, [](const std::string&) {});
+  ThreadPool pool(2);
+  const shading::SolvedScene solved = shading::solve_scene(scene, floor_settings(true), pool);
+  const gi::SampledScene& sampled = solved.sampled;
+  // Receivers on the floor around the block, facing up.
+  std::vector<gi::Sample> receivers;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) {
+      gi::Sample r;
+      r.position = vec3(-0.2f + 0.1f * i, 0.0f, -0.3f + 0.1f * j);
+      r.normal = vec3(0, 1, 0);
+      r.tangent = vec3(1, 0, 0);
+      r.bitangent = vec3(0, 0, -1);
+      receivers.push_back(r);
+    }
+  const std::vector<std::uint8_t> wanted(receivers.size(), 1);
+  // No mark: every sample is a source.
+  const shading::PixelSources all = shading::per_pixel_sources(scene, sampled, solved.irradiance);
+  CHECK(all.samples.size() == sampled.samples.size());
+  const shading::PixelGather from_all = shading::gather_per_pixel(receivers, wanted, all.samples, all.solved, {}, pool);
+  // Mark the block's material (materials[1], "red").
+  REQUIRE(scene.materials[1].name == "red");
+  scene.materials[1].per_pixel_source = true;
+  const shading::PixelSources marked = shading::per_pixel_sources(scene, sampled, solved.irradiance);
+  const shading::PixelGather from_marked =
+      shading::gather_per_pixel(receivers, wanted, marked.samples, marked.solved, {}, pool);
+  const vec3 red_reflectance = sampled.samples[sampled.first_sample[1]].reflectance;
+  std::vector<gi::Sample> oracle_samples;
+  std::vector<gi::SampleIrradiance> oracle_solved;
+  for (std::size_t i = 0; i < sampled.samples.size(); ++i)
+    if (sampled.samples[i].reflectance == red_reflectance || i >= sampled.light_sample_begin) {
+      oracle_samples.push_back(sampled.samples[i]);
+      oracle_solved.push_back(solved.irradiance[i]);
+    }
+  CHECK(marked.samples.size() == oracle_samples.size());
+  CHECK(oracle_samples.size() == sampled.primitives[1].positions.size() + (sampled.samples.size() - sampled.light_sample_begin));
+  std::vector<gi::SampleIrradiance> oracle = gi::gather_at(receivers, oracle_samples, oracle_solved, pool);
+  int differ_from_all = 0;
+  for (std::size_t p = 0; p < receivers.size(); ++p) {
+    for (int k = 0; k < 3; ++k) {
+      const vec3 expected = oracle[p].ir[k] * 0.318309886183790671538f;
+      CHECK(from_marked.irradiance[from_marked.slot[p]].ir[k] == expected);
+    }
+    differ_from_all += from_marked.irradiance[from_marked.slot[p]].ir[0] != from_all.irradiance[from_all.slot[p]].ir[0];
+  }
+  // The light is not marked: without it the floor gets only the block's bounce, far less.
+  CHECK(differ_from_all == int(receivers.size()));
+  CHECK(from_marked.irradiance[0].ir[0].y < 0.5f * from_all.irradiance[0].ir[0].y);
 }

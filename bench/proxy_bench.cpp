@@ -7,8 +7,12 @@
 // area-weighted relative RMS (and the largest relative error) of the three values over the
 // render vertices; times are the proxy build (simplification and up-sampling data, cached across
 // frames in the program), the solve, and the up-sampling.
-// Part 2: scenes/per_pixel_floor rendered with and without per-pixel GI on its floor; the
-// difference in shading time per gathered pixel, and per pixel-sample pair.
+// Part 2, the up-sampling search for the pawn at rates 4 and 8 (proxy ratio 0.1): the brute
+// force (every proxy triangle for every render vertex) and the BVH (gi/proxy_triangle_bvh.h),
+// timed in the same run; their results are compared bit for bit.
+// Part 3: scenes/per_pixel_floor rendered with and without per-pixel GI on its floor; the
+// difference in shading time per gathered pixel, and per pixel-source pair; gathering from all
+// samples, then from the light's and the block's only (extras.pbgi_per_pixel_source).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -22,8 +26,10 @@
 #include "gi/hierarchical_solver.h"
 #include "gi/light_samples.h"
 #include "gi/proxy_placement.h"
+#include "gi/proxy_upsampling.h"
 #include "scenes/gltf_loader.h"
 #include "scenes/subdivision/cage_scene.h"
+#include "shading/per_pixel_gi.h"
 #include "shading/renderer.h"
 
 namespace {
@@ -75,14 +81,31 @@ void quality_vs_density(const std::string& name, const scenes::Scene& scene, Thr
   }
 }
 
-void per_pixel_cost(ThreadPool& pool) {
-  const scenes::Scene scene =
-      scenes::load_gltf_file(PBGI_SOURCE_DIR "/scenes/per_pixel_floor/per_pixel_floor.gltf", ignore, {});
-  shading::RenderSettings settings;
-  settings.width = 512;
-  settings.height = 384;
-  settings.target_samples = 600;
-  const shading::SolvedScene solved = shading::solve_scene(scene, settings, pool);
+void upsampling_search(const std::string& name, const scenes::Scene& scene, float ratio, ThreadPool& pool) {
+  double brute_ms = 0, bvh_ms = 0;
+  std::size_t vertices = 0, triangles = 0, differing = 0;
+  for (const scenes::Primitive& p : scene.primitives) {
+    const gi::ProxyMesh proxy = gi::simplify_proxy(p, ratio);
+    vertices += p.positions.size();
+    triangles += proxy.indices.size() / 3;
+    auto start = Clock::now();
+    const gi::Upsampling brute = gi::find_upsampling_brute(p.positions, p.normals, proxy, pool);
+    brute_ms += ms_since(start);
+    start = Clock::now();
+    const gi::Upsampling bvh = gi::find_upsampling(p.positions, p.normals, proxy, pool);
+    bvh_ms += ms_since(start);
+    for (std::size_t v = 0; v < p.positions.size(); ++v)
+      differing += brute.triangle[v] != bvh.triangle[v] ||
+                   std::memcmp(&brute.barycentric[v], &bvh.barycentric[v], sizeof(vec3)) != 0;
+  }
+  std::printf("up-sampling search, %s at ratio %.2f: %zu render vertices, %zu proxy triangles: brute %.1f ms, BVH %.1f ms "
+              "(%.0fx); %zu vertices differ\n",
+              name.c_str(), ratio, vertices, triangles, brute_ms, bvh_ms, brute_ms / bvh_ms, differing);
+}
+
+// Shading time with and without per-pixel GI, and the cost per gathered pixel, for `scene`.
+void per_pixel_cost(const char* what, const scenes::Scene& scene, const shading::SolvedScene& solved,
+                    const shading::RenderSettings& settings, ThreadPool& pool) {
   auto best_of = [&](bool per_pixel) {
     shading::RenderSettings s = settings;
     s.per_pixel = per_pixel;
@@ -103,11 +126,26 @@ void per_pixel_cost(ThreadPool& pool) {
   const Image b = shading::shade_scene(scene, *scene.camera, solved.sampled, solved.irradiance, off, pool);
   std::size_t changed = 0;
   for (std::size_t i = 0; i < a.pixels.size(); ++i) changed += a.pixels[i] != b.pixels[i];
+  const std::size_t sources = shading::per_pixel_sources(scene, solved.sampled, solved.irradiance).samples.size();
   const double per_pixel_us = (with - without) * 1e3 / double(changed);
-  std::printf("per-pixel GI, scenes/per_pixel_floor at %dx%d, %zu samples: shading %.1f ms with, %.1f ms without;\n"
-              "  %zu floor pixels gathered: %.2f us per pixel, %.2f ns per pixel-sample pair (%u threads)\n",
-              settings.width, settings.height, solved.sampled.samples.size(), with, without, changed, per_pixel_us,
-              per_pixel_us * 1e3 / double(solved.sampled.samples.size()), pool.size());
+  std::printf("per-pixel GI, %s, %dx%d, %zu samples, %zu of them sources: shading %.1f ms with, %.1f ms without;\n"
+              "  %zu floor pixels gathered: %.2f us per pixel, %.2f ns per pixel-source pair (%u threads)\n",
+              what, settings.width, settings.height, solved.sampled.samples.size(), sources, with, without, changed,
+              per_pixel_us, per_pixel_us * 1e3 / double(sources), pool.size());
+}
+
+void per_pixel_costs(ThreadPool& pool) {
+  scenes::Scene scene =
+      scenes::load_gltf_file(PBGI_SOURCE_DIR "/scenes/per_pixel_floor/per_pixel_floor.gltf", ignore, {});
+  shading::RenderSettings settings;
+  settings.width = 512;
+  settings.height = 384;
+  settings.target_samples = 600;
+  const shading::SolvedScene solved = shading::solve_scene(scene, settings, pool);
+  per_pixel_cost("scenes/per_pixel_floor, all samples", scene, solved, settings, pool);
+  // The artist marks the light and the block (extras.pbgi_per_pixel_source): not the floor.
+  for (scenes::Material& m : scene.materials) m.per_pixel_source = m.name != "floor";
+  per_pixel_cost("scenes/per_pixel_floor, light and block marked", scene, solved, settings, pool);
 }
 
 }  // namespace
@@ -118,13 +156,16 @@ int main(int argc, char** argv) {
   try {
     ThreadPool pool(threads);
     quality_vs_density("Duck", scenes::load_gltf_file(PBGI_SOURCE_DIR "/../shared/assets/khronos/Duck/glTF-Binary/Duck.glb", ignore, {}), pool);
-    scenes::subdivision::CageSceneOptions pawn;
-    pawn.uniform_rate = 4;
-    quality_vs_density("pawn (rate 4)",
-                       scenes::subdivision::cage_shot(PBGI_SOURCE_DIR "/../shared/assets/opensubdiv/shapes/catmark_pawn.obj",
-                                                      1.0f, 512, pawn, ignore).scene,
-                       pool);
-    per_pixel_cost(pool);
+    auto pawn_at = [](int rate) {
+      scenes::subdivision::CageSceneOptions pawn;
+      pawn.uniform_rate = rate;
+      return scenes::subdivision::cage_shot(PBGI_SOURCE_DIR "/../shared/assets/opensubdiv/shapes/catmark_pawn.obj", 1.0f,
+                                            512, pawn, ignore)
+          .scene;
+    };
+    quality_vs_density("pawn (rate 4)", pawn_at(4), pool);
+    for (int rate : {4, 8}) upsampling_search("pawn (rate " + std::to_string(rate) + ")", pawn_at(rate), 0.1f, pool);
+    per_pixel_costs(pool);
   } catch (const InputError& e) {
     std::fprintf(stderr, "proxy_bench: error: %s\n", e.what());
     return 1;

@@ -274,3 +274,20 @@ TEST_CASE("Program: an OBJ subdivision cage renders the same for any thread coun
   Run scheme = run(cage + " --subdiv-scheme sqrt3", dir);
   CHECK(scheme.err == "pbgi: error: --subdiv-scheme sqrt3: must be catmark, loop or bilinear\n");
 }
+
+TEST_CASE("Program: an artist proxy naming a mesh that does not exist is one error line and no output") {
+  fs::path dir = scratch("bad_proxy");
+  // One triangle (0,0,0), (1,0,0), (0,1,0); its primitive names mesh 5 of a one-mesh file as its proxy.
+  std::ofstream(dir / "bad_proxy.gltf")
+      << "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],"
+         "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"extras\":{\"pbgi_proxy_mesh\":5}}]}],"
+         "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\","
+         "\"min\":[0,0,0],\"max\":[1,1,0]}],\"bufferViews\":[{\"buffer\":0,\"byteLength\":36}],"
+         "\"buffers\":[{\"byteLength\":36,\"uri\":\"data:application/octet-stream;base64,"
+         "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA\"}]}";
+  const Run r = run("bad_proxy.gltf --proxy-ratio 1 --width 8 --height 8 -o out.png", dir);
+  CHECK(r.exit_code == 1);
+  CHECK(lines(r.err) == 1);
+  CHECK(r.err.find("pbgi: error: bad_proxy.gltf: meshes[0].primitives[0]: extras.pbgi_proxy_mesh: mesh 5 does not exist") == 0);
+  CHECK(files_in(dir) == 1);
+}

@@ -7,8 +7,10 @@ add_library(pbgi_gi
   hierarchy.cpp
   light_samples.cpp
   placement_cache.cpp
+  proxy_artist.cpp
   proxy_mesh.cpp
   proxy_placement.cpp
+  proxy_triangle_bvh.cpp
   proxy_upsampling.cpp
   sample_placement.cpp
   solver.cpp

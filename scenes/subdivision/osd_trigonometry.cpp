@@ -13,9 +13,8 @@ namespace {
 std::atomic<std::uint64_t> calls{0};
 
 // Up to pi/4 detmath's functions reduce nothing (their quadrant is 0) and are used as they are.
-// Beyond, the reduction here is exact; detmath's Cody-Waite one is not quite (its three parts
-// of pi/2 sum to pi/2 + 2.0e-21, an absolute error of k 2e-21 in quadrant k: up to about 50
-// ulps of a result near 1e-3 at x ~ 2e4, measured against glibc by the test).
+// Beyond, the reduction here is exact for every finite double; detmath's Cody-Waite one is
+// documented for |x| < 1e5 only, and these functions serve any caller in the process.
 constexpr double kPiOver4 = 0.78539816339744830962;
 
 // 2/pi in binary: word k is bits 64k + 1 .. 64k + 64 after the binary point (enough for the

@@ -5,6 +5,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -98,4 +99,22 @@ TEST_CASE("detmath: atan2 covers all four quadrants and the axes") {
   CHECK(detmath::atan2(0.0, -1.0) == doctest::Approx(detmath::kPi));
   CHECK(detmath::atan2(1.0, 0.0) == doctest::Approx(detmath::kPi / 2));
   CHECK(detmath::atan2(-1.0, 0.0) == doctest::Approx(-detmath::kPi / 2));
+}
+
+// Near multiples of pi/2 sin or cos is tiny and all its digits come from the argument reduction,
+// so a wrong split of pi/2 shows there first: the three parts once summed to pi/2 + 2e-21,
+// which cost about 1e-4 relative error at x ~ 1e5. Compared in float ulps of the system result,
+// as above, for every multiple of pi/2 up to the documented bound |x| < 1e5.
+TEST_CASE("detmath: sin and cos near multiples of pi/2 keep their precision up to 1e5") {
+  std::int64_t worst = 0;
+  double worst_x = 0;
+  for (int k = 1; k < 63000; ++k) {
+    const double x = k * (detmath::kPi / 2);
+    const std::int64_t e = std::max(float_ulps(static_cast<float>(detmath::sin(x)), static_cast<float>(std::sin(x))),
+                                    float_ulps(static_cast<float>(detmath::cos(x)), static_cast<float>(std::cos(x))));
+    if (e > worst) worst = e, worst_x = x;
+  }
+  std::printf("detmath sin/cos at k pi/2, k < 63000: max error %lld float ulp (at x = %.17g)\n",
+              static_cast<long long>(worst), worst_x);
+  CHECK(worst <= 1);
 }

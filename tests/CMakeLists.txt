@@ -10,6 +10,15 @@ function(pbgi_add_test)
   target_link_libraries(${T_NAME} PRIVATE doctest::doctest ${T_LIBS})
   target_compile_definitions(${T_NAME} PRIVATE
     PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PBGI_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # CTest lists are ';'-separated: doctest_discover_tests splits a test case named "a; b" into
+  # two CTest tests whose filters match nothing, and both pass without running it. Refuse them.
+  foreach(source ${T_SOURCES})
+    file(READ ${source} text)
+    string(REGEX MATCH "TEST_CASE\\(\"[^\"]*;" bad "${text}")
+    if(bad)
+      message(FATAL_ERROR "${source}: a TEST_CASE name contains ';', which CTest would split so that the case never runs")
+    endif()
+  endforeach()
   doctest_discover_tests(${T_NAME} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 

@@ -152,7 +152,7 @@ TEST_CASE("Program: a frame rendered alone is identical to the same frame inside
   CHECK(pbgi::read_png8((dir / "seq_0000.png").string()).rgb != alone.rgb);
 }
 
-TEST_CASE("Program: --coherence sequences are the same for any thread count; the first frame is the cold one") {
+TEST_CASE("Program: --coherence sequences are the same for any thread count, the first frame is the cold one") {
   fs::path dir = scratch("coherence");
   const std::string scene = "'" PBGI_SOURCE_DIR "/scenes/two_rooms/two_rooms.gltf'";
   const std::string args = " --frames 0:2 --fps 4 --width 32 --height 32 --samples 400 --quiet";
@@ -253,7 +253,7 @@ TEST_CASE("Program: bad teaching options are one-line errors") {
   }
 }
 
-TEST_CASE("Program: an OBJ subdivision cage renders the same for any thread count; a broken cage is one error line") {
+TEST_CASE("Program: an OBJ subdivision cage renders the same for any thread count, a broken cage is one error line") {
   fs::path dir = scratch("cage");
   const std::string cage = "'" PBGI_SOURCE_DIR "/../shared/assets/opensubdiv/shapes/catmark_torus.obj'";
   Run one = run(cage + " -o one.png --width 32 --height 32 --samples 300 --threads 1", dir);

@@ -24,7 +24,7 @@ TEST_CASE("Image: sRGB encoding follows IEC 61966-2-1 and clamps") {
   }
 }
 
-TEST_CASE("Image: PNG and EXR round trips; failures name the path and leave no file") {
+TEST_CASE("Image: PNG and EXR round trips, failures name the path and leave no file") {
   std::string dir = PBGI_BINARY_DIR "/image-test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

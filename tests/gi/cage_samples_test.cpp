@@ -42,7 +42,7 @@ EdgeRates mixed_rates(const SubdivisionSurface& surface) {
 
 }  // namespace
 
-TEST_CASE("Cage samples: one per cage face, none on holes; weights of every row sum to 1") {
+TEST_CASE("Cage samples: one per cage face, none on holes, weights of every row sum to 1") {
   for (const std::string shape : {"catmark_torus", "catmark_pawn", "loop_cube", "catmark_fan", "catmark_hole_test1"}) {
     CAPTURE(shape);
     const SubdivisionSurface surface(shape_cage(shape));

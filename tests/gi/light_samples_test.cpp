@@ -86,7 +86,7 @@ TEST_CASE("Light samples: a directional light gives its illuminance at the scene
   CHECK(irradiance == doctest::Approx(3.0f).epsilon(0.03));
 }
 
-TEST_CASE("Light samples: a scene with no emission gets the default light; the Cornell box does not") {
+TEST_CASE("Light samples: a scene with no emission gets the default light, the Cornell box does not") {
   scenes::Scene dark;
   dark.materials.push_back(scenes::Material{});
   scenes::Primitive p;

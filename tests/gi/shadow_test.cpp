@@ -58,7 +58,7 @@ float floor_centre(const SolveResult& result) {
                   floor_value(result, c - 1, c) + floor_value(result, c, c));
 }
 
-TEST_CASE("Shadow: an occluder darkens the floor beneath it; with shadow intensity 0 it does not") {
+TEST_CASE("Shadow: an occluder darkens the floor beneath it, with shadow intensity 0 it does not") {
   ThreadPool pool(2);
   SolveOptions options;
   options.tolerance = 1e-5f;

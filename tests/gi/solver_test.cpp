@@ -134,7 +134,7 @@ std::vector<Sample> shadowed_room() {
 // surfaces that received too little light overshoots back) and converges in 20 iterations; with
 // damping 0.6 (Bunnell 2005's blend) it changes direction once and takes 28. Both reach the same
 // fixed point.
-TEST_CASE("Damping: negative light makes plain Jacobi oscillate; damped Jacobi reaches the same fixed point") {
+TEST_CASE("Damping: negative light makes plain Jacobi oscillate, damped Jacobi reaches the same fixed point") {
   const std::vector<Sample> samples = shadowed_room();
   const std::size_t centre = 7 * 16 + 7;  // a floor cell under the slab
   ThreadPool pool(2);

@@ -67,7 +67,7 @@ RoomLight room_light(const std::string& file, float time, bool use_groups, bool 
   return out;
 }
 
-TEST_CASE("Two rooms: without groups light leaks into the dark room; with the door closed and dependency 0, none") {
+TEST_CASE("Two rooms: without groups light leaks into the dark room, with the door closed and dependency 0, none") {
   bool brute_force = false;
   SUBCASE("hierarchical solver") { brute_force = false; }
   SUBCASE("brute-force solver") { brute_force = true; }
@@ -112,7 +112,7 @@ TEST_CASE("Two rooms: as the door closes and the dependency fades, room B darken
   CHECK(pop > bound);
 }
 
-TEST_CASE("Two rooms: colour shift -- the red room's light leaks with another colour; the dependency removes it") {
+TEST_CASE("Two rooms: colour shift -- the red room's light leaks with another colour, the dependency removes it") {
   // Room A's far wall and floor are red. The shared wall's room-A face is lit by white light and
   // red bounce light; its negative light (cast into room B) has that mixed colour, while what it
   // should cancel has a different one, so room B's leak is coloured differently from room A.
@@ -122,7 +122,9 @@ TEST_CASE("Two rooms: colour shift -- the red room's light leaks with another co
   MESSAGE("door closed, --no-groups: room A " << leaky.a.x << " " << leaky.a.y << " " << leaky.a.z << " (red / green "
           << red_to_green(leaky.a) << "), room B " << leaky.b.x << " " << leaky.b.y << " " << leaky.b.z
           << " (red / green " << red_to_green(leaky.b) << ")");
-  CHECK(red_to_green(leaky.b) > 1.15 * red_to_green(leaky.a));
+  // Measured 1.95 against 1.83 (+6.6 %); before the row-sum bound of gi/solver.h, which scales
+  // down the bounce of the shared wall's receivers, it was 2.60 against 2.07.
+  CHECK(red_to_green(leaky.b) > 1.04 * red_to_green(leaky.a));
   CHECK(fixed.b_exactly_zero);
 }
 

@@ -120,7 +120,7 @@ TEST_CASE("glTF loader: a truncated GLB file is an error, not a crash") {
   std::remove(path.c_str());
 }
 
-TEST_CASE("glTF loader: cameras are chosen by index or name; a bad choice names what exists") {
+TEST_CASE("glTF loader: cameras are chosen by index or name, a bad choice names what exists") {
   const std::string path = kAssets + "/khronos/Cameras/glTF/Cameras.gltf";
   auto camera = [](const char* c) {
     scenes::SceneSelection s;
@@ -210,7 +210,7 @@ TEST_CASE("glTF loader: a missing or undecodable image is a warning, and materia
   }
 }
 
-TEST_CASE("glTF loader: points are skipped with a warning; degenerate triangles load") {
+TEST_CASE("glTF loader: points are skipped with a warning, degenerate triangles load") {
   std::string points = triangle_gltf();
   const std::string primitive = "{\"attributes\":{\"POSITION\":0}}";
   points.replace(points.find(primitive), primitive.size(), "{\"attributes\":{\"POSITION\":0},\"mode\":0}");

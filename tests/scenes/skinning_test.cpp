@@ -243,7 +243,7 @@ TEST_CASE("Skinning: a single translated joint moves vertices by its translation
   CHECK(n[1] == vec3(1, 0, 0));
 }
 
-TEST_CASE("Skinning: two joints weighted 0.5 and 0.5 give the average; unnormalised weights are divided by their sum") {
+TEST_CASE("Skinning: two joints weighted 0.5 and 0.5 give the average, unnormalised weights are divided by their sum") {
   std::vector<mat4> joints = {translation(vec3(2, 0, 0)), translation(vec3(0, 4, 0))};
   std::vector<vec3> p = {{1, 1, 1}, {1, 1, 1}}, n;
   std::vector<vec4> t;
@@ -253,7 +253,7 @@ TEST_CASE("Skinning: two joints weighted 0.5 and 0.5 give the average; unnormali
   CHECK(p[1] == vec3(2, 3, 1));
 }
 
-TEST_CASE("Skinning: a second JOINTS/WEIGHTS set adds influences; all-zero weights leave the vertex alone") {
+TEST_CASE("Skinning: a second JOINTS/WEIGHTS set adds influences, all-zero weights leave the vertex alone") {
   std::vector<mat4> joints = {translation(vec3(4, 0, 0)), translation(vec3(0, 0, 8))};
   std::vector<vec3> p = {{0, 0, 0}, {1, 1, 1}}, n;
   std::vector<vec4> t;
@@ -264,7 +264,7 @@ TEST_CASE("Skinning: a second JOINTS/WEIGHTS set adds influences; all-zero weigh
   CHECK(p[1] == vec3(1, 1, 1));
 }
 
-TEST_CASE("Skinning: normals follow the inverse-transpose and stay unit; tangents stay unit and keep w") {
+TEST_CASE("Skinning: normals follow the inverse-transpose and stay unit, tangents stay unit and keep w") {
   // Non-uniform scale then a rotation about z: normals must stay perpendicular to skinned tangents.
   mat4 m(1.0f);
   m[0] = vec4(0, 3, 0, 0);   // x -> 3y
@@ -317,7 +317,7 @@ TEST_CASE("Skinning: a joint index out of range or a bad weight throws with the 
         std::string::npos);
 }
 
-TEST_CASE("Skin: joint matrices are world(joint) * inverse bind; the relative form removes the mesh node") {
+TEST_CASE("Skin: joint matrices are world(joint) * inverse bind, the relative form removes the mesh node") {
   Skin skin;
   skin.joints = {2, 0};
   std::vector<mat4> world = {translation(vec3(1, 0, 0)), mat4(1.0f), translation(vec3(0, 5, 0))};
@@ -358,7 +358,7 @@ TEST_CASE("Morph targets: weight 0 leaves the mesh, 1 adds the target, 0.5 adds 
   CHECK(p[1] == vec3(1, 0, 3));
 }
 
-TEST_CASE("Morph targets: targets add in index order; normals and tangents are renormalised") {
+TEST_CASE("Morph targets: targets add in index order, normals and tangents are renormalised") {
   std::vector<MorphTarget> targets(2);
   targets[0].positions = {{1, 0, 0}};
   targets[0].normals = {{1, 0, 0}};

@@ -59,7 +59,7 @@ TEST_CASE("Tangents: a flat quad with the image upright gets tangent +x and sign
   for (std::size_t c = 0; c < corners.size(); ++c) CHECK(corners[c] == t[q.indices[c]]);
 }
 
-TEST_CASE("Tangents: uvs mirrored in u give tangent -x and sign -1; mirrored in v give +x and -1") {
+TEST_CASE("Tangents: uvs mirrored in u give tangent -x and sign -1, mirrored in v give +x and -1") {
   Quad q;
   std::vector<vec2> mirrored_u{{1, 1}, {0, 1}, {0, 0}, {1, 0}};
   for (const vec4& v : generate_tangents(q.positions, q.normals, mirrored_u, q.indices)) {

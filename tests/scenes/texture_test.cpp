@@ -204,7 +204,7 @@ TEST_CASE("Texture decoding: broken input gives one InputError naming the image 
   }
 }
 
-TEST_CASE("Texture sampler: glTF's enums map to wrap modes and base filters; unknown values are errors") {
+TEST_CASE("Texture sampler: glTF's enums map to wrap modes and base filters, unknown values are errors") {
   Sampler d = sampler_from_gltf(-1, -1, -1, -1);
   CHECK(d.wrap_s == Wrap::Repeat);
   CHECK(d.wrap_t == Wrap::Repeat);

@@ -53,7 +53,7 @@ double max_error(const shading::SolvedScene& reference, const shading::SolvedSce
 
 }  // namespace
 
-TEST_CASE("Frame coherence: a warm start converges in fewer iterations than a cold one; the tree is refit") {
+TEST_CASE("Frame coherence: a warm start converges in fewer iterations than a cold one, the tree is refit") {
   const shading::RenderSettings settings = small_settings(800, false);
   ThreadPool pool(2);
   shading::FrameCoherence coherence;
@@ -115,7 +115,7 @@ TEST_CASE("Frame coherence: unchanged primitives are reused, with the bits of pl
   CHECK(shading::solve_scene(scene, settings, pool, {}, &reuse).stats.reused_primitives == 16);
 }
 
-TEST_CASE("Frame coherence: N iterations per warm frame; a cold frame converges") {
+TEST_CASE("Frame coherence: N iterations per warm frame, a cold frame converges") {
   shading::RenderSettings settings = small_settings(400, true);
   ThreadPool pool(2);
   shading::FrameCoherence coherence;

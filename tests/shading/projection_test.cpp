@@ -24,7 +24,7 @@ TEST_CASE("Projection: a perspective camera maps its near plane to depth 0 and i
   CHECK(right.x / right.w == doctest::Approx(1.0f));
 }
 
-TEST_CASE("Projection: a finite far plane maps to depth 1; orthographic keeps ymag") {
+TEST_CASE("Projection: a finite far plane maps to depth 1, orthographic keeps ymag") {
   scenes::Camera camera;
   camera.znear = 1.0f;
   camera.zfar = 10.0f;

@@ -64,7 +64,7 @@ TEST_CASE("Subsurface (rendered): a back-lit translucent slab glows on its unlit
   CHECK(std::memcmp(one.pixels.data(), image.pixels.data(), image.pixels.size() * sizeof(vec3)) == 0);
 }
 
-TEST_CASE("Subsurface (rendered): without its medium the translucent slab is as black as its twin; a front light shows both") {
+TEST_CASE("Subsurface (rendered): without its medium the translucent slab is as black as its twin, a front light shows both") {
   scenes::Scene scene = back_lit_slabs();
   for (auto& m : scene.materials) m.subsurface.reset();
   const Image image = render(scene, 2);

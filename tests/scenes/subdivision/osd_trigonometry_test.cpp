@@ -77,7 +77,7 @@ TEST_CASE("OpenSubdiv trigonometry: tessellating extraordinary vertices inside l
         }) == 0);
 }
 
-TEST_CASE("OpenSubdiv trigonometry: up to pi/4 the values are detmath's, bit for bit; the float forms round the double ones") {
+TEST_CASE("OpenSubdiv trigonometry: up to pi/4 the values are detmath's, bit for bit, the float forms round the double ones") {
   for (double x = -0.785; x <= 0.785; x += 0.0173) {
     CAPTURE(x);
     CHECK(::cos(x) == detmath::cos(x));
@@ -98,7 +98,7 @@ TEST_CASE("OpenSubdiv trigonometry: up to pi/4 the values are detmath's, bit for
   }
 }
 
-TEST_CASE("OpenSubdiv trigonometry: within a few ulps of glibc's for small, large and huge arguments; NaN for NaN and inf") {
+TEST_CASE("OpenSubdiv trigonometry: within a few ulps of glibc's for small, large and huge arguments, NaN for NaN and inf") {
   const auto glibc_cos = next_definition<DoubleFn>("cos");
   const auto glibc_sin = next_definition<DoubleFn>("sin");
   std::int64_t worst = 0;

@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 #include "core/error.h"
 #include "gi/form_factor.h"
@@ -54,6 +57,25 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
     m.a = s.area / kPiF;
   }
   node_radiance_.resize(tree.nodes().size());
+
+  // The traversal's compact copy of the node geometry (as the tree's refit left it)
+  const float emitter_error = options.error * options.emitter_error_scale;
+  const float inv_error2 = options.error > 0.0f ? 1.0f / (options.error * options.error) : 0.0f;
+  const float inv_emitter_error2 = options.error > 0.0f ? 1.0f / (emitter_error * emitter_error) : 0.0f;
+  const std::vector<ClusterNode>& nodes = tree.nodes();
+  visit_.resize(nodes.size());
+  shape_.resize(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const ClusterNode& node = nodes[i];
+    PBGI_ASSERT(node.leaf() || node.child[0] == i + 1);
+    visit_[i] = {node.centre.x, node.centre.y, node.centre.z,
+                 node.radius * node.radius * (node.emissive ? inv_emitter_error2 : inv_error2),
+                 node.leaf() ? kNoChild : node.child[1], node.first, node.count, 0};
+    shape_[i] = {node.normal.x, node.normal.y, node.normal.z, node.cone_sin,
+                 node.box_centre.x, node.box_centre.y, node.box_centre.z, node.thickness,
+                 node.box_half.x, node.box_half.y, node.box_half.z, node.radius,
+                 node.a, node.emissive ? emitter_error : options.error, {0, 0}};
+  }
 }
 
 void HierarchicalEmitters::set_unit_radiance() {
@@ -114,10 +136,19 @@ void HierarchicalEmitters::refit_radiance() {
 namespace {
 
 [[gnu::always_inline]] inline V splat(float x) { return V{} + x; }
+// any() and vsqrt() use SSE on x86 (part of x86-64, so both builds have it; the AVX2 build
+// encodes them with VEX): one movemask instead of eight lane extractions, and sqrtps, which
+// rounds exactly as sqrtss (IEEE), instead of eight scalar roots each with an errno check.
 [[gnu::always_inline]] inline bool any(M m) {
+#if defined(__x86_64__) || defined(__i386__)
+  const __m128i both = _mm_or_si128((__m128i)__builtin_shufflevector(m, m, 0, 1, 2, 3),
+                                    (__m128i)__builtin_shufflevector(m, m, 4, 5, 6, 7));
+  return _mm_movemask_ps(_mm_castsi128_ps(both)) != 0;
+#else
   for (std::size_t l = 0; l < kPacketSize; ++l)
     if (m[l]) return true;
   return false;
+#endif
 }
 [[gnu::always_inline]] inline V select(M m, V a, V b) { return (V)((m & (M)a) | (~m & (M)b)); }
 [[gnu::always_inline]] inline V clamp01(V x) { return select(x < splat(0.0f), splat(0.0f), select(x > splat(1.0f), splat(1.0f), x)); }
@@ -133,21 +164,34 @@ namespace {
   return t * t * (splat(3.0f) - splat(2.0f) * t);
 }
 [[gnu::always_inline]] inline V vsqrt(V x) {
+#if defined(__x86_64__) || defined(__i386__)
+  const __m128 lo = _mm_sqrt_ps((__m128)__builtin_shufflevector(x, x, 0, 1, 2, 3));
+  const __m128 hi = _mm_sqrt_ps((__m128)__builtin_shufflevector(x, x, 4, 5, 6, 7));
+  return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+#else
   V out;
   for (std::size_t l = 0; l < kPacketSize; ++l) out[l] = std::sqrt(x[l]);
   return out;
+#endif
 }
 
 }  // namespace
 
+// The tables the traversal reads (gi/hierarchy.h's private per-node and per-member records).
+template <class Visit, class Shape, class Member, class Radiance>
+struct TraversalTables {
+  const Visit* visit;
+  const Shape* shape;
+  const Member* members;
+  const Radiance* radiance;
+};
+
 // The traversal itself, written once and compiled for two ISAs; see gather_packet below.
-template <class Member, class NodeRadiance>
-[[gnu::always_inline]] inline void traverse_packet(const std::vector<ClusterNode>& nodes,
-                                                   const std::vector<Member>& members,
-                                                   const std::vector<NodeRadiance>& radiance, float error,
-                                                   float emitter_error_scale, std::span<const std::uint32_t> roots, const float* root_weights,
-                                                   std::span<const Sample> receivers, PacketSums& out,
-                                                   std::size_t* counters) {
+template <class Visit, class Shape, class Member, class Radiance>
+[[gnu::always_inline]] inline void traverse_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
+                                                   bool use_clusters, std::span<const std::uint32_t> roots,
+                                                   const float* root_weights, std::span<const Sample> receivers,
+                                                   PacketSums& out, std::size_t* counters) {
   V px{}, py{}, pz{}, nx{}, ny{}, nz{}, tx{}, ty{}, tz{}, bx{}, by{}, bz{};
   for (std::size_t l = 0; l < receivers.size(); ++l) {
     const Sample& r = receivers[l];
@@ -158,60 +202,56 @@ template <class Member, class NodeRadiance>
   }
   const V zero = {};
   V s0[3] = {zero, zero, zero}, st[3] = {zero, zero, zero}, sb[3] = {zero, zero, zero};
-  // r_full = radius / error: t_distance ramps over r2 in [r_full^2 / 4, r_full^2]
-  const float emitter_error = error * emitter_error_scale;
-  const float inv_error2 = error > 0.0f ? 1.0f / (error * error) : 0.0f;
-  const float inv_emitter_error2 = error > 0.0f ? 1.0f / (emitter_error * emitter_error) : 0.0f;
 
-  struct Entry {
-    std::uint32_t node;
-    V weight;
-  };
-  Entry stack[kMaxStack];
+  // The stack keeps node indices and lane weights apart, so a weight moves as one vector
+  std::uint32_t stack_node[kMaxStack];
+  V stack_weight[kMaxStack];
   std::size_t top = 0;
   for (std::size_t g = roots.size(); g-- > 0;) {
     V w;
     for (std::size_t l = 0; l < kPacketSize; ++l) w[l] = root_weights[g * kPacketSize + l];
-    if (roots[g] != kNoChild && any(w > zero)) stack[top++] = {roots[g], w};
+    if (roots[g] != kNoChild && any(w > zero)) stack_node[top] = roots[g], stack_weight[top++] = w;
   }
 
   while (top > 0) {
-    const Entry entry = stack[--top];
-    const ClusterNode& node = nodes[entry.node];
-    const V w = entry.weight;
+    --top;
+    const std::uint32_t index = stack_node[top];
+    const V w = stack_weight[top];
+    const Visit& node = tables.visit[index];
     if (counters) ++counters[2];
-    const V vx = splat(node.centre.x) - px, vy = splat(node.centre.y) - py, vz = splat(node.centre.z) - pz;
+    const V vx = splat(node.cx) - px, vy = splat(node.cy) - py, vz = splat(node.cz) - pz;
     const V r2 = (vx * vx + vy * vy) + vz * vz;
-    const V ci = (nx * vx + ny * vy) + nz * vz;
 
     // The cluster's weight t (gi/hierarchy.h): distance, receiver horizon, emitter horizon.
-    // Most visited nodes are too close for any lane; they skip the horizon tests.
+    // t_distance ramps over r2 - r_full^2 / 4 in [lo, 2 lo], lo = 3 r_full^2 / 4. Most visited
+    // nodes are too close for every lane (r2 - r_full^2 / 4 - lo <= 0, so t_distance = 0 in
+    // every lane): they skip the ramp's division and the horizon tests.
     V t = zero;
-    const V radius = splat(node.radius);
-    const V full2 = radius * radius * splat(node.emissive ? inv_emitter_error2 : inv_error2);
-    const V t_distance = smooth_ramp(r2 - splat(0.25f) * full2, splat(0.75f) * full2);
-    if (error > 0.0f && any(t_distance > zero)) {
-      const float node_error = node.emissive ? emitter_error : error;
+    const V full2 = splat(node.full2);
+    const V ramp_x = r2 - splat(0.25f) * full2, ramp_lo = splat(0.75f) * full2;
+    if (use_clusters && (node.full2 == 0.0f || any(ramp_x - ramp_lo > zero))) {
+      const V t_distance = smooth_ramp(ramp_x, ramp_lo);
+      const Shape& shape = tables.shape[index];
       // Receiver side. The members' heights over the receiver's tangent plane lie in hc -+ he
       // (their box). Members on the minority side (behind the receiver while the centre is in
       // front, or the reverse) are misjudged by the cluster; the error they cause, relative to
       // the cluster's share, is at most (minority height) / r, so the cluster stays in full use
       // while that angle is below error / 4 and not at all from `error` on.
       const V r = vsqrt(r2);
-      const V inv_error_r = splat(4.0f / 3.0f) / (splat(node_error) * r);
-      const V hc = (nx * (splat(node.box_centre.x) - px) + ny * (splat(node.box_centre.y) - py)) +
-                   nz * (splat(node.box_centre.z) - pz);
+      const V radius = splat(shape.radius);
+      const V inv_error_r = splat(4.0f / 3.0f) / (splat(shape.error) * r);
+      const V hc = (nx * (splat(shape.bx) - px) + ny * (splat(shape.by) - py)) + nz * (splat(shape.bz) - pz);
       const V abs_nx = (V)((M)nx & 0x7fffffff), abs_ny = (V)((M)ny & 0x7fffffff), abs_nz = (V)((M)nz & 0x7fffffff);
-      const V he = (abs_nx * splat(node.box_half.x) + abs_ny * splat(node.box_half.y)) + abs_nz * splat(node.box_half.z);
+      const V he = (abs_nx * splat(shape.hx) + abs_ny * splat(shape.hy)) + abs_nz * splat(shape.hz);
       const V minority = select(hc >= zero, zero - (hc - he), hc + he);
       const V t_receiver = splat(1.0f) - smooth_unit(minority * inv_error_r - splat(1.0f / 3.0f));
       // Emitter side. Each member's n_j . v_j differs from the centre's n_C . v by at most
       // sigma = sin theta (r + radius) + thickness; members may face the receiver with the
       // other side only while |n_C . v| < sigma, and then by at most sigma - |n_C . v|: the
       // same angle test as above
-      const V cj = (splat(node.normal.x) * vx + splat(node.normal.y) * vy) + splat(node.normal.z) * vz;
+      const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
       const V cj_abs = (V)((M)cj & 0x7fffffff);
-      const V sigma = splat(node.cone_sin) * (r + radius) + splat(node.thickness);
+      const V sigma = splat(shape.cone_sin) * (r + radius) + splat(shape.thickness);
       const V t_emitter = splat(1.0f) - smooth_unit((sigma - cj_abs) * inv_error_r - splat(1.0f / 3.0f));
       t = (t_distance * t_receiver) * t_emitter;
       t = select(r2 > zero, t, zero);
@@ -221,10 +261,12 @@ template <class Member, class NodeRadiance>
 
     if (any(w_cluster > zero)) {
       if (counters) ++counters[0];
-      const NodeRadiance& rad = radiance[entry.node];
-      const V cj = (splat(node.normal.x) * vx + splat(node.normal.y) * vy) + splat(node.normal.z) * vz;
+      const Shape& shape = tables.shape[index];
+      const Radiance& rad = tables.radiance[index];
+      const V ci = (nx * vx + ny * vy) + nz * vz;
+      const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
       const M in_front = cj < zero;
-      const V f = w_cluster / (r2 * (r2 + splat(node.a)));
+      const V f = w_cluster / (r2 * (r2 + splat(shape.a)));
       const V fm = (V)((ci > zero) & (M)f);
       const V ti = (tx * vx + ty * vy) + tz * vz;
       const V bi = (bx * vx + by * vy) + bz * vz;
@@ -240,16 +282,16 @@ template <class Member, class NodeRadiance>
       }
     }
     if (!any(w_open > zero)) continue;
-    if (!node.leaf()) {
+    if (node.second_child != kNoChild) {
       PBGI_ASSERT(top + 2 <= kMaxStack);
-      stack[top++] = {node.child[1], w_open};
-      stack[top++] = {node.child[0], w_open};
+      stack_node[top] = node.second_child, stack_weight[top++] = w_open;
+      stack_node[top] = index + 1, stack_weight[top++] = w_open;
       continue;
     }
     // Open leaf: its members exactly, as the brute-force kernel does, times w_open
     for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
       if (counters) ++counters[1];
-      const Member& m = members[k];
+      const Member& m = tables.members[k];
       const V mx = splat(m.px) - px, my = splat(m.py) - py, mz = splat(m.pz) - pz;
       const V mr2 = (mx * mx + my * my) + mz * mz;
       const V mci = (nx * mx + ny * my) + nz * mz;
@@ -278,22 +320,19 @@ template <class Member, class NodeRadiance>
 
 namespace {
 
-template <class Member, class NodeRadiance>
-void traverse_generic(const std::vector<ClusterNode>& nodes, const std::vector<Member>& members,
-                      const std::vector<NodeRadiance>& radiance, float error, float emitter_error_scale,
-                      std::span<const std::uint32_t> roots, const float* root_weights, std::span<const Sample> receivers, PacketSums& out,
+template <class Tables>
+void traverse_generic(const Tables& tables, bool use_clusters, std::span<const std::uint32_t> roots,
+                      const float* root_weights, std::span<const Sample> receivers, PacketSums& out,
                       std::size_t* counters) {
-  traverse_packet(nodes, members, radiance, error, emitter_error_scale, roots, root_weights, receivers, out, counters);
+  traverse_packet(tables, use_clusters, roots, root_weights, receivers, out, counters);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
-template <class Member, class NodeRadiance>
-[[gnu::target("avx2")]] void traverse_avx2(const std::vector<ClusterNode>& nodes, const std::vector<Member>& members,
-                                           const std::vector<NodeRadiance>& radiance, float error,
-                                           float emitter_error_scale, std::span<const std::uint32_t> roots,
-                                           const float* root_weights,
+template <class Tables>
+[[gnu::target("avx2")]] void traverse_avx2(const Tables& tables, bool use_clusters,
+                                           std::span<const std::uint32_t> roots, const float* root_weights,
                                            std::span<const Sample> receivers, PacketSums& out, std::size_t* counters) {
-  traverse_packet(nodes, members, radiance, error, emitter_error_scale, roots, root_weights, receivers, out, counters);
+  traverse_packet(tables, use_clusters, roots, root_weights, receivers, out, counters);
 }
 #endif
 
@@ -303,23 +342,32 @@ void HierarchicalEmitters::gather_packet(std::span<const Sample> receivers, Samp
   PBGI_ASSERT(receivers.size() <= kPacketSize);
   // Per group: the subtree and each lane's dependency on it (0 for empty lanes)
   const std::vector<std::uint32_t>& roots = tree_.group_root();
-  std::vector<float> root_weights(roots.size() * kPacketSize, 0.0f);
+  constexpr std::size_t kInlineGroups = 16;
+  float inline_weights[kInlineGroups * kPacketSize];
+  std::vector<float> heap_weights;
+  float* root_weights = inline_weights;
+  if (roots.size() > kInlineGroups) {
+    heap_weights.resize(roots.size() * kPacketSize);
+    root_weights = heap_weights.data();
+  }
   for (std::size_t g = 0; g < roots.size(); ++g)
-    for (std::size_t l = 0; l < receivers.size(); ++l)
-      root_weights[g * kPacketSize + l] = dependencies_(receivers[l].group, static_cast<std::uint32_t>(g));
+    for (std::size_t l = 0; l < kPacketSize; ++l)
+      root_weights[g * kPacketSize + l] =
+          l < receivers.size() ? dependencies_(receivers[l].group, static_cast<std::uint32_t>(g)) : 0.0f;
 
   PacketSums sums;
   std::size_t counts[3] = {0, 0, 0};
   std::size_t* counters = counting_ ? counts : nullptr;
+  const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
+                                                                           members_.data(), node_radiance_.data()};
+  const bool use_clusters = error_ > 0.0f;
 #if defined(__x86_64__) || defined(__i386__)
   static const bool has_avx2 = __builtin_cpu_supports("avx2");
   if (has_avx2 && (vector_width_ == 0 || vector_width_ == 8))
-    traverse_avx2(tree_.nodes(), members_, node_radiance_, error_, emitter_error_scale_, roots, root_weights.data(), receivers, sums,
-                  counters);
+    traverse_avx2(tables, use_clusters, roots, root_weights, receivers, sums, counters);
   else
 #endif
-    traverse_generic(tree_.nodes(), members_, node_radiance_, error_, emitter_error_scale_, roots, root_weights.data(), receivers, sums,
-                     counters);
+    traverse_generic(tables, use_clusters, roots, root_weights, receivers, sums, counters);
   if (counting_) {
     counters_.cluster_evaluations += counts[0];
     counters_.member_evaluations += counts[1];
@@ -333,7 +381,8 @@ void HierarchicalEmitters::gather_packet(std::span<const Sample> receivers, Samp
 }
 
 std::size_t HierarchicalEmitters::memory_bytes() const {
-  return members_.capacity() * sizeof(Member) + node_radiance_.capacity() * sizeof(NodeRadiance);
+  return members_.capacity() * sizeof(Member) + node_radiance_.capacity() * sizeof(NodeRadiance) +
+         visit_.capacity() * sizeof(NodeVisit) + shape_.capacity() * sizeof(NodeShape);
 }
 
 }  // namespace pbgi::gi

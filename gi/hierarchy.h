@@ -100,6 +100,22 @@ class HierarchicalEmitters {
     float front[3], back[3];
   };
   std::vector<Member> members_;
+  // Per node, what the traversal reads, compact (the tree's ClusterNode has 88 bytes with
+  // build-only fields): the half line every visit reads (centre, r_full^2, links) and the line
+  // that only the cluster's weight and sums read.
+  struct alignas(32) NodeVisit {
+    float cx, cy, cz, full2;       // full2 = r_full^2 = radius^2 / error^2 (0 with error 0)
+    std::uint32_t second_child;    // kNoChild for a leaf; the first child is the next node (pre-order)
+    std::uint32_t first, count, pad;  // a leaf's members
+  };
+  struct alignas(64) NodeShape {
+    float nx, ny, nz, cone_sin;
+    float bx, by, bz, thickness;   // box centre
+    float hx, hy, hz, radius;      // box half extent
+    float a, error, pad[2];        // error: HierarchyOptions::error, times emitter_error_scale for emitters
+  };
+  std::vector<NodeVisit> visit_;
+  std::vector<NodeShape> shape_;
   // Per node: F_c and K_c (see above), 3 channels each
   struct NodeRadiance {
     vec3 front[3], back[3];

@@ -6,9 +6,12 @@
 //    irradiance: e = |E_hierarchy - E_brute| / mean |E_brute|. Prints RMS and max of e, for
 //    several values of HierarchyOptions::error.
 // 2. Speed: one iteration of the Cornell box at 1 000 to 1 000 000 samples, 1 and 2 threads:
-//    ms per iteration (median of a few), interactions per receiver, memory per sample, and the
-//    speed-up over one brute-force iteration measured on the same samples (up to 100 000
-//    samples; above that brute force is estimated from its measured cost per pair).
+//    the iteration's work (the emitters' radiance, then every packet's gather: what
+//    HierarchicalSolver does per iteration besides the n-sized Jacobi update), wall and CPU ms
+//    (median of 5; one run at 1 000 000), node visits and evaluations per packet, memory per
+//    sample, and the speed-up over one brute-force iteration on the same samples: measured up
+//    to 20 000 samples, above that estimated from gi::gather_at on every 100th receiver (the
+//    output says which; at 10 000 both are printed so the estimate can be checked).
 //
 // Usage: hierarchy_bench [--quick] [--max-samples N]
 //   --quick: accuracy at the default setting only, and speed up to 10 000 samples;
@@ -19,6 +22,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -93,92 +97,134 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// CPU time of the whole process (all threads): unlike wall time, it does not grow when other
+// jobs take the cores, so it is the figure to compare on the shared machine.
+double cpu_seconds() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Timing {
+  double wall_ms = 0, cpu_ms = 0;
+};
+
+// Median wall and CPU time of `repeats` runs of fn.
+template <class Fn>
+Timing time_runs(int repeats, Fn&& fn) {
+  std::vector<double> wall, cpu;
+  for (int r = 0; r < repeats; ++r) {
+    const double w0 = now_seconds(), c0 = cpu_seconds();
+    fn();
+    wall.push_back(1e3 * (now_seconds() - w0));
+    cpu.push_back(1e3 * (cpu_seconds() - c0));
+  }
+  return {median(wall), median(cpu)};
+}
+
+// Brute force per iteration, estimated from gi::gather_at on every `stride`-th receiver: its
+// cost per receiver does not depend on which receivers (every one loops over all emitters), and
+// gather_at makes two passes (net form-factor sums, then the gather), so an iteration is
+// n / subset times half of it.
+Timing brute_from_subset(const std::vector<Sample>& samples, const std::vector<SampleIrradiance>& solved,
+                         std::size_t stride, pbgi::ThreadPool& pool) {
+  std::vector<Sample> subset;
+  for (std::size_t i = 0; i < samples.size(); i += stride) subset.push_back(samples[i]);
+  const Timing t = time_runs(1, [&] { pbgi::gi::gather_at(subset, samples, solved, pool); });
+  const double scale = 0.5 * static_cast<double>(samples.size()) / static_cast<double>(subset.size());
+  return {t.wall_ms * scale, t.cpu_ms * scale};
+}
+
 void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
-  std::printf("\nspeed: one iteration of the Cornell box (HierarchyOptions::error = %.3f)\n",
-              pbgi::gi::HierarchyOptions{}.error);
-  std::printf("%8s %8s %12s %12s %12s %10s %14s %12s %10s\n", "threads", "samples", "hier ms/it", "build ms",
-              "refit ms", "brute ms/it", "interactions", "bytes/sample", "speed-up");
-  double brute_ns_per_pair = 0;
+  std::printf("\nspeed: one iteration of the Cornell box (HierarchyOptions::error = %.3f); wall and CPU ms "
+              "(CPU = all threads)\n", pbgi::gi::HierarchyOptions{}.error);
+  std::printf("%7s %8s %10s %10s %11s %11s %9s %9s %8s %8s %8s %8s %8s\n", "threads", "samples", "hier wall",
+              "hier cpu", "brute wall", "brute cpu", "up wall", "up cpu", "visits", "clusters", "members",
+              "B/sample", "build ms");
   for (std::size_t target : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}}) {
     if (target > max_samples) break;
     const pbgi::gi::SampledScene sampled = sample_scene(scene, target);
     const std::vector<Sample>& samples = sampled.samples;
     const std::size_t n = samples.size();
+    pbgi::gi::SolveOptions options;
+    options.fixed_iterations = 1;
+    pbgi::gi::HierarchicalSolver solver;
+    std::vector<SampleIrradiance> current;
+    {
+      pbgi::ThreadPool pool(2);
+      current = solver.solve(samples, options, pool).irradiance;  // builds the tree
+    }
+    const pbgi::gi::ClusterTree& tree = solver.tree();
+    const double build_ms = time_runs(1, [&] { pbgi::gi::ClusterTree().build(samples, 1); }).wall_ms;
+
+    // The solver's packets: the tree's leaves, receivers in tree order
+    std::vector<std::vector<Sample>> packets;
+    for (const pbgi::gi::ClusterNode& node : tree.nodes()) {
+      if (!node.leaf()) continue;
+      packets.emplace_back();
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
+        packets.back().push_back(samples[tree.order()[k]]);
+    }
+    pbgi::gi::HierarchicalEmitters emitters(tree, samples, options.hierarchy, options.dependencies);
+
+    // Interactions per packet, counted on one thread over up to 512 packets spread over the tree
+    emitters.set_radiance(current);
+    emitters.set_counting(true);
+    const std::size_t probe = std::min<std::size_t>(packets.size(), 512);
+    for (std::size_t k = 0; k < probe; ++k) {
+      SampleIrradiance out[pbgi::gi::kPacketSize];
+      emitters.gather_packet(packets[k * packets.size() / probe], out);
+    }
+    emitters.set_counting(false);
+    const auto& c = emitters.counters();
+    const double per_packet = 1.0 / static_cast<double>(probe);
+    const std::size_t bytes = tree.memory_bytes() + emitters.memory_bytes() +
+                              n * (2 * sizeof(SampleIrradiance) + sizeof(float));
+
     for (unsigned threads : {1u, 2u}) {
       pbgi::ThreadPool pool(threads);
-      pbgi::gi::SolveOptions options;
-      options.fixed_iterations = 1;
-      pbgi::gi::HierarchicalSolver solver;
-      solver.solve(samples, options, pool);  // builds the tree (and warms up)
-      double t0 = 0;
-      std::vector<double> iteration_ms, refit_ms;
-      const int repeats = n <= 100000 ? 5 : 2;
-      // Each later solve refits the tree; a two-iteration solve minus a one-iteration solve
-      // isolates one iteration from the per-solve work (refit, net form-factor sums).
-      for (int r = 0; r < repeats; ++r) {
-        options.fixed_iterations = 1;
-        t0 = now_seconds();
-        solver.solve(samples, options, pool);
-        const double one = now_seconds() - t0;
-        options.fixed_iterations = 2;
-        t0 = now_seconds();
-        solver.solve(samples, options, pool);
-        const double two = now_seconds() - t0;
-        iteration_ms.push_back(1e3 * (two - one));
-        t0 = now_seconds();
-        pbgi::gi::ClusterTree copy = solver.tree();
-        copy.refit(samples);
-        refit_ms.push_back(1e3 * (now_seconds() - t0));
-      }
-      const double hier_ms = median(iteration_ms);
-      // Build time alone
-      t0 = now_seconds();
-      pbgi::gi::ClusterTree fresh;
-      fresh.build(samples, 1);
-      const double build_ms = 1e3 * (now_seconds() - t0);
-
-      // Interactions per receiver, counted on one thread
-      pbgi::gi::HierarchicalEmitters emitters(solver.tree(), samples, options.hierarchy, options.dependencies);
-      emitters.set_unit_radiance();
-      emitters.set_counting(true);
-      const std::size_t probe = std::min<std::size_t>(n, 4096);
-      const std::size_t step = n / probe;
-      for (std::size_t k = 0; k < probe / 8; ++k) {
-        std::vector<Sample> packet;
-        for (std::size_t l = 0; l < 8; ++l) packet.push_back(samples[solver.tree().order()[(k * 8 * step + l) % n]]);
-        SampleIrradiance out[8];
-        emitters.gather_packet(packet, out);
-      }
-      const auto& c = emitters.counters();
-      const double packets = static_cast<double>(probe / 8);
-      const double per_receiver = (c.cluster_evaluations + c.member_evaluations) / std::max(packets, 1.0);
-
-      // Brute force, measured up to 100 000 samples, else estimated from the cost per pair
-      double brute_ms = 0;
-      bool estimated = false;
-      if (n <= 100000) {
+      // One iteration of the hierarchical solver: the emitters' radiance and every packet's gather
+      std::vector<SampleIrradiance> gathered(packets.size() * pbgi::gi::kPacketSize);  // each packet its own 8
+      const int repeats = n <= 100000 ? 5 : 1;
+      const Timing hier = time_runs(repeats, [&] {
+        emitters.set_radiance(current);
+        pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
+          emitters.gather_packet(packets[p], &gathered[p * pbgi::gi::kPacketSize]);
+        });
+      });
+      // Brute force: measured (a two-iteration minus a one-iteration solve, medians) up to
+      // 20 000 samples, estimated from a subset of receivers above and, for comparison, at 10 000
+      Timing brute;
+      const bool measured = n <= 20000;
+      if (measured) {
         pbgi::gi::SolveOptions brute_options;
         brute_options.fixed_iterations = 1;
-        t0 = now_seconds();
-        pbgi::gi::solve(samples, brute_options, pool);
-        const double one = now_seconds() - t0;
+        const int brute_repeats = n <= 2000 ? 9 : 3;
+        const Timing one = time_runs(brute_repeats, [&] { pbgi::gi::solve(samples, brute_options, pool); });
         brute_options.fixed_iterations = 2;
-        t0 = now_seconds();
-        pbgi::gi::solve(samples, brute_options, pool);
-        brute_ms = 1e3 * (now_seconds() - t0 - one);
-        if (threads == 2) brute_ns_per_pair = 1e6 * brute_ms / (static_cast<double>(n) * n);
+        const Timing two = time_runs(brute_repeats, [&] { pbgi::gi::solve(samples, brute_options, pool); });
+        brute = {two.wall_ms - one.wall_ms, two.cpu_ms - one.cpu_ms};
+        if (n > 5000) {
+          const Timing estimate = brute_from_subset(samples, current, 10, pool);
+          std::printf("  (brute force at %zu samples, %u threads: measured %.1f ms wall / %.1f ms CPU, "
+                      "estimated from every 10th receiver %.1f / %.1f)\n",
+                      n, threads, brute.wall_ms, brute.cpu_ms, estimate.wall_ms, estimate.cpu_ms);
+        }
       } else {
-        brute_ms = brute_ns_per_pair * 1e-6 * static_cast<double>(n) * n * (threads == 1 ? 2.0 : 1.0);
-        estimated = true;
+        brute = brute_from_subset(samples, current, 100, pool);
       }
-      const std::size_t bytes = solver.tree().memory_bytes() + emitters.memory_bytes() +
-                                n * (2 * sizeof(SampleIrradiance) + sizeof(float));
-      std::printf("%8u %8zu %12.3f %12.3f %12.3f %10.1f%s %14.0f %12.0f %9.1fx\n", threads, n, hier_ms, build_ms,
-                  median(refit_ms), brute_ms, estimated ? "*" : " ", per_receiver,
-                  static_cast<double>(bytes) / static_cast<double>(n), brute_ms / hier_ms);
+      std::printf("%7u %8zu %10.2f %10.2f %10.1f%s %10.1f%s %8.1fx %8.1fx %8.0f %8.0f %8.0f %8.0f %8.1f\n", threads,
+                  n, hier.wall_ms, hier.cpu_ms, brute.wall_ms, measured ? " " : "*", brute.cpu_ms,
+                  measured ? " " : "*", brute.wall_ms / hier.wall_ms, brute.cpu_ms / hier.cpu_ms,
+                  static_cast<double>(c.node_visits) * per_packet,
+                  static_cast<double>(c.cluster_evaluations) * per_packet,
+                  static_cast<double>(c.member_evaluations) * per_packet,
+                  static_cast<double>(bytes) / static_cast<double>(n), build_ms);
+      std::fflush(stdout);
     }
   }
-  std::printf("(* brute force estimated from its cost per pair at 100 000 samples, 2 threads)\n");
+  std::printf("(* brute force estimated from gi::gather_at on every 100th receiver, see brute_from_subset; "
+              "visits, clusters, members: per packet of %zu receivers)\n", pbgi::gi::kPacketSize);
 }
 
 }  // namespace

@@ -31,6 +31,11 @@ struct PacketSums {
   float s0[3][kPacketSize], st[3][kPacketSize], sb[3][kPacketSize];
 };
 
+// -0 as +0. The traversal broadcasts table values to all lanes; it used to broadcast them as
+// 0 + x, which turns -0 into +0, so the tables store 0 + x and a plain broadcast keeps those bits.
+// (The node radiance sums need nothing: sums that start from +0 never give -0.)
+float plus_zero(float x) { return x + 0.0f; }
+
 }  // namespace
 
 HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<const Sample> samples,
@@ -48,13 +53,13 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Sample& s = samples[tree.order()[k]];
     Member& m = members_[k];
-    m.px = s.position.x;
-    m.py = s.position.y;
-    m.pz = s.position.z;
-    m.nx = s.normal.x;
-    m.ny = s.normal.y;
-    m.nz = s.normal.z;
-    m.a = s.area / kPiF;
+    m.px = plus_zero(s.position.x);
+    m.py = plus_zero(s.position.y);
+    m.pz = plus_zero(s.position.z);
+    m.nx = plus_zero(s.normal.x);
+    m.ny = plus_zero(s.normal.y);
+    m.nz = plus_zero(s.normal.z);
+    m.a = plus_zero(s.area / kPiF);
   }
   node_radiance_.resize(tree.nodes().size());
 
@@ -68,13 +73,14 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const ClusterNode& node = nodes[i];
     PBGI_ASSERT(node.leaf() || node.child[0] == i + 1);
-    visit_[i] = {node.centre.x, node.centre.y, node.centre.z,
-                 node.radius * node.radius * (node.emissive ? inv_emitter_error2 : inv_error2),
+    const float full2 = node.radius * node.radius * (node.emissive ? inv_emitter_error2 : inv_error2);
+    visit_[i] = {plus_zero(node.centre.x), plus_zero(node.centre.y), plus_zero(node.centre.z), plus_zero(full2),
                  node.leaf() ? kNoChild : node.child[1], node.first, node.count, 0};
-    shape_[i] = {node.normal.x, node.normal.y, node.normal.z, node.cone_sin,
-                 node.box_centre.x, node.box_centre.y, node.box_centre.z, node.thickness,
-                 node.box_half.x, node.box_half.y, node.box_half.z, node.radius,
-                 node.a, node.emissive ? emitter_error : options.error, {0, 0}};
+    shape_[i] = {plus_zero(node.normal.x), plus_zero(node.normal.y), plus_zero(node.normal.z),
+                 plus_zero(node.cone_sin), plus_zero(node.box_centre.x), plus_zero(node.box_centre.y),
+                 plus_zero(node.box_centre.z), plus_zero(node.thickness), plus_zero(node.box_half.x),
+                 plus_zero(node.box_half.y), plus_zero(node.box_half.z), plus_zero(node.radius),
+                 plus_zero(node.a), plus_zero(node.emissive ? emitter_error : options.error), {0, 0}};
   }
 }
 
@@ -83,8 +89,8 @@ void HierarchicalEmitters::set_unit_radiance() {
     Member& m = members_[k];
     const float shadow = samples_[tree_.order()[k]].shadow;
     for (int c = 0; c < 3; ++c) {
-      m.front[c] = m.a;
-      m.back[c] = -shadow * m.a;
+      m.front[c] = plus_zero(m.a);
+      m.back[c] = plus_zero(-shadow * m.a);
     }
   }
   refit_radiance();
@@ -99,8 +105,8 @@ void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> curren
     const vec3 bp = s.emission + s.reflectance * r;
     const vec3 bm = -s.shadow * r;
     for (int c = 0; c < 3; ++c) {
-      m.front[c] = m.a * bp[c];
-      m.back[c] = m.a * bm[c];
+      m.front[c] = plus_zero(m.a * bp[c]);
+      m.back[c] = plus_zero(m.a * bm[c]);
     }
   }
   refit_radiance();
@@ -135,7 +141,11 @@ void HierarchicalEmitters::refit_radiance() {
 
 namespace {
 
-[[gnu::always_inline]] inline V splat(float x) { return V{} + x; }
+// A plain broadcast, no arithmetic (-0 stays -0: see plus_zero)
+[[gnu::always_inline]] inline V splat(float x) {
+  const V first = {x};
+  return __builtin_shufflevector(first, first, 0, 0, 0, 0, 0, 0, 0, 0);
+}
 // any() and vsqrt() use SSE on x86 (part of x86-64, so both builds have it; the AVX2 build
 // encodes them with VEX): one movemask instead of eight lane extractions, and sqrtps, which
 // rounds exactly as sqrtss (IEEE), instead of eight scalar roots each with an errno check.

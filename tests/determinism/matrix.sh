@@ -11,6 +11,9 @@
 #                                         1 and 3 against Clang -O0 with 3 threads (two compilers
 #                                         and two optimisation levels in two builds; the ctest
 #                                         suite checks thread counts within one build)
+#   tests/determinism/matrix.sh --configs "gcc-O2 aarch64-gcc-O2"
+#                                         the full matrix's thread counts for the named
+#                                         configurations only (any of the full list below)
 #
 # Installs what it needs (clang; for aarch64 the cross compiler, qemu-user and Debian's arm64
 # tinygltf) and builds only the renderer (PBGI_RENDERER_ONLY) into build-matrix/<config>.
@@ -19,7 +22,13 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 mode=full
-[ "${1:-}" = "--quick" ] && mode=quick
+only=""
+case "${1:-}" in
+  --quick) mode=quick ;;
+  --configs) only="${2:?--configs needs a list of configurations}" ;;
+  "") ;;
+  *) echo "matrix: unknown option '$1' (--quick, --configs \"LIST\")" >&2; exit 2 ;;
+esac
 start=$(date +%s)
 
 if [ "$mode" = quick ]; then
@@ -28,6 +37,12 @@ if [ "$mode" = quick ]; then
 else
   threads="1 2 3 8 16"
   configs="gcc-O0 gcc-O2 gcc-O3 gcc-O2-native gcc-O3-native clang-O0 clang-O2 clang-O3 clang-O2-native clang-O3-native aarch64-gcc-O0 aarch64-gcc-O2"
+  if [ -n "$only" ]; then
+    for c in $only; do
+      case " $configs " in *" $c "*) ;; *) echo "matrix: unknown configuration '$c' (one of: $configs)" >&2; exit 2 ;; esac
+    done
+    configs="$only"
+  fi
 fi
 
 # Install what the configurations need.

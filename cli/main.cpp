@@ -130,7 +130,6 @@ int run(int argc, char** argv) {
   settings.exposure = options.exposure;
   settings.light_only = options.view == pbgi::cli::View::Irradiance;
   settings.use_groups = options.use_groups;
-  settings.proxy_ratio = options.proxy_ratio;
   settings.per_pixel = options.per_pixel;
   settings.solve.fixed_iterations = options.iterations;
   settings.solve.max_iterations = options.max_iterations;
@@ -141,14 +140,18 @@ int run(int argc, char** argv) {
                     : options.solver == "hierarchy" ? Solver::hierarchy : Solver::automatic;
   if (options.hierarchy_error >= 0.0f) settings.solve.hierarchy.error = options.hierarchy_error;
   pbgi::ThreadPool pool(options.threads);
-  if (options.proxy_ratio > 0) {
+  {
     // Proxies and up-sampling data from the scene posed at time 0, whatever the frame, kept for
-    // every frame: a frame rendered alone equals the same frame of a sequence.
-    settings.proxy_cache = std::make_shared<pbgi::gi::ProxyCache>();
+    // every frame: a frame rendered alone equals the same frame of a sequence. A file with an
+    // artist proxy asks for proxy mode: ratio 1 unless --proxy-ratio says otherwise.
     pbgi::scenes::SceneSelection at_zero = selection;
     at_zero.time = 0.0f;
     const pbgi::scenes::Scene rest = cage ? cage->scene : pbgi::scenes::instantiate(asset, at_zero);
-    pbgi::gi::place_proxy_samples(rest, options.proxy_ratio, {}, pool, settings.proxy_cache.get());
+    settings.proxy_ratio = options.proxy_ratio > 0 ? options.proxy_ratio : pbgi::gi::has_artist_proxy(rest) ? 1.0f : 0.0f;
+    if (settings.proxy_ratio > 0) {
+      settings.proxy_cache = std::make_shared<pbgi::gi::ProxyCache>();
+      pbgi::gi::place_proxy_samples(rest, settings.proxy_ratio, {}, pool, settings.proxy_cache.get());
+    }
   }
 
   std::FILE* stats = nullptr;

@@ -13,7 +13,7 @@
 //    mode a tessellated surface gets a proxy of its tessellation like any mesh.
 //  - A primitive with an artist proxy (scenes::Primitive::artist_proxy, gi/proxy_artist.h) uses
 //    it instead of a decimation, whatever the ratio; --proxy-ratio 1 then keeps every other mesh
-//    whole. Its samples sit in solve_samples where the decimated proxy's would.
+//    whole, and is what the program uses when the file has an artist proxy and no ratio is given. Its samples sit in solve_samples where the decimated proxy's would.
 //  - Large flat surfaces keep their few vertices: where vertex interpolation is too coarse, the
 //    talk's answer is per-pixel GI (slides 18-19; scenes::Material::per_pixel_gi).
 //  - Caching: a ProxyCache keeps each mesh's proxy and up-sampling data by topology (the index
@@ -68,6 +68,10 @@ class ProxyCache {
   std::map<Key, Entry> entries_;
   int builds_ = 0;
 };
+
+// Whether some primitive names an artist proxy: the file asks for proxy mode, so the program
+// turns it on at ratio 1 (every other mesh whole) when --proxy-ratio is not given.
+bool has_artist_proxy(const scenes::Scene& scene);
 
 // `cache` may be null (nothing kept between calls).
 SampledScene place_proxy_samples(const scenes::Scene& scene, float ratio, const std::vector<scenes::Light>& lights,

@@ -14,7 +14,8 @@
 //                                            triangles in their proxy; a number in (0, 1].
 // and the glTF mesh primitive extras that give a primitive an artist-made proxy mesh (Bunnell
 // 2010, slide 36; gi/proxy_placement.h):
-//   "extras": {"pbgi_proxy_mesh": 3}         with proxy meshes on (--proxy-ratio), GI of this
+//   "extras": {"pbgi_proxy_mesh": 3}         proxy meshes on (the program's ratio 1 unless
+//                                            --proxy-ratio says otherwise), and GI of this
 //                                            primitive is solved at the vertices of mesh 3 of the
 //                                            same file (all its triangle primitives, posed by the
 //                                            render primitive's node: its transform, its skin

@@ -291,3 +291,16 @@ TEST_CASE("Program: an artist proxy naming a mesh that does not exist is one err
   CHECK(r.err.find("pbgi: error: bad_proxy.gltf: meshes[0].primitives[0]: extras.pbgi_proxy_mesh: mesh 5 does not exist") == 0);
   CHECK(files_in(dir) == 1);
 }
+
+TEST_CASE("Program: a file with an artist proxy turns proxy meshes on by itself, at ratio 1") {
+  fs::path dir = scratch("artist_proxy_default");
+  const std::string scene = "'" PBGI_SOURCE_DIR "/scenes/artist_proxy/artist_proxy.gltf'";
+  const std::string common = " --width 32 --height 32 --quiet";
+  REQUIRE(run(scene + " -o default.png" + common, dir).exit_code == 0);
+  REQUIRE(run(scene + " --proxy-ratio 1 -o ratio1.png" + common, dir).exit_code == 0);
+  REQUIRE(run(scene + " --proxy-ratio 0.5 -o ratio05.png" + common, dir).exit_code == 0);
+  const auto image = [&](const char* name) { return pbgi::read_png8((dir / name).string()).rgb; };
+  CHECK(image("default.png") == image("ratio1.png"));
+  // The other meshes (the room) are decimated at 0.5: another image, so the ratio is honoured.
+  CHECK(image("ratio05.png") != image("ratio1.png"));
+}

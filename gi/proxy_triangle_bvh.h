@@ -9,8 +9,8 @@
 //    still visited and the visiting order cannot change the answer. The lower bound is the
 //    distance to the node's box grown by a margin of 1e-4 x (largest coordinate of the mesh and
 //    the point): the computed closest point can stray outside its triangle by rounding, by about
-//    eps x that scale / sin(smallest angle), and rounding is monotone, so the computed distance
-//    to a point in the grown box is never below the computed bound (same glm::dot).
+//    eps x that scale / (sine of the smallest angle), and rounding is monotone, so the computed
+//    distance to a point in the grown box is never below the computed bound (same glm::dot).
 //  - Slivers: triangles whose smallest angle has sine below 0.01 (including degenerate ones:
 //    zero area, repeated or collinear corners, non-finite coordinates) are not in the tree; every
 //    query tests them all, so the bound above need not hold for them.

@@ -121,7 +121,8 @@ int main(int argc, char** argv) {
   const Shot shots[] = {
       {"CesiumMan", assets + "/khronos/CesiumMan/glTF-Binary/CesiumMan.glb", 24.0f, 0.0f},
       // From 1 s: the inner box rises out of the outer one and turns (1.25..2.5 s). Before, nested
-      // in the outer box, some poses' solves diverge (README, "Frame-to-frame coherence").
+      // in the outer box, the solves converge only through the row-sum bound (gi/solver.h); the
+      // shot starts at 1 s so its figures compare with those measured before the bound existed.
       {"BoxAnimated", assets + "/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb", 24.0f, 1.0f},
       {"two_rooms", std::string(PBGI_SOURCE_DIR) + "/scenes/two_rooms/two_rooms.gltf", 12.0f, 0.0f},  // door 0..2 s
   };

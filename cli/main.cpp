@@ -1,6 +1,7 @@
 // pbgi: render a glTF scene with point-based global illumination to a PNG or EXR file.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -140,18 +141,17 @@ int run(int argc, char** argv) {
                     : options.solver == "hierarchy" ? Solver::hierarchy : Solver::automatic;
   if (options.hierarchy_error >= 0.0f) settings.solve.hierarchy.error = options.hierarchy_error;
   pbgi::ThreadPool pool(options.threads);
-  {
+  // A file that names an artist proxy asks for proxy mode: ratio 1 unless --proxy-ratio says otherwise.
+  const bool names_proxy = std::find(asset.proxy_only.begin(), asset.proxy_only.end(), true) != asset.proxy_only.end();
+  settings.proxy_ratio = options.proxy_ratio > 0 ? options.proxy_ratio : names_proxy ? 1.0f : 0.0f;
+  if (settings.proxy_ratio > 0) {
     // Proxies and up-sampling data from the scene posed at time 0, whatever the frame, kept for
-    // every frame: a frame rendered alone equals the same frame of a sequence. A file with an
-    // artist proxy asks for proxy mode: ratio 1 unless --proxy-ratio says otherwise.
+    // every frame: a frame rendered alone equals the same frame of a sequence.
+    settings.proxy_cache = std::make_shared<pbgi::gi::ProxyCache>();
     pbgi::scenes::SceneSelection at_zero = selection;
     at_zero.time = 0.0f;
     const pbgi::scenes::Scene rest = cage ? cage->scene : pbgi::scenes::instantiate(asset, at_zero);
-    settings.proxy_ratio = options.proxy_ratio > 0 ? options.proxy_ratio : pbgi::gi::has_artist_proxy(rest) ? 1.0f : 0.0f;
-    if (settings.proxy_ratio > 0) {
-      settings.proxy_cache = std::make_shared<pbgi::gi::ProxyCache>();
-      pbgi::gi::place_proxy_samples(rest, settings.proxy_ratio, {}, pool, settings.proxy_cache.get());
-    }
+    pbgi::gi::place_proxy_samples(rest, settings.proxy_ratio, {}, pool, settings.proxy_cache.get());
   }
 
   std::FILE* stats = nullptr;

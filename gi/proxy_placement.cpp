@@ -45,12 +45,6 @@ const ProxyCache::Entry& ProxyCache::get_artist(const scenes::Primitive& primiti
   return entries_.emplace(key, Entry{mesh, up, attributes}).first->second;
 }
 
-bool has_artist_proxy(const scenes::Scene& scene) {
-  for (const scenes::Primitive& p : scene.primitives)
-    if (p.artist_proxy) return true;
-  return false;
-}
-
 SampledScene place_proxy_samples(const scenes::Scene& scene, float ratio, const std::vector<scenes::Light>& lights,
                                  ThreadPool& pool, ProxyCache* cache) {
   PBGI_ASSERT(ratio > 0.0f && ratio <= 1.0f);

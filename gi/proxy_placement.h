@@ -69,10 +69,6 @@ class ProxyCache {
   int builds_ = 0;
 };
 
-// Whether some primitive names an artist proxy: the file asks for proxy mode, so the program
-// turns it on at ratio 1 (every other mesh whole) when --proxy-ratio is not given.
-bool has_artist_proxy(const scenes::Scene& scene);
-
 // `cache` may be null (nothing kept between calls).
 SampledScene place_proxy_samples(const scenes::Scene& scene, float ratio, const std::vector<scenes::Light>& lights,
                                  ThreadPool& pool, ProxyCache* cache = nullptr);

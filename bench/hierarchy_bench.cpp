@@ -13,7 +13,7 @@
 //    to 20 000 samples, above that estimated from gi::gather_at on every 100th receiver (the
 //    output says which; at 10 000 both are printed so the estimate can be checked).
 //
-// Usage: hierarchy_bench [--quick] [--max-samples N]
+// Usage: hierarchy_bench [--quick] [--max-samples N] [--profile N]
 //   --quick: accuracy at the default setting only, and speed up to 10 000 samples;
 //   --max-samples N: speed up to N samples (default 1 000 000).
 #include <algorithm>
@@ -229,10 +229,26 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
 
 }  // namespace
 
+// --profile N: only the hierarchy's iterations at 10 000 samples, N of them on one thread, for
+// a profiler (perf record build/bench/hierarchy_bench --profile 200)
+int profile(const pbgi::scenes::Scene& scene, int iterations) {
+  const pbgi::gi::SampledScene sampled = sample_scene(scene, 10000);
+  pbgi::gi::SolveOptions options;
+  options.fixed_iterations = iterations;
+  pbgi::ThreadPool pool(1);
+  pbgi::gi::HierarchicalSolver solver;
+  const auto result = solver.solve(sampled.samples, options, pool);
+  std::printf("%zu samples, %d iterations: %.2f ms per iteration on one thread\n", sampled.samples.size(),
+              result.stats.iterations, 1e3 * result.stats.seconds / result.stats.iterations);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   bool quick = false;
   std::size_t max_samples = 1000000;
   for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--profile") == 0 && i + 1 < argc)
+      return profile(pbgi::scenes::load_default_scene([](const std::string&) {}), std::atoi(argv[i + 1]));
     if (std::strcmp(argv[i], "--quick") == 0) quick = true, max_samples = 10000;
     else if (std::strcmp(argv[i], "--max-samples") == 0 && i + 1 < argc) max_samples = std::strtoul(argv[++i], nullptr, 10);
   }

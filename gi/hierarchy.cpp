@@ -71,9 +71,21 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
   const std::vector<ClusterNode>& nodes = tree.nodes();
   visit_.resize(nodes.size());
   shape_.resize(nodes.size());
+  // Per node, the sum of its members' a^2, bottom-up: a_C's far field uses the members' own
+  // disk term a_member = sum a_j^2 / sum a_j (see the file comment)
+  std::vector<float> sum_a2(nodes.size());
+  for (std::size_t i = nodes.size(); i-- > 0;) {
+    const ClusterNode& node = nodes[i];
+    if (node.leaf()) {
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) sum_a2[i] += members_[k].a * members_[k].a;
+    } else {
+      sum_a2[i] = sum_a2[node.child[0]] + sum_a2[node.child[1]];
+    }
+  }
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const ClusterNode& node = nodes[i];
     PBGI_ASSERT(node.leaf() || node.child[0] == i + 1);
+    const float member_a = node.a > 0.0f ? sum_a2[i] / node.a : 0.0f;
     const float full2 = node.radius * node.radius * (node.emissive ? inv_emitter_error2 : inv_error2);
     visit_[i] = {plus_zero(node.centre.x), plus_zero(node.centre.y), plus_zero(node.centre.z), plus_zero(full2),
                  node.leaf() ? kNoChild : node.child[1], node.first, node.count, 0};
@@ -81,7 +93,7 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
                  plus_zero(node.cone_sin), plus_zero(node.box_centre.x), plus_zero(node.box_centre.y),
                  plus_zero(node.box_centre.z), plus_zero(node.thickness), plus_zero(node.box_half.x),
                  plus_zero(node.box_half.y), plus_zero(node.box_half.z), plus_zero(node.radius),
-                 plus_zero(node.a), plus_zero(node.emissive ? emitter_error : options.error), {0, 0}};
+                 plus_zero(member_a), plus_zero(node.emissive ? emitter_error : options.error), {0, 0}};
   }
 }
 

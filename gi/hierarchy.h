@@ -5,12 +5,16 @@
 //     F_c = sum_j a_j B+_j,c n_j        K_c = sum_j a_j B-_j,c n_j        (a_j = A_j / pi)
 // (vectors, recomputed bottom-up every iteration), and with v = centre_C - p_i it sends
 //     L_c = -(F_c . v)  when the receiver is in front of C (normal_C . v < 0),  K_c . v  behind,
-// into exactly the brute-force sums with f = 1 / (r2 (r2 + a_C)):
+// into exactly the brute-force sums with f = 1 / (r2 (r2 + a_m)):
 //     S0 += f L ci,  St += f L ti,  Sb += f L bi     (ci = n_i . v, ti = t_i . v, bi = b_i . v).
 // For members that all lie on one side of the receiver (all n_j . v_ij of one sign) and a
 // receiver that sees all of them in its front hemisphere, sum_j a_j B_j |n_j . v_ij| is exactly
 // the dot product above with v_ij replaced by v: the only approximations are the common
-// position (every v_ij taken as v) and the common distance term.
+// position (every v_ij taken as v) and the common distance term. That term keeps the members'
+// own disk size, a_m = sum a_j^2 / sum a_j (their a-weighted mean a), not the cluster's total
+// a_C: each member is a small disk, and r2 + a_C would dim a cluster by a_C / r2, about
+// error^2 (4 % at the default), which was most of the hierarchy's error (RMS 0.61 % -> 0.26 %
+// on the default scene at error 0.2, bench/hierarchy_bench).
 //
 // Cut. A cluster is used with a weight t = t_distance t_receiver t_emitter in [0, 1], and its
 // children (for a leaf: its members, exactly) with 1 - t, recursively. Each factor is a
@@ -51,7 +55,7 @@ struct SampleIrradiance;
 struct HierarchyOptions {
   // The angle, in radians, below which a cluster's bounding sphere (seen from the receiver) lets
   // the cluster stand for its members. Smaller is more accurate and slower; 0 is brute force.
-  float error = 0.2f;
+  float error = 0.4f;
   // Clusters of emitters (area lights: Sample::emission > 0) use error * emitter_error_scale:
   // direct light is the brightest and sharpest part of the result.
   float emitter_error_scale = 0.25f;
@@ -116,7 +120,7 @@ class HierarchicalEmitters {
     float nx, ny, nz, cone_sin;
     float bx, by, bz, thickness;   // box centre
     float hx, hy, hz, radius;      // box half extent
-    float a, error, pad[2];        // error: HierarchyOptions::error, times emitter_error_scale for emitters
+    float a, error, pad[2];        // a: a_m (see above); error: HierarchyOptions::error, times emitter_error_scale for emitters
   };
   std::vector<NodeVisit> visit_;
   std::vector<NodeShape> shape_;

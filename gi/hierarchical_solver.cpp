@@ -1,6 +1,8 @@
 #include "gi/hierarchical_solver.h"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 
 #include "gi/gather_scaling.h"
 #include "gi/hierarchy.h"
@@ -40,16 +42,30 @@ std::vector<PacketRange> leaf_packets(const ClusterTree& tree) {
 
 // Gathers (unscaled) for one packet: sums[l] for receiver samples[index(packet.first + l)],
 // whose index lands in receiver_index[l].
+// With a cut, the packet's cached cut (PacketCut) is evaluated; without, it is found first.
 template <class Index>
 void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
                       const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],
-                      std::size_t (&receiver_index)[kPacketSize]) {
+                      std::size_t (&receiver_index)[kPacketSize], const PacketCut* cut = nullptr) {
   Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {
     receiver_index[l] = index(packet.first + l);
     receivers[l] = samples[receiver_index[l]];
   }
-  emitters.gather_packet(std::span<const Sample>(receivers, packet.count), sums);
+  const std::span<const Sample> lanes(receivers, packet.count);
+  if (cut) emitters.gather_cut(lanes, *cut, sums);
+  else emitters.gather_packet(lanes, sums);
+}
+
+// What a packet's cut depends on in a sample: its frame, area and group, and whether it emits
+// (emitting clusters use a finer error), not what it reflects or how bright it is.
+bool same_cut_geometry(const Sample& a, const Sample& b) {
+  auto bits = [](const vec3& v) { return std::array<float, 3>{v.x, v.y, v.z}; };
+  auto emits = [](const Sample& s) { return s.emission.x > 0.0f || s.emission.y > 0.0f || s.emission.z > 0.0f; };
+  return std::memcmp(&a.position, &b.position, sizeof(vec3)) == 0 && bits(a.normal) == bits(b.normal) &&
+         std::memcmp(&a.tangent, &b.tangent, sizeof(vec3)) == 0 &&
+         std::memcmp(&a.bitangent, &b.bitangent, sizeof(vec3)) == 0 &&
+         std::memcmp(&a.area, &b.area, sizeof(float)) == 0 && a.group == b.group && emits(a) == emits(b);
 }
 
 // Net form-factor sums and absolute row sums per receiver, and the direct light of the receivers
@@ -58,13 +74,13 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
 template <class Index>
 GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const std::vector<PacketRange>& packets,
                                      Index index, HierarchicalEmitters& emitters, std::size_t emitter_count,
-                                     bool bound_row_sums, ThreadPool& pool) {
+                                     bool bound_row_sums, ThreadPool& pool, const std::vector<PacketCut>* cuts) {
   GatherScaling scaling(receivers.size(), bound_row_sums);
   emitters.set_unit_radiance();
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance sums[kPacketSize];
     std::size_t packet_index[kPacketSize];
-    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index);
+    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index, cuts ? &(*cuts)[p] : nullptr);
     for (std::size_t l = 0; l < packets[p].count; ++l) scaling.measure(packet_index[l], sums[l]);
   });
   // Direct light: the gather of B+ = E, B- = 0, which R = 0 gives. A lane's result does not
@@ -84,6 +100,38 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
 }
 
 }  // namespace
+
+template <class FindCut>
+const std::vector<PacketCut>* HierarchicalSolver::prepare_cuts(std::span<const Sample> samples,
+                                                              const SolveOptions& options, std::size_t packets,
+                                                              ThreadPool& pool, FindCut&& find_cut) {
+  if (samples.size() > kCachedCutSamples || options.hierarchy.error <= 0.0f) {
+    cuts_.clear();
+    cuts_.shrink_to_fit();
+    cut_samples_.clear();
+    return nullptr;
+  }
+  const HierarchyOptions& h = options.hierarchy;
+  const bool same = cuts_.size() == packets && cut_samples_.size() == samples.size() &&
+                    cut_options_.error == h.error && cut_options_.emitter_error_scale == h.emitter_error_scale &&
+                    cut_dependencies_.groups == options.dependencies.groups &&
+                    cut_dependencies_.weight == options.dependencies.weight &&
+                    std::equal(samples.begin(), samples.end(), cut_samples_.begin(), same_cut_geometry);
+  ++(same ? cut_reuses_ : cut_finds_);
+  if (same) return &cuts_;
+  cuts_.resize(packets);
+  pool.parallel_for(packets, [&](std::size_t p, unsigned) { find_cut(p, cuts_[p]); });
+  cut_samples_.assign(samples.begin(), samples.end());
+  cut_options_ = h;
+  cut_dependencies_ = options.dependencies;
+  return &cuts_;
+}
+
+std::size_t HierarchicalSolver::cut_memory_bytes() const {
+  std::size_t bytes = cut_samples_.capacity() * sizeof(Sample);
+  for (const PacketCut& cut : cuts_) bytes += sizeof(PacketCut) + cut.memory_bytes();
+  return bytes;
+}
 
 void HierarchicalSolver::prepare_tree(std::span<const Sample> samples, std::size_t groups) {
   if (built_ && tree_.sample_count() == samples.size() && groups_ == groups) {
@@ -107,8 +155,13 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   const std::vector<std::uint32_t>& order = tree_.order();
   auto tree_index = [&](std::size_t k) { return static_cast<std::size_t>(order[k]); };
   const std::vector<PacketRange> packets = leaf_packets(tree_);
+  const std::vector<PacketCut>* cuts = prepare_cuts(samples, options, packets.size(), pool, [&](std::size_t p, PacketCut& cut) {
+    Sample receivers[kPacketSize];
+    for (std::uint32_t l = 0; l < packets[p].count; ++l) receivers[l] = samples[tree_index(packets[p].first + l)];
+    emitters.find_cut(std::span<const Sample>(receivers, packets[p].count), cut);
+  });
   const GatherScaling scaling =
-      measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool);
+      measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool, cuts);
 
   SolveResult result = jacobi_solve(
       n, packets.size(), options, pool, on_iteration, initial,
@@ -116,7 +169,7 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
       [&](std::size_t p, auto&& store) {
         SampleIrradiance gathered[kPacketSize];
         std::size_t packet_index[kPacketSize];
-        gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index);
+        gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index, cuts ? &(*cuts)[p] : nullptr);
         for (std::size_t l = 0; l < packets[p].count; ++l) {
           scaling.apply(packet_index[l], gathered[l]);
           store(packet_index[l], gathered[l]);
@@ -139,7 +192,8 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   auto identity = [](std::size_t k) { return k; };
   const std::vector<PacketRange> packets = fixed_packets(n);
   const GatherScaling scaling =
-      measure_gather_scaling(receivers, packets, identity, emitters, samples.size(), options.bound_row_sums, pool);
+      measure_gather_scaling(receivers, packets, identity, emitters, samples.size(), options.bound_row_sums, pool,
+                             nullptr);
   emitters.set_radiance(solved);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance gathered[kPacketSize];

@@ -11,6 +11,12 @@
 //    rebuild() forces a fresh build. Warm starts pass last frame's result as `initial`.
 //  - Receivers are solved in tree order, kPacketSize at a time (neighbouring samples share a
 //    packet and so most of their cut); each packet writes only its own receivers.
+//  - Cuts. Which clusters a packet uses (PacketCut) depends on the geometry only, so a solve
+//    finds every packet's cut once and its iterations only evaluate them; the next solve keeps
+//    them if the samples' frames, areas, groups and emitting flags, the options and the group
+//    dependencies are unchanged (a static scene, frame after frame). Up to kCachedCutSamples
+//    samples (their memory grows like n log n); above, each gather finds its cut again. A cached
+//    cut and a fresh one are the same bits, so caching changes no result.
 //  - Results are bit-identical for any thread count and on every ISA.
 #pragma once
 
@@ -19,9 +25,12 @@
 
 #include "core/thread_pool.h"
 #include "gi/cluster_tree.h"
+#include "gi/hierarchy.h"
 #include "gi/solver.h"
 
 namespace pbgi::gi {
+
+inline constexpr std::size_t kCachedCutSamples = 131072;
 
 class HierarchicalSolver {
  public:
@@ -34,6 +43,12 @@ class HierarchicalSolver {
                                           ThreadPool& pool) const;
 
   void rebuild() { built_ = false; }
+
+  // Packet cuts (PacketCut, gi/hierarchy.h) are found once per solve and kept for the next solve
+  // while the geometry stays: solves so far that found them, and that reused them.
+  int cut_finds() const { return cut_finds_; }
+  int cut_reuses() const { return cut_reuses_; }
+  std::size_t cut_memory_bytes() const;
   const ClusterTree& tree() const { return tree_; }
   // Tree builds and refits so far (for tests and statistics).
   int builds() const { return builds_; }
@@ -41,11 +56,21 @@ class HierarchicalSolver {
 
  private:
   void prepare_tree(std::span<const Sample> samples, std::size_t groups);
+  // The cuts of the solve's packets: kept if nothing they depend on changed, else found anew with
+  // find_cut(packet, cut); none above kCachedCutSamples samples (each gather then finds its own).
+  template <class FindCut>
+  const std::vector<PacketCut>* prepare_cuts(std::span<const Sample> samples, const SolveOptions& options,
+                                             std::size_t packets, ThreadPool& pool, FindCut&& find_cut);
 
   ClusterTree tree_;
   bool built_ = false;
   std::size_t groups_ = 0;
   int builds_ = 0, refits_ = 0;
+  std::vector<PacketCut> cuts_;
+  std::vector<Sample> cut_samples_;  // the samples, options and dependencies the cuts are for
+  HierarchyOptions cut_options_;
+  GroupDependencies cut_dependencies_;
+  int cut_finds_ = 0, cut_reuses_ = 0;
 };
 
 }  // namespace pbgi::gi

@@ -28,10 +28,6 @@ typedef int M __attribute__((vector_size(32)));
 
 constexpr std::size_t kMaxStack = 256;
 
-struct PacketSums {
-  float s0[3][kPacketSize], st[3][kPacketSize], sb[3][kPacketSize];
-};
-
 // -0 as +0. The traversal broadcasts table values to all lanes; it used to broadcast them as
 // 0 + x, which turns -0 into +0, so the tables store 0 + x and a plain broadcast keeps those bits.
 // (The node radiance sums need nothing: sums that start from +0 never give -0.)
@@ -209,22 +205,49 @@ struct TraversalTables {
   const Radiance* radiance;
 };
 
-// The traversal itself, written once and compiled for two ISAs; see gather_packet below.
+// The receivers' frames, one lane each (empty lanes hold zeros)
+struct Lanes {
+  V px{}, py{}, pz{}, nx{}, ny{}, nz{}, tx{}, ty{}, tz{}, bx{}, by{}, bz{};
+};
+[[gnu::always_inline]] inline Lanes load_lanes(std::span<const Sample> receivers) {
+  Lanes r;
+  for (std::size_t l = 0; l < receivers.size(); ++l) {
+    const Sample& s = receivers[l];
+    r.px[l] = s.position.x, r.py[l] = s.position.y, r.pz[l] = s.position.z;
+    r.nx[l] = s.normal.x, r.ny[l] = s.normal.y, r.nz[l] = s.normal.z;
+    r.tx[l] = s.tangent.x, r.ty[l] = s.tangent.y, r.tz[l] = s.tangent.z;
+    r.bx[l] = s.bitangent.x, r.by[l] = s.bitangent.y, r.bz[l] = s.bitangent.z;
+  }
+  return r;
+}
+
+// A cut entry's weights: none stored when they are the unit weights (1 in every receiver's
+// lane, 0 in empty lanes), the common case.
+[[gnu::always_inline]] inline void add_entry(std::uint32_t node, V w, V unit, std::vector<std::uint32_t>& entries,
+                                             std::vector<float>& weights) {
+  if (!any((M)(w != unit))) {
+    entries.push_back(node);
+    return;
+  }
+  entries.push_back(node | PacketCut::kWeighted);
+  for (std::size_t l = 0; l < kPacketSize; ++l) weights.push_back(w[l]);
+}
+
+// Phase 1, the cut: which clusters are used and which leaves opened, with what lane weights.
 template <class Visit, class Shape, class Member, class Radiance>
-[[gnu::always_inline]] inline void traverse_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
+[[gnu::always_inline]] inline void find_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                    bool use_clusters, std::span<const std::uint32_t> roots,
                                                    const float* root_weights, std::span<const Sample> receivers,
-                                                   PacketSums& out, std::size_t* counters) {
-  V px{}, py{}, pz{}, nx{}, ny{}, nz{}, tx{}, ty{}, tz{}, bx{}, by{}, bz{};
-  for (std::size_t l = 0; l < receivers.size(); ++l) {
-    const Sample& r = receivers[l];
-    px[l] = r.position.x, py[l] = r.position.y, pz[l] = r.position.z;
-    nx[l] = r.normal.x, ny[l] = r.normal.y, nz[l] = r.normal.z;
-    tx[l] = r.tangent.x, ty[l] = r.tangent.y, tz[l] = r.tangent.z;
-    bx[l] = r.bitangent.x, by[l] = r.bitangent.y, bz[l] = r.bitangent.z;
-  }
+                                                   PacketCut& cut, std::size_t* counters) {
+  const Lanes lanes = load_lanes(receivers);
+  const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
   const V zero = {};
-  V s0[3] = {zero, zero, zero}, st[3] = {zero, zero, zero}, sb[3] = {zero, zero, zero};
+  V unit = zero;
+  for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;
+  cut.clusters.clear();
+  cut.leaves.clear();
+  cut.cluster_weights.clear();
+  cut.leaf_weights.clear();
 
   // The stack keeps node indices and lane weights apart, so a weight moves as one vector
   std::uint32_t stack_node[kMaxStack];
@@ -253,7 +276,6 @@ template <class Visit, class Shape, class Member, class Radiance>
     const V full2 = splat(node.full2);
     const V ramp_x = r2 - splat(0.25f) * full2, ramp_lo = splat(0.75f) * full2;
     if (use_clusters && (node.full2 == 0.0f || any(ramp_x - ramp_lo > zero))) {
-      const V t_distance = smooth_ramp(ramp_x, ramp_lo);
       const Shape& shape = tables.shape[index];
       // Receiver side. The members' heights over the receiver's tangent plane lie in hc -+ he
       // (their box). Members on the minority side (behind the receiver while the centre is in
@@ -262,12 +284,10 @@ template <class Visit, class Shape, class Member, class Radiance>
       // while that angle is below error / 4 and not at all from `error` on.
       const V r = vsqrt(r2);
       const V radius = splat(shape.radius);
-      const V inv_error_r = splat(4.0f / 3.0f) / (splat(shape.error) * r);
       const V hc = (nx * (splat(shape.bx) - px) + ny * (splat(shape.by) - py)) + nz * (splat(shape.bz) - pz);
       const V abs_nx = (V)((M)nx & 0x7fffffff), abs_ny = (V)((M)ny & 0x7fffffff), abs_nz = (V)((M)nz & 0x7fffffff);
       const V he = (abs_nx * splat(shape.hx) + abs_ny * splat(shape.hy)) + abs_nz * splat(shape.hz);
       const V minority = select(hc >= zero, zero - (hc - he), hc + he);
-      const V t_receiver = splat(1.0f) - smooth_unit(minority * inv_error_r - splat(1.0f / 3.0f));
       // Emitter side. Each member's n_j . v_j differs from the centre's n_C . v by at most
       // sigma = sin theta (r + radius) + thickness; members may face the receiver with the
       // other side only while |n_C . v| < sigma, and then by at most sigma - |n_C . v|: the
@@ -275,34 +295,29 @@ template <class Visit, class Shape, class Member, class Radiance>
       const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
       const V cj_abs = (V)((M)cj & 0x7fffffff);
       const V sigma = splat(shape.cone_sin) * (r + radius) + splat(shape.thickness);
-      const V t_emitter = splat(1.0f) - smooth_unit((sigma - cj_abs) * inv_error_r - splat(1.0f / 3.0f));
-      t = (t_distance * t_receiver) * t_emitter;
-      t = select(r2 > zero, t, zero);
+      // In full use in every lane that has weight (about half the clusters that pass the
+      // distance test): each factor below is exactly 1 there, so t = 1 without the divisions.
+      // (x - lo >= lo gives (x - lo) / lo >= 1; minority <= 0 and sigma <= |n_C . v| give
+      // smooth_unit(<= -1/3) = 0.)
+      const M full_distance = (node.full2 == 0.0f) ? (M)(r2 == r2) : (M)(ramp_x - ramp_lo >= ramp_lo);
+      const M full = ((full_distance & (minority <= zero)) & (sigma - cj_abs <= zero)) & (r2 > zero);
+      if (!any((w > zero) & ~full)) {
+        t = splat(1.0f);
+      } else {
+        const V t_distance = smooth_ramp(ramp_x, ramp_lo);
+        const V inv_error_r = splat(4.0f / 3.0f) / (splat(shape.error) * r);
+        const V t_receiver = splat(1.0f) - smooth_unit(minority * inv_error_r - splat(1.0f / 3.0f));
+        const V t_emitter = splat(1.0f) - smooth_unit((sigma - cj_abs) * inv_error_r - splat(1.0f / 3.0f));
+        t = (t_distance * t_receiver) * t_emitter;
+        t = select(r2 > zero, t, zero);
+      }
     }
     const V w_cluster = w * t;
     const V w_open = w - w_cluster;
 
     if (any(w_cluster > zero)) {
       if (counters) ++counters[0];
-      const Shape& shape = tables.shape[index];
-      const Radiance& rad = tables.radiance[index];
-      const V ci = (nx * vx + ny * vy) + nz * vz;
-      const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
-      const M in_front = cj < zero;
-      const V f = w_cluster / (r2 * (r2 + splat(shape.a)));
-      const V fm = (V)((ci > zero) & (M)f);
-      const V ti = (tx * vx + ty * vy) + tz * vz;
-      const V bi = (bx * vx + by * vy) + bz * vz;
-      for (int c = 0; c < 3; ++c) {
-        const vec3& fr = rad.front[c];
-        const vec3& bk = rad.back[c];
-        const V lf = zero - ((splat(fr.x) * vx + splat(fr.y) * vy) + splat(fr.z) * vz);
-        const V lb = (splat(bk.x) * vx + splat(bk.y) * vy) + splat(bk.z) * vz;
-        const V x = select(in_front, lf, lb) * fm;
-        s0[c] += x * ci;
-        st[c] += x * ti;
-        sb[c] += x * bi;
-      }
+      add_entry(index, w_cluster, unit, cut.clusters, cut.cluster_weights);
     }
     if (!any(w_open > zero)) continue;
     if (node.second_child != kNoChild) {
@@ -311,9 +326,71 @@ template <class Visit, class Shape, class Member, class Radiance>
       stack_node[top] = index + 1, stack_weight[top++] = w_open;
       continue;
     }
-    // Open leaf: its members exactly, as the brute-force kernel does, times w_open
+    if (counters) counters[1] += node.count;
+    add_entry(index, w_open, unit, cut.leaves, cut.leaf_weights);
+  }
+}
+
+// Phase 2: the cut's sums, in its order. The clusters' and the open leaves' members' go to two
+// sets of sums, added at the end.
+template <class Visit, class Shape, class Member, class Radiance>
+[[gnu::always_inline]] inline void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
+                                                       std::span<const Sample> receivers, const PacketCut& cut,
+                                                       PacketSums& out) {
+  const Lanes lanes = load_lanes(receivers);
+  const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
+  const V tx = lanes.tx, ty = lanes.ty, tz = lanes.tz, bx = lanes.bx, by = lanes.by, bz = lanes.bz;
+  const V zero = {};
+  V unit = zero;
+  for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;
+  V s0[3] = {zero, zero, zero}, st[3] = {zero, zero, zero}, sb[3] = {zero, zero, zero};
+
+  // Weights are read without a branch on kWeighted (which no predictor can guess): from the
+  // stored weights or from `unit_weights`, advancing only past stored ones.
+  float unit_weights[kPacketSize];
+  __builtin_memcpy(unit_weights, &unit, sizeof(V));
+  auto next_weights = [&](std::uint32_t entry, const float*& weights) {
+    const bool stored = entry & PacketCut::kWeighted;
+    V w;
+    __builtin_memcpy(&w, stored ? weights : unit_weights, sizeof(V));
+    weights += stored ? kPacketSize : 0;
+    return w;
+  };
+  const float* weights = cut.cluster_weights.data();
+  for (const std::uint32_t entry : cut.clusters) {
+    const V w = next_weights(entry, weights);
+    const std::uint32_t index = entry & ~PacketCut::kWeighted;
+    const Visit& node = tables.visit[index];
+    const Shape& shape = tables.shape[index];
+    const Radiance& rad = tables.radiance[index];
+    const V vx = splat(node.cx) - px, vy = splat(node.cy) - py, vz = splat(node.cz) - pz;
+    const V r2 = (vx * vx + vy * vy) + vz * vz;
+    const V ci = (nx * vx + ny * vy) + nz * vz;
+    const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
+    const M in_front = cj < zero;
+    const V f = w / (r2 * (r2 + splat(shape.a)));
+    const V fm = (V)((ci > zero) & (M)f);
+    const V ti = (tx * vx + ty * vy) + tz * vz;
+    const V bi = (bx * vx + by * vy) + bz * vz;
+    for (int c = 0; c < 3; ++c) {
+      const vec3& fr = rad.front[c];
+      const vec3& bk = rad.back[c];
+      const V lf = zero - ((splat(fr.x) * vx + splat(fr.y) * vy) + splat(fr.z) * vz);
+      const V lb = (splat(bk.x) * vx + splat(bk.y) * vy) + splat(bk.z) * vz;
+      const V x = select(in_front, lf, lb) * fm;
+      s0[c] += x * ci;
+      st[c] += x * ti;
+      sb[c] += x * bi;
+    }
+  }
+
+  // Open leaves: their members exactly, as the brute-force kernel does, times the open weight
+  V m0[3] = {zero, zero, zero}, mt[3] = {zero, zero, zero}, mb[3] = {zero, zero, zero};
+  weights = cut.leaf_weights.data();
+  for (const std::uint32_t entry : cut.leaves) {
+    const V w_open = next_weights(entry, weights);
+    const Visit& node = tables.visit[entry & ~PacketCut::kWeighted];
     for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-      if (counters) ++counters[1];
       const Member& m = tables.members[k];
       const V mx = splat(m.px) - px, my = splat(m.py) - py, mz = splat(m.pz) - pz;
       const V mr2 = (mx * mx + my * my) + mz * mz;
@@ -327,41 +404,76 @@ template <class Visit, class Shape, class Member, class Radiance>
       const V f = (V)((mci > zero) & (M)(f_all * w_open));
       for (int c = 0; c < 3; ++c) {
         const V x = select(faces_receiver, splat(m.front[c]), splat(m.back[c])) * f;
-        s0[c] += x * mci;
-        st[c] += x * mti;
-        sb[c] += x * mbi;
+        m0[c] += x * mci;
+        mt[c] += x * mti;
+        mb[c] += x * mbi;
       }
     }
   }
   for (int c = 0; c < 3; ++c)
     for (std::size_t l = 0; l < kPacketSize; ++l) {
-      out.s0[c][l] = s0[c][l];
-      out.st[c][l] = st[c][l];
-      out.sb[c][l] = sb[c][l];
+      out.s0[c][l] = s0[c][l] + m0[c][l];
+      out.st[c][l] = st[c][l] + mt[c][l];
+      out.sb[c][l] = sb[c][l] + mb[c][l];
     }
 }
 
 namespace {
 
 template <class Tables>
-void traverse_generic(const Tables& tables, bool use_clusters, std::span<const std::uint32_t> roots,
-                      const float* root_weights, std::span<const Sample> receivers, PacketSums& out,
+void find_cut_generic(const Tables& tables, bool use_clusters, std::span<const std::uint32_t> roots,
+                      const float* root_weights, std::span<const Sample> receivers, PacketCut& cut,
                       std::size_t* counters) {
-  traverse_packet(tables, use_clusters, roots, root_weights, receivers, out, counters);
+  find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+}
+template <class Tables>
+void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
+                          PacketSums& out) {
+  evaluate_cut_packet(tables, receivers, cut, out);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
 template <class Tables>
-[[gnu::target("avx2")]] void traverse_avx2(const Tables& tables, bool use_clusters,
+[[gnu::target("avx2")]] void find_cut_avx2(const Tables& tables, bool use_clusters,
                                            std::span<const std::uint32_t> roots, const float* root_weights,
-                                           std::span<const Sample> receivers, PacketSums& out, std::size_t* counters) {
-  traverse_packet(tables, use_clusters, roots, root_weights, receivers, out, counters);
+                                           std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters) {
+  find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+}
+template <class Tables>
+[[gnu::target("avx2")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
+                                               const PacketCut& cut, PacketSums& out) {
+  evaluate_cut_packet(tables, receivers, cut, out);
+}
+// The same code with AVX-512VL's 32 vector registers (still 8 lanes): the evaluation keeps 12
+// receiver vectors and 18 sums, which spill from AVX2's 16.
+template <class Tables>
+[[gnu::target("avx512f,avx512vl")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
+                                                         std::span<const std::uint32_t> roots,
+                                                         const float* root_weights, std::span<const Sample> receivers,
+                                                         PacketCut& cut, std::size_t* counters) {
+  find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+}
+template <class Tables>
+[[gnu::target("avx512f,avx512vl")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
+                                                             const PacketCut& cut, PacketSums& out) {
+  evaluate_cut_packet(tables, receivers, cut, out);
+}
+
+enum class Build { generic, avx2, avx512 };
+// SolveOptions::vector_width: 0 the best the CPU has, 4 (or 1) generic, 8 AVX2, 16 AVX-512VL
+// (each only if the CPU has it, else the next below)
+Build pick_build(int vector_width) {
+  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  static const bool has_avx512 = has_avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  if (has_avx512 && (vector_width == 0 || vector_width == 16)) return Build::avx512;
+  if (has_avx2 && (vector_width == 0 || vector_width == 8 || vector_width == 16)) return Build::avx2;
+  return Build::generic;
 }
 #endif
 
 }  // namespace
 
-void HierarchicalEmitters::gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const {
+void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut& cut) const {
   PBGI_ASSERT(receivers.size() <= kPacketSize);
   // Per group: the subtree and each lane's dependency on it (0 for empty lanes)
   const std::vector<std::uint32_t>& roots = tree_.group_root();
@@ -378,29 +490,53 @@ void HierarchicalEmitters::gather_packet(std::span<const Sample> receivers, Samp
       root_weights[g * kPacketSize + l] =
           l < receivers.size() ? dependencies_(receivers[l].group, static_cast<std::uint32_t>(g)) : 0.0f;
 
-  PacketSums sums;
   std::size_t counts[3] = {0, 0, 0};
   std::size_t* counters = counting_ ? counts : nullptr;
   const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
                                                                            members_.data(), node_radiance_.data()};
   const bool use_clusters = error_ > 0.0f;
 #if defined(__x86_64__) || defined(__i386__)
-  static const bool has_avx2 = __builtin_cpu_supports("avx2");
-  if (has_avx2 && (vector_width_ == 0 || vector_width_ == 8))
-    traverse_avx2(tables, use_clusters, roots, root_weights, receivers, sums, counters);
+  const Build build = pick_build(vector_width_);
+  if (build == Build::avx512)
+    find_cut_avx512(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+  else if (build == Build::avx2)
+    find_cut_avx2(tables, use_clusters, roots, root_weights, receivers, cut, counters);
   else
 #endif
-    traverse_generic(tables, use_clusters, roots, root_weights, receivers, sums, counters);
+    find_cut_generic(tables, use_clusters, roots, root_weights, receivers, cut, counters);
   if (counting_) {
     counters_.cluster_evaluations += counts[0];
     counters_.member_evaluations += counts[1];
     counters_.node_visits += counts[2];
   }
+}
+
+void HierarchicalEmitters::gather_cut(std::span<const Sample> receivers, const PacketCut& cut,
+                                      SampleIrradiance* out) const {
+  PBGI_ASSERT(receivers.size() <= kPacketSize);
+  PacketSums sums;
+  const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
+                                                                           members_.data(), node_radiance_.data()};
+#if defined(__x86_64__) || defined(__i386__)
+  const Build build = pick_build(vector_width_);
+  if (build == Build::avx512)
+    evaluate_cut_avx512(tables, receivers, cut, sums);
+  else if (build == Build::avx2)
+    evaluate_cut_avx2(tables, receivers, cut, sums);
+  else
+#endif
+    evaluate_cut_generic(tables, receivers, cut, sums);
   for (std::size_t l = 0; l < receivers.size(); ++l)
     for (int c = 0; c < 3; ++c) {
       const float e0 = sums.s0[c][l], et = sums.st[c][l], eb = sums.sb[c][l];
       for (int k = 0; k < 3; ++k) out[l].ir[k][c] = e0 + (kBasisCos[k] * et + kBasisSin[k] * eb);
     }
+}
+
+void HierarchicalEmitters::gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const {
+  thread_local PacketCut scratch;
+  find_cut(receivers, scratch);
+  gather_cut(receivers, scratch, out);
 }
 
 std::size_t HierarchicalEmitters::memory_bytes() const {

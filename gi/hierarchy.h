@@ -63,6 +63,29 @@ struct HierarchyOptions {
 
 inline constexpr std::size_t kPacketSize = 8;
 
+// A packet's sums before the basis transform: S0, St, Sb per channel and lane
+struct PacketSums {
+  float s0[3][kPacketSize], st[3][kPacketSize], sb[3][kPacketSize];
+};
+
+// A packet's cut: the clusters it uses and the leaves it opens, each with its lane weights, in
+// traversal order. It depends on the geometry only (the receivers, the tree, the options, the
+// group dependencies), not on the radiance, so one cut serves every iteration of a solve, and
+// the solves of later frames while nothing moves (gi/hierarchical_solver.h).
+struct PacketCut {
+  // An entry is a node index, with kWeighted set when its lane weights follow in the weights
+  // array (kPacketSize floats each, in entry order); without it the weights are 1 in the
+  // receivers' lanes and 0 in empty ones.
+  static constexpr std::uint32_t kWeighted = 0x80000000u;
+  std::vector<std::uint32_t> clusters, leaves;
+  std::vector<float> cluster_weights, leaf_weights;
+
+  std::size_t memory_bytes() const {
+    return (clusters.capacity() + leaves.capacity()) * sizeof(std::uint32_t) +
+           (cluster_weights.capacity() + leaf_weights.capacity()) * sizeof(float);
+  }
+};
+
 // Emitter side of the hierarchical gather for one solve: the tree (built or refit on these
 // samples), the samples' geometry in tree order, and the radiance sums of every node.
 class HierarchicalEmitters {
@@ -81,8 +104,12 @@ class HierarchicalEmitters {
   // B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples).
   void set_radiance(std::span<const SampleIrradiance> current);
 
-  // Gathers, unscaled, for up to kPacketSize receivers.
+  // Gathers, unscaled, for up to kPacketSize receivers: find_cut, then gather_cut.
   void gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const;
+  // The two phases of a gather: the packet's cut, then its sums with the current radiance
+  // (the receivers must be those of the cut).
+  void find_cut(std::span<const Sample> receivers, PacketCut& cut) const;
+  void gather_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
 
   // Interactions evaluated by the last gathers, summed over calls (not thread-safe: for
   // benchmarks, with one thread). Counted only when counting is on.

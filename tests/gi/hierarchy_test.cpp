@@ -134,9 +134,45 @@ TEST_CASE("Hierarchy: the same bits for any thread count and either kernel build
   const SolveResult a = HierarchicalSolver().solve(samples, options, one);
   const SolveResult b = HierarchicalSolver().solve(samples, options, three);
   CHECK(same_bits(a.irradiance, b.irradiance));
-  options.vector_width = 4;  // the generic (SSE2) build of the traversal
-  const SolveResult c = HierarchicalSolver().solve(samples, options, three);
-  CHECK(same_bits(a.irradiance, c.irradiance));
+  for (int width : {4, 8, 16}) {  // the generic (SSE2) build, AVX2, AVX-512VL (where the CPU has them)
+    CAPTURE(width);
+    options.vector_width = width;
+    const SolveResult c = HierarchicalSolver().solve(samples, options, three);
+    CHECK(same_bits(a.irradiance, c.irradiance));
+  }
+}
+
+TEST_CASE("Hierarchy: packet cuts are kept while the geometry stays, and change no bit") {
+  std::vector<Sample> samples = cornell_samples(1500);
+  SolveOptions options;
+  options.fixed_iterations = 2;
+  ThreadPool pool(2);
+  HierarchicalSolver solver;
+  const SolveResult first = solver.solve(samples, options, pool);
+  CHECK(solver.cut_finds() == 1);
+  CHECK(solver.cut_memory_bytes() > 0);
+
+  // Same geometry, other radiance (brighter reflectance, a warm start): the cuts are reused, and
+  // the result is that of a solver that finds them afresh
+  for (Sample& s : samples) s.reflectance *= 0.5f;
+  const SolveResult reused = solver.solve(samples, options, pool, {}, first.irradiance);
+  CHECK(solver.cut_finds() == 1);
+  CHECK(solver.cut_reuses() == 1);
+  CHECK(same_bits(reused.irradiance, HierarchicalSolver().solve(samples, options, pool, {}, first.irradiance).irradiance));
+
+  // A sample moves, or the dependencies change: found again
+  samples[17].position.x += 1e-3f;
+  const SolveResult moved = solver.solve(samples, options, pool);
+  CHECK(solver.cut_finds() == 2);
+  CHECK(same_bits(moved.irradiance, HierarchicalSolver().solve(samples, options, pool).irradiance));
+  options.dependencies = GroupDependencies::uniform(1);
+  options.dependencies.weight[0] = 0.5f;
+  const SolveResult half = solver.solve(samples, options, pool);
+  CHECK(solver.cut_finds() == 3);
+  CHECK(same_bits(half.irradiance, HierarchicalSolver().solve(samples, options, pool).irradiance));
+  options.hierarchy.error = 0.3f;
+  solver.solve(samples, options, pool);
+  CHECK(solver.cut_finds() == 4);
 }
 
 TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that hold, one subtree per group") {

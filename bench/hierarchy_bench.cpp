@@ -13,7 +13,7 @@
 //    to 20 000 samples, above that estimated from gi::gather_at on every 100th receiver (the
 //    output says which; at 10 000 both are printed so the estimate can be checked).
 //
-// Usage: hierarchy_bench [--quick] [--max-samples N] [--profile N]
+// Usage: hierarchy_bench [--quick] [--max-samples N] [--profile N [SAMPLES]]
 //   --quick: accuracy at the default setting only, and speed up to 10 000 samples;
 //   --max-samples N: speed up to N samples (default 1 000 000).
 #include <algorithm>
@@ -138,9 +138,9 @@ Timing brute_from_subset(const std::vector<Sample>& samples, const std::vector<S
 void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
   std::printf("\nspeed: one iteration of the Cornell box (HierarchyOptions::error = %.3f); wall and CPU ms "
               "(CPU = all threads)\n", pbgi::gi::HierarchyOptions{}.error);
-  std::printf("%7s %8s %10s %10s %11s %11s %9s %9s %8s %8s %8s %8s %8s\n", "threads", "samples", "hier wall",
-              "hier cpu", "brute wall", "brute cpu", "up wall", "up cpu", "visits", "clusters", "members",
-              "B/sample", "build ms");
+  std::printf("%7s %8s %10s %10s %10s %10s %11s %11s %9s %9s %8s %8s %8s %8s %8s %8s\n", "threads", "samples",
+              "hier wall", "hier cpu", "cache wall", "cache cpu", "brute wall", "brute cpu", "up wall", "up cpu",
+              "visits", "clusters", "members", "B/sample", "cut B/s", "build ms");
   for (std::size_t target : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}}) {
     if (target > max_samples) break;
     const pbgi::gi::SampledScene sampled = sample_scene(scene, target);
@@ -181,9 +181,21 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
     const std::size_t bytes = tree.memory_bytes() + emitters.memory_bytes() +
                               n * (2 * sizeof(SampleIrradiance) + sizeof(float));
 
+    // Every packet's cut, found once as the solver does (the iterations of a solve, and the
+    // solves of later frames while nothing moves, only evaluate them)
+    std::vector<pbgi::gi::PacketCut> cuts(packets.size());
+    const bool cache = n <= pbgi::gi::kCachedCutSamples;
+    std::size_t cut_bytes = 0;
+    if (cache) {
+      pbgi::ThreadPool pool(2);
+      pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) { emitters.find_cut(packets[p], cuts[p]); });
+      for (const pbgi::gi::PacketCut& cut : cuts) cut_bytes += sizeof(cut) + cut.memory_bytes();
+    }
+
     for (unsigned threads : {1u, 2u}) {
       pbgi::ThreadPool pool(threads);
-      // One iteration of the hierarchical solver: the emitters' radiance and every packet's gather
+      // One iteration of the hierarchical solver: the emitters' radiance and every packet's
+      // gather, finding its cut (hier) or with the cut found before (cached)
       std::vector<SampleIrradiance> gathered(packets.size() * pbgi::gi::kPacketSize);  // each packet its own 8
       const int repeats = n <= 100000 ? 5 : 1;
       const Timing hier = time_runs(repeats, [&] {
@@ -192,6 +204,14 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
           emitters.gather_packet(packets[p], &gathered[p * pbgi::gi::kPacketSize]);
         });
       });
+      Timing cached{0, 0};
+      if (cache)
+        cached = time_runs(repeats * 2 + 1, [&] {
+          emitters.set_radiance(current);
+          pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
+            emitters.gather_cut(packets[p], cuts[p], &gathered[p * pbgi::gi::kPacketSize]);
+          });
+        });
       // Brute force: measured (a two-iteration minus a one-iteration solve, medians) up to
       // 20 000 samples, estimated from a subset of receivers above and, for comparison, at 10 000
       Timing brute;
@@ -213,26 +233,32 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
       } else {
         brute = brute_from_subset(samples, current, 100, pool);
       }
-      std::printf("%7u %8zu %10.2f %10.2f %10.1f%s %10.1f%s %8.1fx %8.1fx %8.0f %8.0f %8.0f %8.0f %8.1f\n", threads,
-                  n, hier.wall_ms, hier.cpu_ms, brute.wall_ms, measured ? " " : "*", brute.cpu_ms,
-                  measured ? " " : "*", brute.wall_ms / hier.wall_ms, brute.cpu_ms / hier.cpu_ms,
+      const Timing best = cache ? cached : hier;
+      std::printf("%7u %8zu %10.2f %10.2f %10.2f %10.2f %10.1f%s %10.1f%s %8.1fx %8.1fx %8.0f %8.0f %8.0f %8.0f %8.0f %8.1f\n",
+                  threads, n, hier.wall_ms, hier.cpu_ms, cached.wall_ms, cached.cpu_ms, brute.wall_ms,
+                  measured ? " " : "*", brute.cpu_ms, measured ? " " : "*", brute.wall_ms / best.wall_ms,
+                  brute.cpu_ms / best.cpu_ms,
                   static_cast<double>(c.node_visits) * per_packet,
                   static_cast<double>(c.cluster_evaluations) * per_packet,
                   static_cast<double>(c.member_evaluations) * per_packet,
-                  static_cast<double>(bytes) / static_cast<double>(n), build_ms);
+                  static_cast<double>(bytes) / static_cast<double>(n),
+                  static_cast<double>(cut_bytes) / static_cast<double>(n), build_ms);
       std::fflush(stdout);
     }
   }
-  std::printf("(* brute force estimated from gi::gather_at on every 100th receiver, see brute_from_subset; "
-              "visits, clusters, members: per packet of %zu receivers)\n", pbgi::gi::kPacketSize);
+  std::printf("(hier: each packet finds its cut and evaluates it; cache: the cuts found once before (the solver keeps "
+              "them up to %zu samples, gi/hierarchical_solver.h), only evaluated; up: brute force over cache, or over hier "
+              "where there is no cache; * brute force estimated from gi::gather_at on every 100th receiver, see "
+              "brute_from_subset; visits, clusters, members: per packet of %zu receivers; B/sample: tree, tables and "
+              "solver state; cut B/s: the cached cuts)\n", pbgi::gi::kCachedCutSamples, pbgi::gi::kPacketSize);
 }
 
 }  // namespace
 
-// --profile N: only the hierarchy's iterations at 10 000 samples, N of them on one thread, for
-// a profiler (perf record build/bench/hierarchy_bench --profile 200)
-int profile(const pbgi::scenes::Scene& scene, int iterations) {
-  const pbgi::gi::SampledScene sampled = sample_scene(scene, 10000);
+// --profile N [SAMPLES]: only the hierarchy's iterations at SAMPLES (10 000) samples, N of them on
+// one thread, for a profiler (perf record build/bench/hierarchy_bench --profile 200)
+int profile(const pbgi::scenes::Scene& scene, int iterations, std::size_t target) {
+  const pbgi::gi::SampledScene sampled = sample_scene(scene, target);
   pbgi::gi::SolveOptions options;
   options.fixed_iterations = iterations;
   pbgi::ThreadPool pool(1);
@@ -248,7 +274,8 @@ int main(int argc, char** argv) {
   std::size_t max_samples = 1000000;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--profile") == 0 && i + 1 < argc)
-      return profile(pbgi::scenes::load_default_scene([](const std::string&) {}), std::atoi(argv[i + 1]));
+      return profile(pbgi::scenes::load_default_scene([](const std::string&) {}), std::atoi(argv[i + 1]),
+                     i + 2 < argc ? std::strtoul(argv[i + 2], nullptr, 10) : 10000);
     if (std::strcmp(argv[i], "--quick") == 0) quick = true, max_samples = 10000;
     else if (std::strcmp(argv[i], "--max-samples") == 0 && i + 1 < argc) max_samples = std::strtoul(argv[++i], nullptr, 10);
   }

@@ -121,19 +121,19 @@ void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> curren
   refit_radiance();
 }
 
-// F_c and K_c bottom-up: leaves sum their members in order, inner nodes add their two children.
+// -F_c and K_c bottom-up: leaves sum their members in order, inner nodes add their two children.
 void HierarchicalEmitters::refit_radiance() {
   const std::vector<ClusterNode>& nodes = tree_.nodes();
   for (std::size_t i = nodes.size(); i-- > 0;) {
     const ClusterNode& node = nodes[i];
     NodeRadiance& r = node_radiance_[i];
     if (node.leaf()) {
-      for (int c = 0; c < 3; ++c) r.front[c] = r.back[c] = vec3(0.0f);
+      for (int c = 0; c < 3; ++c) r.neg_front[c] = r.back[c] = vec3(0.0f);
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
         const Member& m = members_[k];
         const vec3 n(m.nx, m.ny, m.nz);
         for (int c = 0; c < 3; ++c) {
-          r.front[c] += m.front[c] * n;
+          r.neg_front[c] += -m.front[c] * n;
           r.back[c] += m.back[c] * n;
         }
       }
@@ -141,7 +141,7 @@ void HierarchicalEmitters::refit_radiance() {
       const NodeRadiance& r0 = node_radiance_[node.child[0]];
       const NodeRadiance& r1 = node_radiance_[node.child[1]];
       for (int c = 0; c < 3; ++c) {
-        r.front[c] = r0.front[c] + r1.front[c];
+        r.neg_front[c] = r0.neg_front[c] + r1.neg_front[c];
         r.back[c] = r0.back[c] + r1.back[c];
       }
     }
@@ -331,19 +331,20 @@ template <class Visit, class Shape, class Member, class Radiance>
   }
 }
 
-// Phase 2: the cut's sums, in its order. The clusters' and the open leaves' members' go to two
-// sets of sums, added at the end.
+// Phase 2: the cut's sums, in its order. Every term of S0, St, Sb is x (n_i . v), x (t_i . v),
+// x (b_i . v) for one x and v, so each lane sums the vector G = sum x v per channel, and takes
+// the three dot products once at the end. The clusters' and the open leaves' members' terms go
+// to two such sums, added at the end.
 template <class Visit, class Shape, class Member, class Radiance>
 [[gnu::always_inline]] inline void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                        std::span<const Sample> receivers, const PacketCut& cut,
                                                        PacketSums& out) {
   const Lanes lanes = load_lanes(receivers);
   const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
-  const V tx = lanes.tx, ty = lanes.ty, tz = lanes.tz, bx = lanes.bx, by = lanes.by, bz = lanes.bz;
   const V zero = {};
   V unit = zero;
   for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;
-  V s0[3] = {zero, zero, zero}, st[3] = {zero, zero, zero}, sb[3] = {zero, zero, zero};
+  V gx[3] = {zero, zero, zero}, gy[3] = {zero, zero, zero}, gz[3] = {zero, zero, zero};
 
   // Weights are read without a branch on kWeighted (which no predictor can guess): from the
   // stored weights or from `unit_weights`, advancing only past stored ones.
@@ -370,22 +371,22 @@ template <class Visit, class Shape, class Member, class Radiance>
     const M in_front = cj < zero;
     const V f = w / (r2 * (r2 + splat(shape.a)));
     const V fm = (V)((ci > zero) & (M)f);
-    const V ti = (tx * vx + ty * vy) + tz * vz;
-    const V bi = (bx * vx + by * vy) + bz * vz;
     for (int c = 0; c < 3; ++c) {
-      const vec3& fr = rad.front[c];
+      // In front of the cluster it sends -F . v, behind it K . v
+      const vec3& fr = rad.neg_front[c];
       const vec3& bk = rad.back[c];
-      const V lf = zero - ((splat(fr.x) * vx + splat(fr.y) * vy) + splat(fr.z) * vz);
-      const V lb = (splat(bk.x) * vx + splat(bk.y) * vy) + splat(bk.z) * vz;
-      const V x = select(in_front, lf, lb) * fm;
-      s0[c] += x * ci;
-      st[c] += x * ti;
-      sb[c] += x * bi;
+      const V ax = select(in_front, splat(fr.x), splat(bk.x));
+      const V ay = select(in_front, splat(fr.y), splat(bk.y));
+      const V az = select(in_front, splat(fr.z), splat(bk.z));
+      const V x = ((ax * vx + ay * vy) + az * vz) * fm;
+      gx[c] += x * vx;
+      gy[c] += x * vy;
+      gz[c] += x * vz;
     }
   }
 
   // Open leaves: their members exactly, as the brute-force kernel does, times the open weight
-  V m0[3] = {zero, zero, zero}, mt[3] = {zero, zero, zero}, mb[3] = {zero, zero, zero};
+  V hx[3] = {zero, zero, zero}, hy[3] = {zero, zero, zero}, hz[3] = {zero, zero, zero};
   weights = cut.leaf_weights.data();
   for (const std::uint32_t entry : cut.leaves) {
     const V w_open = next_weights(entry, weights);
@@ -395,8 +396,6 @@ template <class Visit, class Shape, class Member, class Radiance>
       const V mx = splat(m.px) - px, my = splat(m.py) - py, mz = splat(m.pz) - pz;
       const V mr2 = (mx * mx + my * my) + mz * mz;
       const V mci = (nx * mx + ny * my) + nz * mz;
-      const V mti = (tx * mx + ty * my) + tz * mz;
-      const V mbi = (bx * mx + by * my) + bz * mz;
       const V mcj = (splat(m.nx) * mx + splat(m.ny) * my) + splat(m.nz) * mz;
       const M faces_receiver = mcj < zero;
       const V cos_j = (V)((M)mcj & 0x7fffffff);
@@ -404,18 +403,24 @@ template <class Visit, class Shape, class Member, class Radiance>
       const V f = (V)((mci > zero) & (M)(f_all * w_open));
       for (int c = 0; c < 3; ++c) {
         const V x = select(faces_receiver, splat(m.front[c]), splat(m.back[c])) * f;
-        m0[c] += x * mci;
-        mt[c] += x * mti;
-        mb[c] += x * mbi;
+        hx[c] += x * mx;
+        hy[c] += x * my;
+        hz[c] += x * mz;
       }
     }
   }
-  for (int c = 0; c < 3; ++c)
+  const V tx = lanes.tx, ty = lanes.ty, tz = lanes.tz, bx = lanes.bx, by = lanes.by, bz = lanes.bz;
+  for (int c = 0; c < 3; ++c) {
+    const V sx = gx[c] + hx[c], sy = gy[c] + hy[c], sz = gz[c] + hz[c];
+    const V e0 = (nx * sx + ny * sy) + nz * sz;
+    const V et = (tx * sx + ty * sy) + tz * sz;
+    const V eb = (bx * sx + by * sy) + bz * sz;
     for (std::size_t l = 0; l < kPacketSize; ++l) {
-      out.s0[c][l] = s0[c][l] + m0[c][l];
-      out.st[c][l] = st[c][l] + mt[c][l];
-      out.sb[c][l] = sb[c][l] + mb[c][l];
+      out.s0[c][l] = e0[l];
+      out.st[c][l] = et[l];
+      out.sb[c][l] = eb[l];
     }
+  }
 }
 
 namespace {

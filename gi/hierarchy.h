@@ -151,9 +151,9 @@ class HierarchicalEmitters {
   };
   std::vector<NodeVisit> visit_;
   std::vector<NodeShape> shape_;
-  // Per node: F_c and K_c (see above), 3 channels each
+  // Per node: -F_c and K_c (see above), 3 channels each
   struct NodeRadiance {
-    vec3 front[3], back[3];
+    vec3 neg_front[3], back[3];
   };
   std::vector<NodeRadiance> node_radiance_;
   bool counting_ = false;

@@ -141,6 +141,7 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
   std::printf("%7s %8s %10s %10s %10s %10s %11s %11s %9s %9s %8s %8s %8s %8s %8s %8s\n", "threads", "samples",
               "hier wall", "hier cpu", "cache wall", "cache cpu", "brute wall", "brute cpu", "up wall", "up cpu",
               "visits", "clusters", "members", "B/sample", "cut B/s", "build ms");
+  std::size_t packet_size = 0;
   for (std::size_t target : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}}) {
     if (target > max_samples) break;
     const pbgi::gi::SampledScene sampled = sample_scene(scene, target);
@@ -157,15 +158,16 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
     const pbgi::gi::ClusterTree& tree = solver.tree();
     const double build_ms = time_runs(1, [&] { pbgi::gi::ClusterTree().build(samples, 1); }).wall_ms;
 
-    // The solver's packets: the tree's leaves, receivers in tree order
+    // The solver's packets: the tree's leaves, consecutive ones merged while they fit in a
+    // packet (8 or 16 receivers, by the build), receivers in tree order
+    pbgi::gi::HierarchicalEmitters emitters(tree, samples, options.hierarchy, options.dependencies);
     std::vector<std::vector<Sample>> packets;
     for (const pbgi::gi::ClusterNode& node : tree.nodes()) {
       if (!node.leaf()) continue;
-      packets.emplace_back();
+      if (packets.empty() || packets.back().size() + node.count > emitters.packet_size()) packets.emplace_back();
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
         packets.back().push_back(samples[tree.order()[k]]);
     }
-    pbgi::gi::HierarchicalEmitters emitters(tree, samples, options.hierarchy, options.dependencies);
 
     // Interactions per packet, counted on one thread over up to 512 packets spread over the tree
     emitters.set_radiance(current);
@@ -178,6 +180,7 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
     emitters.set_counting(false);
     const auto& c = emitters.counters();
     const double per_packet = 1.0 / static_cast<double>(probe);
+    packet_size = emitters.packet_size();
     const std::size_t bytes = tree.memory_bytes() + emitters.memory_bytes() +
                               n * (2 * sizeof(SampleIrradiance) + sizeof(float));
 
@@ -196,7 +199,7 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
       pbgi::ThreadPool pool(threads);
       // One iteration of the hierarchical solver: the emitters' radiance and every packet's
       // gather, finding its cut (hier) or with the cut found before (cached)
-      std::vector<SampleIrradiance> gathered(packets.size() * pbgi::gi::kPacketSize);  // each packet its own 8
+      std::vector<SampleIrradiance> gathered(packets.size() * pbgi::gi::kPacketSize);  // each packet its own
       const int repeats = n <= 100000 ? 5 : 1;
       const Timing hier = time_runs(repeats, [&] {
         emitters.set_radiance(current);
@@ -250,7 +253,7 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
               "them up to %zu samples, gi/hierarchical_solver.h), only evaluated; up: brute force over cache, or over hier "
               "where there is no cache; * brute force estimated from gi::gather_at on every 100th receiver, see "
               "brute_from_subset; visits, clusters, members: per packet of %zu receivers; B/sample: tree, tables and "
-              "solver state; cut B/s: the cached cuts)\n", pbgi::gi::kCachedCutSamples, pbgi::gi::kPacketSize);
+              "solver state; cut B/s: the cached cuts)\n", pbgi::gi::kCachedCutSamples, packet_size);
 }
 
 }  // namespace

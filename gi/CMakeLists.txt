@@ -5,6 +5,7 @@ add_library(pbgi_gi
   dipole.cpp
   hierarchical_solver.cpp
   hierarchy.cpp
+  hierarchy_packet.cpp
   light_samples.cpp
   placement_cache.cpp
   proxy_artist.cpp

@@ -23,20 +23,24 @@ struct PacketRange {
   std::uint32_t first, count;
 };
 
-std::vector<PacketRange> fixed_packets(std::size_t n) {
+std::vector<PacketRange> fixed_packets(std::size_t n, std::size_t size) {
   std::vector<PacketRange> packets;
-  for (std::size_t k = 0; k < n; k += kPacketSize)
-    packets.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(std::min(kPacketSize, n - k))});
+  for (std::size_t k = 0; k < n; k += size)
+    packets.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(std::min(size, n - k))});
   return packets;
 }
 
-// The tree's leaves: compact runs of at most kLeafSize = kPacketSize samples in tree order, so a
-// packet's receivers are neighbours and share most of their cut.
-std::vector<PacketRange> leaf_packets(const ClusterTree& tree) {
-  static_assert(kLeafSize <= kPacketSize);
+// The tree's leaves (compact runs of at most kLeafSize samples in tree order), consecutive ones
+// merged while they fit in `size`, so a packet's receivers are neighbours and share most of
+// their cut. A function of the topology only.
+std::vector<PacketRange> leaf_packets(const ClusterTree& tree, std::size_t size) {
+  PBGI_ASSERT(kLeafSize <= size && size <= kPacketSize);
   std::vector<PacketRange> packets;
-  for (const ClusterNode& node : tree.nodes())
-    if (node.leaf()) packets.push_back({node.first, node.count});
+  for (const ClusterNode& node : tree.nodes()) {
+    if (!node.leaf()) continue;
+    if (!packets.empty() && packets.back().count + node.count <= size) packets.back().count += node.count;
+    else packets.push_back({node.first, node.count});
+  }
   return packets;
 }
 
@@ -88,7 +92,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
   const std::vector<std::size_t>& bounded = scaling.collect_bounded();
   if (bounded.empty()) return scaling;
   emitters.set_radiance(std::vector<SampleIrradiance>(emitter_count));
-  const std::vector<PacketRange> direct_packets = fixed_packets(bounded.size());
+  const std::vector<PacketRange> direct_packets = fixed_packets(bounded.size(), emitters.packet_size());
   auto bounded_index = [&](std::size_t k) { return bounded[k]; };
   pool.parallel_for(direct_packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance direct[kPacketSize];
@@ -104,7 +108,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
 template <class FindCut>
 const std::vector<PacketCut>* HierarchicalSolver::prepare_cuts(std::span<const Sample> samples,
                                                               const SolveOptions& options, std::size_t packets,
-                                                              ThreadPool& pool, FindCut&& find_cut) {
+                                                              std::size_t lanes, ThreadPool& pool, FindCut&& find_cut) {
   if (samples.size() > kCachedCutSamples || options.hierarchy.error <= 0.0f) {
     cuts_.clear();
     cuts_.shrink_to_fit();
@@ -112,7 +116,8 @@ const std::vector<PacketCut>* HierarchicalSolver::prepare_cuts(std::span<const S
     return nullptr;
   }
   const HierarchyOptions& h = options.hierarchy;
-  const bool same = cuts_.size() == packets && cut_samples_.size() == samples.size() &&
+  const bool same = cuts_.size() == packets && (packets == 0 || cuts_[0].lanes == lanes) &&
+                    cut_samples_.size() == samples.size() &&
                     cut_options_.error == h.error && cut_options_.emitter_error_scale == h.emitter_error_scale &&
                     cut_dependencies_.groups == options.dependencies.groups &&
                     cut_dependencies_.weight == options.dependencies.weight &&
@@ -154,8 +159,8 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   HierarchicalEmitters emitters(tree_, samples, options.hierarchy, options.dependencies, options.vector_width);
   const std::vector<std::uint32_t>& order = tree_.order();
   auto tree_index = [&](std::size_t k) { return static_cast<std::size_t>(order[k]); };
-  const std::vector<PacketRange> packets = leaf_packets(tree_);
-  const std::vector<PacketCut>* cuts = prepare_cuts(samples, options, packets.size(), pool, [&](std::size_t p, PacketCut& cut) {
+  const std::vector<PacketRange> packets = leaf_packets(tree_, emitters.packet_size());
+  const std::vector<PacketCut>* cuts = prepare_cuts(samples, options, packets.size(), emitters.packet_size(), pool, [&](std::size_t p, PacketCut& cut) {
     Sample receivers[kPacketSize];
     for (std::uint32_t l = 0; l < packets[p].count; ++l) receivers[l] = samples[tree_index(packets[p].first + l)];
     emitters.find_cut(std::span<const Sample>(receivers, packets[p].count), cut);
@@ -190,7 +195,7 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   if (samples.empty()) return out;
   HierarchicalEmitters emitters(tree_, samples, options.hierarchy, options.dependencies, options.vector_width);
   auto identity = [](std::size_t k) { return k; };
-  const std::vector<PacketRange> packets = fixed_packets(n);
+  const std::vector<PacketRange> packets = fixed_packets(n, emitters.packet_size());
   const GatherScaling scaling =
       measure_gather_scaling(receivers, packets, identity, emitters, samples.size(), options.bound_row_sums, pool,
                              nullptr);

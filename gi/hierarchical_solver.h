@@ -9,7 +9,7 @@
 //    while the sample count and group count stay the same (an animated scene keeps its samples,
 //    so this is every frame after the first): clusters follow the samples instead of regrouping.
 //    rebuild() forces a fresh build. Warm starts pass last frame's result as `initial`.
-//  - Receivers are solved in tree order, kPacketSize at a time (neighbouring samples share a
+//  - Receivers are solved in tree order, a packet (gi/hierarchy.h) at a time (neighbouring samples share a
 //    packet and so most of their cut); each packet writes only its own receivers.
 //  - Cuts. Which clusters a packet uses (PacketCut) depends on the geometry only, so a solve
 //    finds every packet's cut once and its iterations only evaluate them; the next solve keeps
@@ -60,7 +60,8 @@ class HierarchicalSolver {
   // find_cut(packet, cut); none above kCachedCutSamples samples (each gather then finds its own).
   template <class FindCut>
   const std::vector<PacketCut>* prepare_cuts(std::span<const Sample> samples, const SolveOptions& options,
-                                             std::size_t packets, ThreadPool& pool, FindCut&& find_cut);
+                                             std::size_t packets, std::size_t lanes, ThreadPool& pool,
+                                             FindCut&& find_cut);
 
   ClusterTree tree_;
   bool built_ = false;

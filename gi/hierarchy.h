@@ -61,7 +61,9 @@ struct HierarchyOptions {
   float emitter_error_scale = 0.25f;
 };
 
-inline constexpr std::size_t kPacketSize = 8;
+// The most receivers a packet holds: 16 with the AVX-512 build, else 8
+// (HierarchicalEmitters::packet_size()).
+inline constexpr std::size_t kPacketSize = 16;
 
 // A packet's sums before the basis transform: S0, St, Sb per channel and lane
 struct PacketSums {
@@ -74,9 +76,10 @@ struct PacketSums {
 // the solves of later frames while nothing moves (gi/hierarchical_solver.h).
 struct PacketCut {
   // An entry is a node index, with kWeighted set when its lane weights follow in the weights
-  // array (kPacketSize floats each, in entry order); without it the weights are 1 in the
+  // array (`lanes` floats each, in entry order); without it the weights are 1 in the
   // receivers' lanes and 0 in empty ones.
   static constexpr std::uint32_t kWeighted = 0x80000000u;
+  std::uint32_t lanes = 0;  // the packet size it was found for, floats per stored weight
   std::vector<std::uint32_t> clusters, leaves;
   std::vector<float> cluster_weights, leaf_weights;
 
@@ -104,7 +107,10 @@ class HierarchicalEmitters {
   // B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples).
   void set_radiance(std::span<const SampleIrradiance> current);
 
-  // Gathers, unscaled, for up to kPacketSize receivers: find_cut, then gather_cut.
+  // Receivers per packet: 16 when the AVX-512 build runs, else 8. A receiver's result does not
+  // depend on it (nor on which receivers share its packet).
+  std::size_t packet_size() const { return build_ == Build::avx512 ? 16 : 8; }
+  // Gathers, unscaled, for up to packet_size() receivers: find_cut, then gather_cut.
   void gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const;
   // The two phases of a gather: the packet's cut, then its sums with the current radiance
   // (the receivers must be those of the cut).
@@ -123,11 +129,17 @@ class HierarchicalEmitters {
 
  private:
   void refit_radiance();
+  // The traversal's build (gi/hierarchy_packet.cpp), by SolveOptions::vector_width and the CPU:
+  // 0 the best the CPU has, 16 AVX-512 (16 lanes), 8 AVX2, 4 or 1 the generic one (both 8 lanes);
+  // one the CPU lacks falls back to the next below.
+  enum class Build { generic, avx2, avx512 };
+  static Build pick_build(int vector_width);
 
   const ClusterTree& tree_;
   std::span<const Sample> samples_;
   float error_, emitter_error_scale_;
   int vector_width_;
+  Build build_;
   const GroupDependencies& dependencies_;
   // Members in tree order: position, normal, a = A / pi, a B+ and a B- per channel
   struct Member {

@@ -163,7 +163,10 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   const std::vector<PacketCut>* cuts = prepare_cuts(samples, options, packets.size(), emitters.packet_size(), pool, [&](std::size_t p, PacketCut& cut) {
     Sample receivers[kPacketSize];
     for (std::uint32_t l = 0; l < packets[p].count; ++l) receivers[l] = samples[tree_index(packets[p].first + l)];
-    emitters.find_cut(std::span<const Sample>(receivers, packets[p].count), cut);
+    // Found in a reused buffer, kept at its exact size (no growth slack in the cache)
+    thread_local PacketCut scratch;
+    emitters.find_cut(std::span<const Sample>(receivers, packets[p].count), scratch);
+    cut = scratch;
   });
   const GatherScaling scaling =
       measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool, cuts);

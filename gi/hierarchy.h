@@ -76,16 +76,19 @@ struct PacketSums {
 // the solves of later frames while nothing moves (gi/hierarchical_solver.h).
 struct PacketCut {
   // An entry is a node index, with kWeighted set when its lane weights follow in the weights
-  // array (`lanes` floats each, in entry order); without it the weights are 1 in the
-  // receivers' lanes and 0 in empty ones.
+  // array (`lanes` values each, in entry order); without it the weights are 1 in the
+  // receivers' lanes and 0 in empty ones. Stored weights are fixed point, w = q / kWeightOne
+  // (rounded to nearest; steps of 3e-5, far below the hierarchy's error, and the cut a solve
+  // finds and the cut it keeps are the same bits).
   static constexpr std::uint32_t kWeighted = 0x80000000u;
+  static constexpr float kWeightOne = 32768.0f;
   std::uint32_t lanes = 0;  // the packet size it was found for, floats per stored weight
   std::vector<std::uint32_t> clusters, leaves;
-  std::vector<float> cluster_weights, leaf_weights;
+  std::vector<std::uint16_t> cluster_weights, leaf_weights;
 
   std::size_t memory_bytes() const {
     return (clusters.capacity() + leaves.capacity()) * sizeof(std::uint32_t) +
-           (cluster_weights.capacity() + leaf_weights.capacity()) * sizeof(float);
+           (cluster_weights.capacity() + leaf_weights.capacity()) * sizeof(std::uint16_t);
   }
 };
 

@@ -72,11 +72,13 @@ template <>
 struct VectorTypes<8> {
   typedef float V __attribute__((vector_size(32)));
   typedef int M __attribute__((vector_size(32)));
+  typedef std::uint16_t Q __attribute__((vector_size(16)));
 };
 template <>
 struct VectorTypes<16> {
   typedef float V __attribute__((vector_size(64)));
   typedef int M __attribute__((vector_size(64)));
+  typedef std::uint16_t Q __attribute__((vector_size(32)));
 };
 
 // The traversal for packets of N lanes (8 or 16).
@@ -84,6 +86,7 @@ template <int N>
 struct PacketTraversal {
   using V = typename VectorTypes<N>::V;
   using M = typename VectorTypes<N>::M;
+  using Q = typename VectorTypes<N>::Q;  // stored weights (PacketCut)
 
   // A plain broadcast, no arithmetic (-0 stays -0: see gi/hierarchy.cpp's plus_zero)
   [[gnu::always_inline]] static V splat(float x) {
@@ -138,15 +141,22 @@ struct PacketTraversal {
   }
 
   // A cut entry's weights: none stored when they are the unit weights (1 in every receiver's
-  // lane, 0 in empty lanes), the common case.
+  // lane, 0 in empty lanes), the common case; else 16-bit fixed point, w = q / 2^15 (PacketCut).
   [[gnu::always_inline]] static void add_entry(std::uint32_t node, V w, V unit, std::vector<std::uint32_t>& entries,
-                                               std::vector<float>& weights) {
+                                               std::vector<std::uint16_t>& weights) {
     if (!any((M)(w != unit))) {
       entries.push_back(node);
       return;
     }
     entries.push_back(node | PacketCut::kWeighted);
-    for (int l = 0; l < N; ++l) weights.push_back(w[l]);
+    const V q = w * splat(PacketCut::kWeightOne) + splat(0.5f);  // w in [0, 1]: q in [0.5, 32768.5]
+    for (int l = 0; l < N; ++l) weights.push_back(static_cast<std::uint16_t>(q[l]));
+  }
+  // The weights as the evaluation uses them: the stored ones, or the unit weights
+  [[gnu::always_inline]] static V entry_weights(const std::uint16_t* q) {
+    Q stored;
+    __builtin_memcpy(&stored, q, sizeof(Q));
+    return __builtin_convertvector(__builtin_convertvector(stored, M), V) * splat(1.0f / PacketCut::kWeightOne);
   }
 
   // Phase 1, the cut: which clusters are used and which leaves opened, with what lane weights.
@@ -264,16 +274,15 @@ struct PacketTraversal {
 
     // Weights are read without a branch on kWeighted (which no predictor can guess): from the
     // stored weights or from `unit_weights`, advancing only past stored ones.
-    float unit_weights[N];
-    __builtin_memcpy(unit_weights, &unit, sizeof(V));
-    auto next_weights = [&](std::uint32_t entry, const float*& weights) {
+    std::uint16_t unit_weights[N];
+    for (int l = 0; l < N; ++l) unit_weights[l] = unit[l] > 0.0f ? static_cast<std::uint16_t>(PacketCut::kWeightOne) : 0;
+    auto next_weights = [&](std::uint32_t entry, const std::uint16_t*& weights) {
       const bool stored = entry & PacketCut::kWeighted;
-      V w;
-      __builtin_memcpy(&w, stored ? weights : unit_weights, sizeof(V));
+      const V w = entry_weights(stored ? weights : unit_weights);
       weights += stored ? N : 0;
       return w;
     };
-    const float* weights = cut.cluster_weights.data();
+    const std::uint16_t* weights = cut.cluster_weights.data();
     for (const std::uint32_t entry : cut.clusters) {
       const V w = next_weights(entry, weights);
       const std::uint32_t index = entry & ~PacketCut::kWeighted;

@@ -150,7 +150,10 @@ struct PacketTraversal {
     }
     entries.push_back(node | PacketCut::kWeighted);
     const V q = w * splat(PacketCut::kWeightOne) + splat(0.5f);  // w in [0, 1]: q in [0.5, 32768.5]
-    for (int l = 0; l < N; ++l) weights.push_back(static_cast<std::uint16_t>(q[l]));
+    const Q stored = __builtin_convertvector(__builtin_convertvector(q, M), Q);  // truncation, then exact
+    const std::size_t at = weights.size();
+    weights.resize(at + N);
+    __builtin_memcpy(weights.data() + at, &stored, sizeof(Q));
   }
   // The weights as the evaluation uses them: the stored ones, or the unit weights
   [[gnu::always_inline]] static V entry_weights(const std::uint16_t* q) {

@@ -33,11 +33,15 @@
 // Groups (gi/group_dependencies.h): the tree holds each group's samples in one subtree, so a
 // receiver weights that whole subtree by its dependency on the group and skips it at weight 0.
 //
-// Receivers are processed in packets of 8, one lane each, with the cut decided per packet node
-// by node: a node is opened when any lane needs its children. A lane's own weights make its
-// result independent of the other lanes of its packet except for added zeros, so it is the
-// same as a single-receiver traversal. Every lane's sums run in the fixed depth-first order of
-// the tree; no thread count or vector width enters the arithmetic.
+// Receivers are processed in packets, one lane each (16 lanes with AVX-512, else 8), in two
+// phases. find_cut decides the packet's cut node by node (a node is opened when any lane needs
+// its children) and records it (PacketCut): the clusters used and the leaves opened, with each
+// lane's weights. gather_cut then sums the cut with the current radiance. A cut depends on the
+// geometry only, so a solve finds it once and every iteration only sums it (gi/hierarchical_solver.h).
+// A lane's own weights make its result independent of the other lanes of its packet except for
+// added zeros, so it is the same as a single-receiver traversal, in a packet of 8 or of 16. Every
+// lane's sums run in the fixed depth-first order of the tree (clusters and members in two sums,
+// added at the end); no thread count or vector width enters the arithmetic.
 #pragma once
 
 #include <cstddef>

@@ -37,10 +37,12 @@ namespace pbgi::shading {
 
 struct FrameCoherence;
 
-// Below this many solve samples the automatic choice is brute force: on this CPU code brute force
-// is faster there (one iteration at 10 000 samples: 0.3x; at 100 000 the hierarchy is 4-9x
-// faster; bench/hierarchy_bench). The choice depends only on the sample count.
-inline constexpr std::size_t kHierarchyFromSamples = 32768;
+// Below this many solve samples the automatic choice is brute force: exact, and affordable there
+// (the default scene's 4 054 samples: 8.6 ms per iteration, the hierarchy 2.4 ms with its 0.8 %
+// RMS error, which would change every golden image); from it on the hierarchy, which is 13x
+// faster per iteration at 10 000 samples and 150x at 100 000 (bench/hierarchy_bench). The
+// choice depends only on the sample count.
+inline constexpr std::size_t kHierarchyFromSamples = 8192;
 
 struct RenderSettings {
   int width = 512;

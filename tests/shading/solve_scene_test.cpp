@@ -83,3 +83,19 @@ TEST_CASE("solve_scene: the automatic solver is brute force below kHierarchyFrom
   CHECK(same(automatic, brute));
   CHECK_FALSE(same(automatic, tree));  // the hierarchy's far field differs in the last bits
 }
+
+TEST_CASE("solve_scene: the automatic solver is the hierarchy from kHierarchyFromSamples samples on") {
+  const scenes::Scene scene = scenes::load_default_scene([](const std::string&) {});
+  ThreadPool pool(2);
+  auto solved_with = [&](shading::RenderSettings::Solver solver) {
+    shading::RenderSettings settings = small_settings(shading::kHierarchyFromSamples + 500);
+    settings.solve.fixed_iterations = 2;
+    settings.solver = solver;
+    return shading::solve_scene(scene, settings, pool).irradiance;
+  };
+  using Solver = shading::RenderSettings::Solver;
+  const auto automatic = solved_with(Solver::automatic);
+  REQUIRE(automatic.size() >= shading::kHierarchyFromSamples);
+  const auto tree = solved_with(Solver::hierarchy);
+  CHECK(std::memcmp(automatic.data(), tree.data(), automatic.size() * sizeof(gi::SampleIrradiance)) == 0);
+}

@@ -1,7 +1,6 @@
 #include "gi/hierarchical_solver.h"
 
 #include <algorithm>
-#include <array>
 #include <cstring>
 
 #include "gi/gather_scaling.h"
@@ -63,10 +62,11 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
 
 // What a packet's cut depends on in a sample: its frame, area and group, and whether it emits
 // (emitting clusters use a finer error), not what it reflects or how bright it is.
+// Compared bit for bit (-0 is not +0 here).
 bool same_cut_geometry(const Sample& a, const Sample& b) {
-  auto bits = [](const vec3& v) { return std::array<float, 3>{v.x, v.y, v.z}; };
   auto emits = [](const Sample& s) { return s.emission.x > 0.0f || s.emission.y > 0.0f || s.emission.z > 0.0f; };
-  return std::memcmp(&a.position, &b.position, sizeof(vec3)) == 0 && bits(a.normal) == bits(b.normal) &&
+  return std::memcmp(&a.position, &b.position, sizeof(vec3)) == 0 &&
+         std::memcmp(&a.normal, &b.normal, sizeof(vec3)) == 0 &&
          std::memcmp(&a.tangent, &b.tangent, sizeof(vec3)) == 0 &&
          std::memcmp(&a.bitangent, &b.bitangent, sizeof(vec3)) == 0 &&
          std::memcmp(&a.area, &b.area, sizeof(float)) == 0 && a.group == b.group && emits(a) == emits(b);

@@ -332,13 +332,13 @@ using GatherKernel = void (*)(const Sample&, const Emitters&, const Radiance&, L
 
 GatherKernel pick_kernel(int vector_width) {
 #if PBGI_GI_HAVE_AVX2_KERNEL
-  if (vector_width == 8 || (vector_width == 0 && cpu_has_avx2())) {
+  if (vector_width == 8 || ((vector_width == 0 || vector_width == 16) && cpu_has_avx2())) {
     PBGI_ASSERT(cpu_has_avx2());
     return gather_lanes_8;
   }
 #endif
   if (vector_width == 1) return gather_lanes_scalar;
-  PBGI_ASSERT(vector_width == 0 || vector_width == 4);
+  PBGI_ASSERT(vector_width == 0 || vector_width == 4 || vector_width == 16);
   return gather_lanes_4;
 }
 

@@ -104,9 +104,10 @@ struct SolveOptions {
   float tolerance = 1e-4f;
   float damping = 1.0f;  // w in (0, 1]
   // Inner-loop kernel: 0 picks the fastest the CPU supports; 1 is the scalar reference; 4 forces
-  // the SSE2/generic kernel,
-  // 8 the AVX2 one (x86 CPUs with AVX2 only). The results are bit-identical for every value;
-  // 8 is ~2.2x faster than 4 (0.87 vs 1.9 ns per sample pair per thread, bench/solve_bench.cpp).
+  // the SSE2/generic kernel, 8 the AVX2 one (x86 CPUs with AVX2 only), 16 the hierarchy's AVX-512
+  // build (16-lane packets, gi/hierarchy.h; AVX2 where the CPU lacks it, and for brute force).
+  // The results are bit-identical for every value; 8 is ~2.2x faster than 4 for brute force
+  // (0.87 vs 1.9 ns per sample pair per thread, bench/solve_bench.cpp).
   int vector_width = 0;
   // Who gathers from whom (gi/group_dependencies.h); empty: everyone from everyone.
   GroupDependencies dependencies;

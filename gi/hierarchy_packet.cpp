@@ -87,14 +87,23 @@ struct VectorTypes<16> {
 #undef PBGI_PACKET_TRAVERSAL
 #undef PBGI_PACKET_AVX512
 #if defined(__x86_64__) || defined(__i386__)
+// Every function of the second copy compiled for AVX-512 (Clang ignores GCC's pragma and has its own)
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,avx512vl,avx512dq,avx512bw"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512vl,avx512dq,avx512bw")
+#endif
 #define PBGI_PACKET_TRAVERSAL PacketTraversal512
 #define PBGI_PACKET_AVX512 1
 #include "gi/hierarchy_packet_traversal.inc"
 #undef PBGI_PACKET_TRAVERSAL
 #undef PBGI_PACKET_AVX512
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #endif
 
 namespace {

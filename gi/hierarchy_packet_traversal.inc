@@ -21,7 +21,8 @@ struct PBGI_PACKET_TRAVERSAL {
   // The AVX-512 build's 16 lanes: one mask test, one vsqrtps
   static_assert(N == 16);
   [[gnu::always_inline]] static bool any(M m) { return _mm512_test_epi32_mask((__m512i)m, (__m512i)m) != 0; }
-  [[gnu::always_inline]] static V vsqrt(V x) { return (V)_mm512_sqrt_ps((__m512)x); }
+  // (maskz with every lane: _mm512_sqrt_ps reads _mm512_undefined_ps, which GCC 12 warns about)
+  [[gnu::always_inline]] static V vsqrt(V x) { return (V)_mm512_maskz_sqrt_ps(0xffff, (__m512)x); }
 #else
   static_assert(N == 8);
   [[gnu::always_inline]] static bool any(M m) { return any8(m); }

@@ -142,6 +142,12 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
               "hier wall", "hier cpu", "cache wall", "cache cpu", "brute wall", "brute cpu", "up wall", "up cpu",
               "visits", "clusters", "members", "B/sample", "cut B/s", "build ms");
   std::size_t packet_size = 0;
+  struct StaticFrame {
+    unsigned threads;
+    std::size_t samples;
+    Timing timing;
+  };
+  std::vector<StaticFrame> static_frames;
   for (std::size_t target : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}}) {
     if (target > max_samples) break;
     const pbgi::gi::SampledScene sampled = sample_scene(scene, target);
@@ -236,6 +242,17 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
       } else {
         brute = brute_from_subset(samples, current, 100, pool);
       }
+      // A whole frame of a static scene with frame-to-frame coherence: HierarchicalSolver::solve,
+      // one iteration from the last result, the samples unchanged (cuts and row scaling kept)
+      Timing frame{0, 0};
+      if (cache) {
+        pbgi::gi::HierarchicalSolver frame_solver;
+        pbgi::gi::SolveOptions one;
+        one.fixed_iterations = 1;
+        frame_solver.solve(samples, one, pool, {}, current);
+        frame = time_runs(repeats * 2 + 1, [&] { frame_solver.solve(samples, one, pool, {}, current); });
+        static_frames.push_back({threads, n, frame});
+      }
       const Timing best = cache ? cached : hier;
       std::printf("%7u %8zu %10.2f %10.2f %10.2f %10.2f %10.1f%s %10.1f%s %8.1fx %8.1fx %8.0f %8.0f %8.0f %8.0f %8.0f %8.1f\n",
                   threads, n, hier.wall_ms, hier.cpu_ms, cached.wall_ms, cached.cpu_ms, brute.wall_ms,
@@ -249,6 +266,10 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
       std::fflush(stdout);
     }
   }
+  std::printf("static frame, 1 iteration from the last result (HierarchicalSolver::solve, cuts and row scaling kept):\n");
+  for (const StaticFrame& f : static_frames)
+    std::printf("  %u threads, %zu samples: %.2f ms wall, %.2f ms CPU\n", f.threads, f.samples, f.timing.wall_ms,
+                f.timing.cpu_ms);
   std::printf("(hier: each packet finds its cut and evaluates it; cache: the cuts found once before (the solver keeps "
               "them up to %zu samples, gi/hierarchical_solver.h), only evaluated; up: brute force over cache, or over hier "
               "where there is no cache; * brute force estimated from gi::gather_at on every 100th receiver, see "

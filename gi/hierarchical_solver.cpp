@@ -109,6 +109,7 @@ template <class FindCut>
 const std::vector<PacketCut>* HierarchicalSolver::prepare_cuts(std::span<const Sample> samples,
                                                               const SolveOptions& options, std::size_t packets,
                                                               std::size_t lanes, ThreadPool& pool, FindCut&& find_cut) {
+  cuts_reused_ = false;
   if (samples.size() > kCachedCutSamples || options.hierarchy.error <= 0.0f) {
     cuts_.clear();
     cuts_.shrink_to_fit();
@@ -123,6 +124,7 @@ const std::vector<PacketCut>* HierarchicalSolver::prepare_cuts(std::span<const S
                     cut_dependencies_.weight == options.dependencies.weight &&
                     std::equal(samples.begin(), samples.end(), cut_samples_.begin(), same_cut_geometry);
   ++(same ? cut_reuses_ : cut_finds_);
+  cuts_reused_ = same;
   if (same) return &cuts_;
   cuts_.resize(packets);
   pool.parallel_for(packets, [&](std::size_t p, unsigned) { find_cut(p, cuts_[p]); });
@@ -168,8 +170,20 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
     emitters.find_cut(std::span<const Sample>(receivers, packets[p].count), scratch);
     cut = scratch;
   });
-  const GatherScaling scaling =
-      measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool, cuts);
+  // The row scaling depends on the samples (all of their fields) and the cuts: kept with them
+  static_assert(sizeof(Sample) == 21 * sizeof(float), "Sample has no padding: memcmp compares its fields");
+  const bool keep_scaling = cuts && cuts_reused_ && scaling_ &&
+                            scaling_bound_ == options.bound_row_sums && scaling_samples_.size() == n &&
+                            std::memcmp(scaling_samples_.data(), samples.data(), n * sizeof(Sample)) == 0;
+  if (keep_scaling) {
+    ++scaling_reuses_;
+  } else {
+    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool, cuts);
+    scaling_bound_ = options.bound_row_sums;
+    if (cuts) scaling_samples_.assign(samples.begin(), samples.end());
+    else scaling_samples_.clear();
+  }
+  const GatherScaling& scaling = *scaling_;
 
   SolveResult result = jacobi_solve(
       n, packets.size(), options, pool, on_iteration, initial,

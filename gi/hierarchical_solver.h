@@ -20,11 +20,13 @@
 //  - Results are bit-identical for any thread count and on every ISA.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "core/thread_pool.h"
 #include "gi/cluster_tree.h"
+#include "gi/gather_scaling.h"
 #include "gi/hierarchy.h"
 #include "gi/solver.h"
 
@@ -48,6 +50,9 @@ class HierarchicalSolver {
   // while the geometry stays: solves so far that found them, and that reused them.
   int cut_finds() const { return cut_finds_; }
   int cut_reuses() const { return cut_reuses_; }
+  // The row scaling (gi/gather_scaling.h) of a solve, one gather, is kept too while the cuts are
+  // and no field of any sample changed (a static scene): solves that reused it.
+  int scaling_reuses() const { return scaling_reuses_; }
   std::size_t cut_memory_bytes() const;
   const ClusterTree& tree() const { return tree_; }
   // Tree builds and refits so far (for tests and statistics).
@@ -72,6 +77,11 @@ class HierarchicalSolver {
   HierarchyOptions cut_options_;
   GroupDependencies cut_dependencies_;
   int cut_finds_ = 0, cut_reuses_ = 0;
+  bool cuts_reused_ = false;  // by the current solve
+  std::optional<GatherScaling> scaling_;
+  std::vector<Sample> scaling_samples_;  // the samples the scaling is for (with cached cuts only)
+  bool scaling_bound_ = true;
+  int scaling_reuses_ = 0;
 };
 
 }  // namespace pbgi::gi

@@ -160,6 +160,13 @@ TEST_CASE("Hierarchy: packet cuts are kept while the geometry stays, and change 
   CHECK(solver.cut_reuses() == 1);
   CHECK(same_bits(reused.irradiance, HierarchicalSolver().solve(samples, options, pool, {}, first.irradiance).irradiance));
 
+  CHECK(solver.scaling_reuses() == 0);  // the reflectance changed: the row scaling is measured again
+  // Nothing changed: the row scaling is kept too, with the same bits as measuring it again
+  const SolveResult again = solver.solve(samples, options, pool, {}, first.irradiance);
+  CHECK(solver.cut_reuses() == 2);
+  CHECK(solver.scaling_reuses() == 1);
+  CHECK(same_bits(again.irradiance, reused.irradiance));
+
   // A sample moves, or the dependencies change: found again
   samples[17].position.x += 1e-3f;
   const SolveResult moved = solver.solve(samples, options, pool);

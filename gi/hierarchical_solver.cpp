@@ -45,19 +45,29 @@ std::vector<PacketRange> leaf_packets(const ClusterTree& tree, std::size_t size)
 
 // Gathers (unscaled) for one packet: sums[l] for receiver samples[index(packet.first + l)],
 // whose index lands in receiver_index[l].
-// With a cut, the packet's cached cut (PacketCut) is evaluated; without, it is found first.
+// With `cut`, the packet's cached cut (PacketCut) is summed; with `find_into`, the cut is found,
+// summed in the same pass and kept there; with neither, found and summed and not kept.
 template <class Index>
 void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
                       const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],
-                      std::size_t (&receiver_index)[kPacketSize], const PacketCut* cut = nullptr) {
+                      std::size_t (&receiver_index)[kPacketSize], const PacketCut* cut = nullptr,
+                      PacketCut* find_into = nullptr) {
   Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {
     receiver_index[l] = index(packet.first + l);
     receivers[l] = samples[receiver_index[l]];
   }
   const std::span<const Sample> lanes(receivers, packet.count);
-  if (cut) emitters.gather_cut(lanes, *cut, sums);
-  else emitters.gather_packet(lanes, sums);
+  if (find_into) {
+    // Found in a reused buffer, kept at its exact size (no growth slack in the cache)
+    thread_local PacketCut scratch;
+    emitters.find_cut(lanes, scratch, sums);
+    *find_into = scratch;
+  } else if (cut) {
+    emitters.gather_cut(lanes, *cut, sums);
+  } else {
+    emitters.gather_packet(lanes, sums);
+  }
 }
 
 // What a packet's cut depends on in a sample: its frame, area and group, and whether it emits
@@ -73,18 +83,21 @@ bool same_cut_geometry(const Sample& a, const Sample& b) {
 }
 
 // Net form-factor sums and absolute row sums per receiver, and the direct light of the receivers
-// whose bounce the bound scales (gi/gather_scaling.h), through the tree. Leaves the emitters'
-// radiance undefined.
+// whose bounce the bound scales (gi/gather_scaling.h), through the tree: with the packets' `cuts`
+// if given, else finding them into `find_into` if given (this is the first gather of a solve).
+// Leaves the emitters' radiance undefined.
 template <class Index>
 GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const std::vector<PacketRange>& packets,
                                      Index index, HierarchicalEmitters& emitters, std::size_t emitter_count,
-                                     bool bound_row_sums, ThreadPool& pool, const std::vector<PacketCut>* cuts) {
+                                     bool bound_row_sums, ThreadPool& pool, const std::vector<PacketCut>* cuts,
+                                     std::vector<PacketCut>* find_into = nullptr) {
   GatherScaling scaling(receivers.size(), bound_row_sums);
   emitters.set_unit_radiance();
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance sums[kPacketSize];
     std::size_t packet_index[kPacketSize];
-    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index, cuts ? &(*cuts)[p] : nullptr);
+    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index, cuts ? &(*cuts)[p] : nullptr,
+                     find_into ? &(*find_into)[p] : nullptr);
     for (std::size_t l = 0; l < packets[p].count; ++l) scaling.measure(packet_index[l], sums[l]);
   });
   // Direct light: the gather of B+ = E, B- = 0, which R = 0 gives. A lane's result does not
@@ -105,16 +118,14 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
 
 }  // namespace
 
-template <class FindCut>
-const std::vector<PacketCut>* HierarchicalSolver::prepare_cuts(std::span<const Sample> samples,
-                                                              const SolveOptions& options, std::size_t packets,
-                                                              std::size_t lanes, ThreadPool& pool, FindCut&& find_cut) {
-  cuts_reused_ = false;
+HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Sample> samples,
+                                                            const SolveOptions& options, std::size_t packets,
+                                                            std::size_t lanes) {
   if (samples.size() > kCachedCutSamples || options.hierarchy.error <= 0.0f) {
     cuts_.clear();
     cuts_.shrink_to_fit();
     cut_samples_.clear();
-    return nullptr;
+    return {};
   }
   const HierarchyOptions& h = options.hierarchy;
   const bool same = cuts_.size() == packets && (packets == 0 || cuts_[0].lanes == lanes) &&
@@ -124,14 +135,12 @@ const std::vector<PacketCut>* HierarchicalSolver::prepare_cuts(std::span<const S
                     cut_dependencies_.weight == options.dependencies.weight &&
                     std::equal(samples.begin(), samples.end(), cut_samples_.begin(), same_cut_geometry);
   ++(same ? cut_reuses_ : cut_finds_);
-  cuts_reused_ = same;
-  if (same) return &cuts_;
-  cuts_.resize(packets);
-  pool.parallel_for(packets, [&](std::size_t p, unsigned) { find_cut(p, cuts_[p]); });
+  if (same) return {&cuts_, nullptr};
+  cuts_.assign(packets, PacketCut{});
   cut_samples_.assign(samples.begin(), samples.end());
   cut_options_ = h;
   cut_dependencies_ = options.dependencies;
-  return &cuts_;
+  return {nullptr, &cuts_};
 }
 
 std::size_t HierarchicalSolver::cut_memory_bytes() const {
@@ -162,28 +171,24 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   const std::vector<std::uint32_t>& order = tree_.order();
   auto tree_index = [&](std::size_t k) { return static_cast<std::size_t>(order[k]); };
   const std::vector<PacketRange> packets = leaf_packets(tree_, emitters.packet_size());
-  const std::vector<PacketCut>* cuts = prepare_cuts(samples, options, packets.size(), emitters.packet_size(), pool, [&](std::size_t p, PacketCut& cut) {
-    Sample receivers[kPacketSize];
-    for (std::uint32_t l = 0; l < packets[p].count; ++l) receivers[l] = samples[tree_index(packets[p].first + l)];
-    // Found in a reused buffer, kept at its exact size (no growth slack in the cache)
-    thread_local PacketCut scratch;
-    emitters.find_cut(std::span<const Sample>(receivers, packets[p].count), scratch);
-    cut = scratch;
-  });
+  // The cuts: kept from the last solve, or found by the first gather below (the row scaling's)
+  const CutUse cut_use = prepare_cuts(samples, options, packets.size(), emitters.packet_size());
   // The row scaling depends on the samples (all of their fields) and the cuts: kept with them
   static_assert(sizeof(Sample) == 21 * sizeof(float), "Sample has no padding: memcmp compares its fields");
-  const bool keep_scaling = cuts && cuts_reused_ && scaling_ &&
-                            scaling_bound_ == options.bound_row_sums && scaling_samples_.size() == n &&
+  const bool keep_scaling = cut_use.kept && scaling_ && scaling_bound_ == options.bound_row_sums &&
+                            scaling_samples_.size() == n &&
                             std::memcmp(scaling_samples_.data(), samples.data(), n * sizeof(Sample)) == 0;
   if (keep_scaling) {
     ++scaling_reuses_;
   } else {
-    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool, cuts);
+    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool,
+                                      cut_use.kept, cut_use.find_into);
     scaling_bound_ = options.bound_row_sums;
-    if (cuts) scaling_samples_.assign(samples.begin(), samples.end());
+    if (cut_use.kept || cut_use.find_into) scaling_samples_.assign(samples.begin(), samples.end());
     else scaling_samples_.clear();
   }
   const GatherScaling& scaling = *scaling_;
+  const std::vector<PacketCut>* cuts = cut_use.kept ? cut_use.kept : cut_use.find_into;
 
   SolveResult result = jacobi_solve(
       n, packets.size(), options, pool, on_iteration, initial,

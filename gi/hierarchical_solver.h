@@ -61,12 +61,15 @@ class HierarchicalSolver {
 
  private:
   void prepare_tree(std::span<const Sample> samples, std::size_t groups);
-  // The cuts of the solve's packets: kept if nothing they depend on changed, else found anew with
-  // find_cut(packet, cut); none above kCachedCutSamples samples (each gather then finds its own).
-  template <class FindCut>
-  const std::vector<PacketCut>* prepare_cuts(std::span<const Sample> samples, const SolveOptions& options,
-                                             std::size_t packets, std::size_t lanes, ThreadPool& pool,
-                                             FindCut&& find_cut);
+  // The cuts of the solve's packets: kept if nothing they depend on changed (`kept`), else to be
+  // found by the solve's first gather (`find_into`, cleared, one per packet); neither above
+  // kCachedCutSamples samples (each gather then finds its own).
+  struct CutUse {
+    const std::vector<PacketCut>* kept = nullptr;
+    std::vector<PacketCut>* find_into = nullptr;
+  };
+  CutUse prepare_cuts(std::span<const Sample> samples, const SolveOptions& options, std::size_t packets,
+                      std::size_t lanes);
 
   ClusterTree tree_;
   bool built_ = false;
@@ -77,7 +80,6 @@ class HierarchicalSolver {
   HierarchyOptions cut_options_;
   GroupDependencies cut_dependencies_;
   int cut_finds_ = 0, cut_reuses_ = 0;
-  bool cuts_reused_ = false;  // by the current solve
   std::optional<GatherScaling> scaling_;
   std::vector<Sample> scaling_samples_;  // the samples the scaling is for (with cached cuts only)
   bool scaling_bound_ = true;

@@ -117,11 +117,12 @@ class HierarchicalEmitters {
   // Receivers per packet: 16 when the AVX-512 build runs, else 8. A receiver's result does not
   // depend on it (nor on which receivers share its packet).
   std::size_t packet_size() const { return build_ == Build::avx512 ? 16 : 8; }
-  // Gathers, unscaled, for up to packet_size() receivers: find_cut, then gather_cut.
+  // Gathers, unscaled, for up to packet_size() receivers: find_cut with its sums, in one pass.
   void gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const;
-  // The two phases of a gather: the packet's cut, then its sums with the current radiance
-  // (the receivers must be those of the cut).
-  void find_cut(std::span<const Sample> receivers, PacketCut& cut) const;
+  // The two phases of a gather: the packet's cut (with `out`, also its sums with the current
+  // radiance, as gather_cut would give them), then its sums with the current radiance (the
+  // receivers must be those of the cut).
+  void find_cut(std::span<const Sample> receivers, PacketCut& cut, SampleIrradiance* out = nullptr) const;
   void gather_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
 
   // Interactions evaluated by the last gathers, summed over calls (not thread-safe: for
@@ -141,6 +142,7 @@ class HierarchicalEmitters {
   // one the CPU lacks falls back to the next below.
   enum class Build { generic, avx2, avx512 };
   static Build pick_build(int vector_width);
+  static void to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out);
 
   const ClusterTree& tree_;
   std::span<const Sample> samples_;

@@ -112,8 +112,8 @@ namespace {
 template <int N, class Tables>
 void find_cut_generic(const Tables& tables, bool use_clusters, std::span<const std::uint32_t> roots,
                       const float* root_weights, std::span<const Sample> receivers, PacketCut& cut,
-                      std::size_t* counters) {
-  PacketTraversal<N>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+                      std::size_t* counters, PacketSums* out) {
+  PacketTraversal<N>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters, out);
 }
 template <int N, class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
@@ -125,8 +125,9 @@ void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receiver
 template <class Tables>
 [[gnu::target("avx2")]] void find_cut_avx2(const Tables& tables, bool use_clusters,
                                            std::span<const std::uint32_t> roots, const float* root_weights,
-                                           std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters) {
-  PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+                                           std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters,
+                                           PacketSums* out) {
+  PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters, out);
 }
 template <class Tables>
 [[gnu::target("avx2")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
@@ -137,8 +138,8 @@ template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
                                                          std::span<const std::uint32_t> roots,
                                                          const float* root_weights, std::span<const Sample> receivers,
-                                                         PacketCut& cut, std::size_t* counters) {
-  PacketTraversal512<16>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+                                                         PacketCut& cut, std::size_t* counters, PacketSums* out) {
+  PacketTraversal512<16>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters, out);
 }
 template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
@@ -162,7 +163,7 @@ HierarchicalEmitters::Build HierarchicalEmitters::pick_build(int vector_width) {
   return Build::generic;
 }
 
-void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut& cut) const {
+void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut& cut, SampleIrradiance* out) const {
   PBGI_ASSERT(receivers.size() <= packet_size());
   // Per group: the subtree and each lane's dependency on it (0 for empty lanes)
   const std::vector<std::uint32_t>& roots = tree_.group_root();
@@ -185,19 +186,21 @@ void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut
                                                                            members_.data(), node_radiance_.data()};
   const bool use_clusters = error_ > 0.0f;
   cut.lanes = static_cast<std::uint32_t>(packet_size());
+  PacketSums sums;
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
-    find_cut_avx512(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+    find_cut_avx512(tables, use_clusters, roots, root_weights, receivers, cut, counters, out ? &sums : nullptr);
   else if (build_ == Build::avx2)
-    find_cut_avx2(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+    find_cut_avx2(tables, use_clusters, roots, root_weights, receivers, cut, counters, out ? &sums : nullptr);
   else
 #endif
-    find_cut_generic<8>(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+    find_cut_generic<8>(tables, use_clusters, roots, root_weights, receivers, cut, counters, out ? &sums : nullptr);
   if (counting_) {
     counters_.cluster_evaluations += counts[0];
     counters_.member_evaluations += counts[1];
     counters_.node_visits += counts[2];
   }
+  if (out) to_basis(sums, receivers.size(), out);
 }
 
 void HierarchicalEmitters::gather_cut(std::span<const Sample> receivers, const PacketCut& cut,
@@ -214,7 +217,11 @@ void HierarchicalEmitters::gather_cut(std::span<const Sample> receivers, const P
   else
 #endif
     evaluate_cut_generic<8>(tables, receivers, cut, sums);
-  for (std::size_t l = 0; l < receivers.size(); ++l)
+  to_basis(sums, receivers.size(), out);
+}
+
+void HierarchicalEmitters::to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out) {
+  for (std::size_t l = 0; l < lanes; ++l)
     for (int c = 0; c < 3; ++c) {
       const float e0 = sums.s0[c][l], et = sums.st[c][l], eb = sums.sb[c][l];
       for (int k = 0; k < 3; ++k) out[l].ir[k][c] = e0 + (kBasisCos[k] * et + kBasisSin[k] * eb);
@@ -223,8 +230,7 @@ void HierarchicalEmitters::gather_cut(std::span<const Sample> receivers, const P
 
 void HierarchicalEmitters::gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const {
   thread_local PacketCut scratch;
-  find_cut(receivers, scratch);
-  gather_cut(receivers, scratch, out);
+  find_cut(receivers, scratch, out);
 }
 
 }  // namespace pbgi::gi

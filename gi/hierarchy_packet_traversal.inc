@@ -62,11 +62,12 @@ struct PBGI_PACKET_TRAVERSAL {
 
   // A cut entry's weights: none stored when they are the unit weights (1 in every receiver's
   // lane, 0 in empty lanes), the common case; else 16-bit fixed point, w = q / 2^15 (PacketCut).
-  [[gnu::always_inline]] static void add_entry(std::uint32_t node, V w, V unit, std::vector<std::uint32_t>& entries,
-                                               std::vector<std::uint16_t>& weights) {
+  // Returns the weights as gather_cut reads them back (unit: 1 and 0 exactly, as 2^15 / 2^15 and 0).
+  [[gnu::always_inline]] static V add_entry(std::uint32_t node, V w, V unit, std::vector<std::uint32_t>& entries,
+                                            std::vector<std::uint16_t>& weights) {
     if (!any((M)(w != unit))) {
       entries.push_back(node);
-      return;
+      return unit;
     }
     entries.push_back(node | PacketCut::kWeighted);
     const V q = w * splat(PacketCut::kWeightOne) + splat(0.5f);  // w in [0, 1]: q in [0.5, 32768.5]
@@ -74,6 +75,7 @@ struct PBGI_PACKET_TRAVERSAL {
     const std::size_t at = weights.size();
     weights.resize(at + N);
     __builtin_memcpy(weights.data() + at, &stored, sizeof(Q));
+    return __builtin_convertvector(__builtin_convertvector(stored, M), V) * splat(1.0f / PacketCut::kWeightOne);
   }
   // The weights as the evaluation uses them: the stored ones, or the unit weights
   [[gnu::always_inline]] static V entry_weights(const std::uint16_t* q) {
@@ -82,13 +84,89 @@ struct PBGI_PACKET_TRAVERSAL {
     return __builtin_convertvector(__builtin_convertvector(stored, M), V) * splat(1.0f / PacketCut::kWeightOne);
   }
 
+  // A packet's running sums: every term of S0, St, Sb is x (n_i . v), x (t_i . v), x (b_i . v)
+  // for one x and v, so each lane sums the vector G = sum x v per channel (g: the clusters' terms,
+  // h: the open leaves' members'), and takes the three dot products once at the end.
+  struct Sums {
+    V gx[3] = {}, gy[3] = {}, gz[3] = {}, hx[3] = {}, hy[3] = {}, hz[3] = {};
+  };
+  // A cluster's far field with lane weights w
+  template <class Tables>
+  [[gnu::always_inline]] static void add_cluster_terms(const Tables& tables, const Lanes& lanes, std::uint32_t index,
+                                                       V w, Sums& sums) {
+    const V zero = {};
+    const auto& node = tables.visit[index];
+    const auto& shape = tables.shape[index];
+    const auto& rad = tables.radiance[index];
+    const V vx = splat(node.cx) - lanes.px, vy = splat(node.cy) - lanes.py, vz = splat(node.cz) - lanes.pz;
+    const V r2 = (vx * vx + vy * vy) + vz * vz;
+    const V ci = (lanes.nx * vx + lanes.ny * vy) + lanes.nz * vz;
+    const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
+    const M in_front = cj < zero;
+    const V f = w / (r2 * (r2 + splat(shape.a)));
+    const V fm = (V)((ci > zero) & (M)f);
+    for (int c = 0; c < 3; ++c) {
+      // In front of the cluster it sends -F . v, behind it K . v
+      const vec3& fr = rad.neg_front[c];
+      const vec3& bk = rad.back[c];
+      const V ax = select(in_front, splat(fr.x), splat(bk.x));
+      const V ay = select(in_front, splat(fr.y), splat(bk.y));
+      const V az = select(in_front, splat(fr.z), splat(bk.z));
+      const V x = ((ax * vx + ay * vy) + az * vz) * fm;
+      sums.gx[c] += x * vx;
+      sums.gy[c] += x * vy;
+      sums.gz[c] += x * vz;
+    }
+  }
+  // An open leaf: its members exactly, as the brute-force kernel does, times the open weight
+  template <class Tables>
+  [[gnu::always_inline]] static void add_leaf_terms(const Tables& tables, const Lanes& lanes, std::uint32_t index,
+                                                    V w_open, Sums& sums) {
+    const V zero = {};
+    const auto& node = tables.visit[index];
+    for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+      const auto& m = tables.members[k];
+      const V mx = splat(m.px) - lanes.px, my = splat(m.py) - lanes.py, mz = splat(m.pz) - lanes.pz;
+      const V mr2 = (mx * mx + my * my) + mz * mz;
+      const V mci = (lanes.nx * mx + lanes.ny * my) + lanes.nz * mz;
+      const V mcj = (splat(m.nx) * mx + splat(m.ny) * my) + splat(m.nz) * mz;
+      const M faces_receiver = mcj < zero;
+      const V cos_j = (V)((M)mcj & 0x7fffffff);
+      const V f_all = cos_j / (mr2 * (mr2 + splat(m.a)));
+      const V f = (V)((mci > zero) & (M)(f_all * w_open));
+      for (int c = 0; c < 3; ++c) {
+        const V x = select(faces_receiver, splat(m.front[c]), splat(m.back[c])) * f;
+        sums.hx[c] += x * mx;
+        sums.hy[c] += x * my;
+        sums.hz[c] += x * mz;
+      }
+    }
+  }
+  // The packet's S0, St, Sb: the two vector sums added, then the dot products with the frames
+  [[gnu::always_inline]] static void finish(const Lanes& lanes, const Sums& sums, PacketSums& out) {
+    for (int c = 0; c < 3; ++c) {
+      const V sx = sums.gx[c] + sums.hx[c], sy = sums.gy[c] + sums.hy[c], sz = sums.gz[c] + sums.hz[c];
+      const V e0 = (lanes.nx * sx + lanes.ny * sy) + lanes.nz * sz;
+      const V et = (lanes.tx * sx + lanes.ty * sy) + lanes.tz * sz;
+      const V eb = (lanes.bx * sx + lanes.by * sy) + lanes.bz * sz;
+      for (int l = 0; l < N; ++l) {
+        out.s0[c][l] = e0[l];
+        out.st[c][l] = et[l];
+        out.sb[c][l] = eb[l];
+      }
+    }
+  }
+
   // Phase 1, the cut: which clusters are used and which leaves opened, with what lane weights.
+  // With `out`, the cut's sums too, as each entry is found (the same terms, weights and order as
+  // evaluate_cut_packet: the same bits, one pass).
   template <class Visit, class Shape, class Member, class Radiance>
   [[gnu::always_inline]] static void find_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                      bool use_clusters, std::span<const std::uint32_t> roots,
                                                      const float* root_weights, std::span<const Sample> receivers,
-                                                     PacketCut& cut, std::size_t* counters) {
+                                                     PacketCut& cut, std::size_t* counters, PacketSums* out) {
     const Lanes lanes = load_lanes(receivers);
+    Sums sums;
     const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
     const V zero = {};
     V unit = zero;
@@ -166,7 +244,8 @@ struct PBGI_PACKET_TRAVERSAL {
 
       if (any(w_cluster > zero)) {
         if (counters) ++counters[0];
-        add_entry(index, w_cluster, unit, cut.clusters, cut.cluster_weights);
+        const V used = add_entry(index, w_cluster, unit, cut.clusters, cut.cluster_weights);
+        if (out) add_cluster_terms(tables, lanes, index, used, sums);
       }
       if (!any(w_open > zero)) continue;
       if (node.second_child != kNoChild) {
@@ -176,25 +255,21 @@ struct PBGI_PACKET_TRAVERSAL {
         continue;
       }
       if (counters) counters[1] += node.count;
-      add_entry(index, w_open, unit, cut.leaves, cut.leaf_weights);
+      const V open = add_entry(index, w_open, unit, cut.leaves, cut.leaf_weights);
+      if (out) add_leaf_terms(tables, lanes, index, open, sums);
     }
+    if (out) finish(lanes, sums, *out);
   }
 
-  // Phase 2: the cut's sums, in its order. Every term of S0, St, Sb is x (n_i . v), x (t_i . v),
-  // x (b_i . v) for one x and v, so each lane sums the vector G = sum x v per channel, and takes
-  // the three dot products once at the end. The clusters' and the open leaves' members' terms go
-  // to two such sums, added at the end.
+  // Phase 2: the cut's sums, in its order.
   template <class Visit, class Shape, class Member, class Radiance>
   [[gnu::always_inline]] static void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                          std::span<const Sample> receivers, const PacketCut& cut,
                                                          PacketSums& out) {
     const Lanes lanes = load_lanes(receivers);
-    const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
-    const V zero = {};
-    V unit = zero;
+    V unit = {};
     for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;
-    V gx[3] = {zero, zero, zero}, gy[3] = {zero, zero, zero}, gz[3] = {zero, zero, zero};
-
+    Sums sums;
     // Weights are read without a branch on kWeighted (which no predictor can guess): from the
     // stored weights or from `unit_weights`, advancing only past stored ones.
     std::uint16_t unit_weights[N];
@@ -206,69 +281,12 @@ struct PBGI_PACKET_TRAVERSAL {
       return w;
     };
     const std::uint16_t* weights = cut.cluster_weights.data();
-    for (const std::uint32_t entry : cut.clusters) {
-      const V w = next_weights(entry, weights);
-      const std::uint32_t index = entry & ~PacketCut::kWeighted;
-      const Visit& node = tables.visit[index];
-      const Shape& shape = tables.shape[index];
-      const Radiance& rad = tables.radiance[index];
-      const V vx = splat(node.cx) - px, vy = splat(node.cy) - py, vz = splat(node.cz) - pz;
-      const V r2 = (vx * vx + vy * vy) + vz * vz;
-      const V ci = (nx * vx + ny * vy) + nz * vz;
-      const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
-      const M in_front = cj < zero;
-      const V f = w / (r2 * (r2 + splat(shape.a)));
-      const V fm = (V)((ci > zero) & (M)f);
-      for (int c = 0; c < 3; ++c) {
-        // In front of the cluster it sends -F . v, behind it K . v
-        const vec3& fr = rad.neg_front[c];
-        const vec3& bk = rad.back[c];
-        const V ax = select(in_front, splat(fr.x), splat(bk.x));
-        const V ay = select(in_front, splat(fr.y), splat(bk.y));
-        const V az = select(in_front, splat(fr.z), splat(bk.z));
-        const V x = ((ax * vx + ay * vy) + az * vz) * fm;
-        gx[c] += x * vx;
-        gy[c] += x * vy;
-        gz[c] += x * vz;
-      }
-    }
-
-    // Open leaves: their members exactly, as the brute-force kernel does, times the open weight
-    V hx[3] = {zero, zero, zero}, hy[3] = {zero, zero, zero}, hz[3] = {zero, zero, zero};
+    for (const std::uint32_t entry : cut.clusters)
+      add_cluster_terms(tables, lanes, entry & ~PacketCut::kWeighted, next_weights(entry, weights), sums);
     weights = cut.leaf_weights.data();
-    for (const std::uint32_t entry : cut.leaves) {
-      const V w_open = next_weights(entry, weights);
-      const Visit& node = tables.visit[entry & ~PacketCut::kWeighted];
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-        const Member& m = tables.members[k];
-        const V mx = splat(m.px) - px, my = splat(m.py) - py, mz = splat(m.pz) - pz;
-        const V mr2 = (mx * mx + my * my) + mz * mz;
-        const V mci = (nx * mx + ny * my) + nz * mz;
-        const V mcj = (splat(m.nx) * mx + splat(m.ny) * my) + splat(m.nz) * mz;
-        const M faces_receiver = mcj < zero;
-        const V cos_j = (V)((M)mcj & 0x7fffffff);
-        const V f_all = cos_j / (mr2 * (mr2 + splat(m.a)));
-        const V f = (V)((mci > zero) & (M)(f_all * w_open));
-        for (int c = 0; c < 3; ++c) {
-          const V x = select(faces_receiver, splat(m.front[c]), splat(m.back[c])) * f;
-          hx[c] += x * mx;
-          hy[c] += x * my;
-          hz[c] += x * mz;
-        }
-      }
-    }
-    const V tx = lanes.tx, ty = lanes.ty, tz = lanes.tz, bx = lanes.bx, by = lanes.by, bz = lanes.bz;
-    for (int c = 0; c < 3; ++c) {
-      const V sx = gx[c] + hx[c], sy = gy[c] + hy[c], sz = gz[c] + hz[c];
-      const V e0 = (nx * sx + ny * sy) + nz * sz;
-      const V et = (tx * sx + ty * sy) + tz * sz;
-      const V eb = (bx * sx + by * sy) + bz * sz;
-      for (int l = 0; l < N; ++l) {
-        out.s0[c][l] = e0[l];
-        out.st[c][l] = et[l];
-        out.sb[c][l] = eb[l];
-      }
-    }
+    for (const std::uint32_t entry : cut.leaves)
+      add_leaf_terms(tables, lanes, entry & ~PacketCut::kWeighted, next_weights(entry, weights), sums);
+    finish(lanes, sums, out);
   }
 
 };

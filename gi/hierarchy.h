@@ -36,8 +36,9 @@
 // Receivers are processed in packets, one lane each (16 lanes with AVX-512, else 8), in two
 // phases. find_cut decides the packet's cut node by node (a node is opened when any lane needs
 // its children) and records it (PacketCut): the clusters used and the leaves opened, with each
-// lane's weights. gather_cut then sums the cut with the current radiance. A cut depends on the
-// geometry only, so a solve finds it once and every iteration only sums it (gi/hierarchical_solver.h).
+// lane's weights, summing it on the way if asked; gather_cut sums a recorded cut with the current
+// radiance, with the same bits. A cut depends on the geometry only, so a solve finds it once and
+// every later iteration only sums it (gi/hierarchical_solver.h).
 // A lane's own weights make its result independent of the other lanes of its packet except for
 // added zeros, so it is the same as a single-receiver traversal, in a packet of 8 or of 16. Every
 // lane's sums run in the fixed depth-first order of the tree (clusters and members in two sums,

@@ -121,10 +121,12 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
 HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Sample> samples,
                                                             const SolveOptions& options, std::size_t packets,
                                                             std::size_t lanes) {
+  // (Error 0 opens every leaf for every packet: cuts as large as n^2 / 8 entries.)
   if (samples.size() > kCachedCutSamples || options.hierarchy.error <= 0.0f) {
     cuts_.clear();
     cuts_.shrink_to_fit();
     cut_samples_.clear();
+    cut_samples_.shrink_to_fit();
     return {};
   }
   const HierarchyOptions& h = options.hierarchy;
@@ -137,7 +139,6 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
   ++(same ? cut_reuses_ : cut_finds_);
   if (same) return {&cuts_, nullptr};
   cuts_.assign(packets, PacketCut{});
-  cut_samples_.assign(samples.begin(), samples.end());
   cut_options_ = h;
   cut_dependencies_ = options.dependencies;
   return {nullptr, &cuts_};
@@ -176,17 +177,15 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   // The row scaling depends on the samples (all of their fields) and the cuts: kept with them
   static_assert(sizeof(Sample) == 21 * sizeof(float), "Sample has no padding: memcmp compares its fields");
   const bool keep_scaling = cut_use.kept && scaling_ && scaling_bound_ == options.bound_row_sums &&
-                            scaling_samples_.size() == n &&
-                            std::memcmp(scaling_samples_.data(), samples.data(), n * sizeof(Sample)) == 0;
+                            std::memcmp(cut_samples_.data(), samples.data(), n * sizeof(Sample)) == 0;
   if (keep_scaling) {
     ++scaling_reuses_;
   } else {
     scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool,
                                       cut_use.kept, cut_use.find_into);
     scaling_bound_ = options.bound_row_sums;
-    if (cut_use.kept || cut_use.find_into) scaling_samples_.assign(samples.begin(), samples.end());
-    else scaling_samples_.clear();
   }
+  if (cut_use.kept || cut_use.find_into) cut_samples_.assign(samples.begin(), samples.end());
   const GatherScaling& scaling = *scaling_;
   const std::vector<PacketCut>* cuts = cut_use.kept ? cut_use.kept : cut_use.find_into;
 

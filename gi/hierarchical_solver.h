@@ -76,12 +76,12 @@ class HierarchicalSolver {
   std::size_t groups_ = 0;
   int builds_ = 0, refits_ = 0;
   std::vector<PacketCut> cuts_;
-  std::vector<Sample> cut_samples_;  // the samples, options and dependencies the cuts are for
+  std::vector<Sample> cut_samples_;  // the last solve's samples (with cuts), and the cuts' options
+                                     // and dependencies
   HierarchyOptions cut_options_;
   GroupDependencies cut_dependencies_;
   int cut_finds_ = 0, cut_reuses_ = 0;
-  std::optional<GatherScaling> scaling_;
-  std::vector<Sample> scaling_samples_;  // the samples the scaling is for (with cached cuts only)
+  std::optional<GatherScaling> scaling_;  // for cut_samples_
   bool scaling_bound_ = true;
   int scaling_reuses_ = 0;
 };

@@ -1,7 +1,9 @@
 // The packet traversal's code, included twice by gi/hierarchy_packet.cpp: as PacketTraversal
-// (8 lanes, for the generic and the AVX2 build) and, under `#pragma GCC target`, as
-// PacketTraversal512 (16 lanes, AVX-512), which may then call AVX-512 intrinsics: GCC does not
-// inline a target-specific intrinsic into code compiled for another target.
+// (8 lanes, for the generic and the AVX2 build) and, with every function compiled for AVX-512
+// (`#pragma GCC target`, Clang's `#pragma clang attribute`), as PacketTraversal512 (16 lanes),
+// which may then call AVX-512 intrinsics. Neither compiler inlines a target-specific intrinsic
+// into code compiled for another target, and under Clang a helper compiled without AVX that
+// takes a vector argument from AVX code gets it through a different ABI (wrong values, once).
 // Expects PBGI_PACKET_TRAVERSAL (the struct's name) and PBGI_PACKET_AVX512 (0 or 1).
 
 // The traversal for packets of N lanes (8 or 16).

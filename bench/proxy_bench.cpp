@@ -143,6 +143,14 @@ void per_pixel_costs(ThreadPool& pool) {
   settings.target_samples = 600;
   const shading::SolvedScene solved = shading::solve_scene(scene, settings, pool);
   per_pixel_cost("scenes/per_pixel_floor, all samples", scene, solved, settings, pool);
+  // A denser cloud, every sample a source: brute force against the cluster tree over the sources
+  shading::RenderSettings dense = settings;
+  dense.target_samples = 10000;
+  const shading::SolvedScene dense_solved = shading::solve_scene(scene, dense, pool);
+  dense.solver = shading::RenderSettings::Solver::brute_force;
+  per_pixel_cost("scenes/per_pixel_floor, all samples, brute force", scene, dense_solved, dense, pool);
+  dense.solver = shading::RenderSettings::Solver::hierarchy;
+  per_pixel_cost("scenes/per_pixel_floor, all samples, through the hierarchy", scene, dense_solved, dense, pool);
   // The artist marks the light and the block (extras.pbgi_per_pixel_source): not the floor.
   for (scenes::Material& m : scene.materials) m.per_pixel_source = m.name != "floor";
   per_pixel_cost("scenes/per_pixel_floor, light and block marked", scene, solved, settings, pool);

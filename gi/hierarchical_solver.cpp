@@ -150,6 +150,10 @@ std::size_t HierarchicalSolver::cut_memory_bytes() const {
   return bytes;
 }
 
+void HierarchicalSolver::fit(std::span<const Sample> samples, const SolveOptions& options) {
+  prepare_tree(samples, group_count(samples, options.dependencies));
+}
+
 void HierarchicalSolver::prepare_tree(std::span<const Sample> samples, std::size_t groups) {
   if (built_ && tree_.sample_count() == samples.size() && groups_ == groups) {
     tree_.refit(samples);

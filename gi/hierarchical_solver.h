@@ -39,7 +39,10 @@ class HierarchicalSolver {
   SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, ThreadPool& pool,
                     const IterationCallback& on_iteration = {}, std::span<const SampleIrradiance> initial = {});
 
-  // gi::gather_at through the tree of the last solve (whose samples `samples` must be).
+  // Builds (or refits) the tree on `samples` without solving: for gather_at over samples this
+  // solver did not solve (per-pixel GI's sources).
+  void fit(std::span<const Sample> samples, const SolveOptions& options);
+  // gi::gather_at through the tree of the last solve or fit (whose samples `samples` must be).
   std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::span<const Sample> samples,
                                           std::span<const SampleIrradiance> solved, const SolveOptions& options,
                                           ThreadPool& pool) const;

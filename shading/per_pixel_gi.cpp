@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "gi/hierarchical_solver.h"
 
 namespace pbgi::shading {
 
@@ -36,7 +37,8 @@ PixelSources per_pixel_sources(const scenes::Scene& scene, const gi::SampledScen
 
 PixelGather gather_per_pixel(std::span<const gi::Sample> receivers, std::span<const std::uint8_t> wanted,
                              std::span<const gi::Sample> samples, std::span<const gi::SampleIrradiance> solved,
-                             const gi::GroupDependencies& dependencies, ThreadPool& pool) {
+                             const gi::GroupDependencies& dependencies, ThreadPool& pool,
+                             const gi::SolveOptions* hierarchy) {
   PBGI_ASSERT(receivers.size() == wanted.size());
   constexpr float kInvPi = 0.318309886183790671538f;
   PixelGather out;
@@ -49,7 +51,13 @@ PixelGather gather_per_pixel(std::span<const gi::Sample> receivers, std::span<co
       compact.push_back(receivers[p]);
     }
   // Gather from every sample.
-  out.irradiance = gi::gather_at(compact, samples, solved, pool, dependencies);
+  if (hierarchy) {
+    gi::HierarchicalSolver tree;
+    tree.fit(samples, *hierarchy);
+    out.irradiance = tree.gather_at(compact, samples, solved, *hierarchy, pool);
+  } else {
+    out.irradiance = gi::gather_at(compact, samples, solved, pool, dependencies);
+  }
   for (auto& value : out.irradiance)
     for (auto& ir : value.ir) ir *= kInvPi;
   return out;

@@ -6,15 +6,18 @@
 //  - Receivers are the visible pixels' surface points with their shading frames (interpolated
 //    normal and tangent, flipped on the back of a double-sided surface), found by a first
 //    rasterization pass; they gather, in pixel order, from every sample with its solved values
-//    (gi::gather_at, the brute-force gather: deterministic for any thread count, one writer per
-//    receiver) with the scene's group dependencies.
+//    with the scene's group dependencies: by brute force (gi::gather_at), or through a cluster
+//    tree over the sources (gi::HierarchicalSolver::gather_at) when the solve's choice of solver
+//    would take the hierarchy for that many samples. Both are deterministic for any thread
+//    count, one writer per receiver.
 //  - Sources (slide 19: "from the samples the artist marks as important, or all"): when any
 //    material has extras.pbgi_per_pixel_source (scenes::Material::per_pixel_source), pixels
 //    gather only from the samples of primitives with a marked material (front and back) and of
 //    the punctual lights, with the values the solve left them (which came from every sample);
 //    otherwise from all samples. Per pixel the cost is then proportional to the marked samples.
 //  - Values are stored divided by pi, as the vertex stream carries them (shading/shader.h).
-//  - Cost: a second rasterization plus (pixels x samples) transfers; see the README.
+//  - Cost: a second rasterization plus (pixels x samples) transfers by brute force, about
+//    (pixels x log samples) through the tree; see the README.
 #pragma once
 
 #include <cstdint>
@@ -45,9 +48,12 @@ struct PixelSources {
 PixelSources per_pixel_sources(const scenes::Scene& scene, const gi::SampledScene& sampled,
                                std::span<const gi::SampleIrradiance> solved);
 
-// receivers[p] is pixel p's receiver where wanted[p] != 0.
+// receivers[p] is pixel p's receiver where wanted[p] != 0. With `hierarchy` (its dependencies
+// and hierarchy options), through a tree built on the samples, else by brute force with
+// `dependencies`.
 PixelGather gather_per_pixel(std::span<const gi::Sample> receivers, std::span<const std::uint8_t> wanted,
                              std::span<const gi::Sample> samples, std::span<const gi::SampleIrradiance> solved,
-                             const gi::GroupDependencies& dependencies, ThreadPool& pool);
+                             const gi::GroupDependencies& dependencies, ThreadPool& pool,
+                             const gi::SolveOptions* hierarchy = nullptr);
 
 }  // namespace pbgi::shading

@@ -145,7 +145,14 @@ PixelGather per_pixel_pass(const scenes::Scene& scene, const gi::SampledScene& s
   });
   const gi::GroupDependencies dependencies = settings.use_groups ? gi::group_dependencies(scene) : gi::GroupDependencies{};
   const PixelSources sources = per_pixel_sources(scene, sampled, irradiance);
-  return gather_per_pixel(receivers, wanted, sources.samples, sources.solved, dependencies, pool);
+  // The solve's rule for its solver, applied to the sources
+  const bool hierarchy = settings.solver == RenderSettings::Solver::hierarchy ||
+                         (settings.solver == RenderSettings::Solver::automatic &&
+                          sources.samples.size() >= kHierarchyFromSamples);
+  gi::SolveOptions tree_options = settings.solve;
+  tree_options.dependencies = dependencies;
+  return gather_per_pixel(receivers, wanted, sources.samples, sources.solved, dependencies, pool,
+                          hierarchy ? &tree_options : nullptr);
 }
 
 }  // namespace

@@ -78,10 +78,51 @@ TEST_CASE("Per-pixel GI: the pool under a small area light matches the analytic 
 TEST_CASE("Per-pixel GI: the same pixels for any thread count") {
   const scenes::Scene scene = scenes::load_gltf_file(kFloor, [](const std::string&) {});
   ThreadPool one(1), three(3);
-  const Image a = shading::render(scene, *scene.camera, floor_settings(true), one).image;
-  const Image b = shading::render(scene, *scene.camera, floor_settings(true), three).image;
-  REQUIRE(a.pixels.size() == b.pixels.size());
-  CHECK(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(vec3)) == 0);
+  for (auto solver : {shading::RenderSettings::Solver::automatic, shading::RenderSettings::Solver::hierarchy}) {
+    shading::RenderSettings settings = floor_settings(true);
+    settings.solver = solver;
+    const Image a = shading::render(scene, *scene.camera, settings, one).image;
+    const Image b = shading::render(scene, *scene.camera, settings, three).image;
+    REQUIRE(a.pixels.size() == b.pixels.size());
+    CHECK(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(vec3)) == 0);
+  }
+}
+
+// With the hierarchical solver the pixels gather through a tree over the sources: close to the
+// brute-force gather from the same solved samples, not the same bits.
+TEST_CASE("Per-pixel GI: through the hierarchy, close to the brute-force gather") {
+  scenes::Scene scene = scenes::load_gltf_file(kFloor, [](const std::string&) {});
+  ThreadPool pool(2);
+  const shading::SolvedScene solved = shading::solve_scene(scene, floor_settings(true), pool);
+  std::vector<gi::Sample> receivers;
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j) {
+      gi::Sample r;
+      r.position = vec3(-0.4f + 0.05f * i, 0.0f, -0.4f + 0.05f * j);
+      r.normal = vec3(0, 1, 0);
+      r.tangent = vec3(1, 0, 0);
+      r.bitangent = vec3(0, 0, -1);
+      receivers.push_back(r);
+    }
+  const std::vector<std::uint8_t> wanted(receivers.size(), 1);
+  const shading::PixelSources all = shading::per_pixel_sources(scene, solved.sampled, solved.irradiance);
+  const shading::PixelGather brute = shading::gather_per_pixel(receivers, wanted, all.samples, all.solved, {}, pool);
+  const gi::SolveOptions options;
+  const shading::PixelGather tree =
+      shading::gather_per_pixel(receivers, wanted, all.samples, all.solved, {}, pool, &options);
+  double mean = 0, rms = 0;
+  bool identical = true;
+  for (std::size_t i = 0; i < receivers.size(); ++i) {
+    const vec3 b = gi::received_along_normal(brute.irradiance[i]), t = gi::received_along_normal(tree.irradiance[i]);
+    mean += b.y;
+    rms += double(t.y - b.y) * double(t.y - b.y);
+    identical = identical && std::memcmp(&brute.irradiance[i], &tree.irradiance[i], sizeof(gi::SampleIrradiance)) == 0;
+  }
+  mean /= double(receivers.size());
+  rms = std::sqrt(rms / double(receivers.size())) / mean;
+  MESSAGE("per-pixel gather through the hierarchy: RMS difference " << 100 * rms << " % of the mean");
+  CHECK(rms < 0.02);
+  CHECK_FALSE(identical);
 }
 
 // Artist-marked sources (extras.pbgi_per_pixel_source): with only the red block marked, pixels

@@ -49,6 +49,21 @@ shading::RenderSettings floor_settings(bool per_pixel) {
   return s;
 }
 
+// An n x n grid of receivers on the floor from `corner`, `step` apart, facing up.
+std::vector<gi::Sample> floor_receivers(int n, vec3 corner, float step) {
+  std::vector<gi::Sample> receivers;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      gi::Sample r;
+      r.position = corner + vec3(step * float(i), 0.0f, step * float(j));
+      r.normal = vec3(0, 1, 0);
+      r.tangent = vec3(1, 0, 0);
+      r.bitangent = vec3(0, 0, -1);
+      receivers.push_back(r);
+    }
+  return receivers;
+}
+
 }  // namespace
 
 TEST_CASE("Per-pixel GI: the pool under a small area light matches the analytic irradiance") {
@@ -94,16 +109,7 @@ TEST_CASE("Per-pixel GI: through the hierarchy, close to the brute-force gather"
   scenes::Scene scene = scenes::load_gltf_file(kFloor, [](const std::string&) {});
   ThreadPool pool(2);
   const shading::SolvedScene solved = shading::solve_scene(scene, floor_settings(true), pool);
-  std::vector<gi::Sample> receivers;
-  for (int i = 0; i < 16; ++i)
-    for (int j = 0; j < 16; ++j) {
-      gi::Sample r;
-      r.position = vec3(-0.4f + 0.05f * i, 0.0f, -0.4f + 0.05f * j);
-      r.normal = vec3(0, 1, 0);
-      r.tangent = vec3(1, 0, 0);
-      r.bitangent = vec3(0, 0, -1);
-      receivers.push_back(r);
-    }
+  const std::vector<gi::Sample> receivers = floor_receivers(16, vec3(-0.4f, 0.0f, -0.4f), 0.05f);
   const std::vector<std::uint8_t> wanted(receivers.size(), 1);
   const shading::PixelSources all = shading::per_pixel_sources(scene, solved.sampled, solved.irradiance);
   const shading::PixelGather brute = shading::gather_per_pixel(receivers, wanted, all.samples, all.solved, {}, pool);
@@ -134,16 +140,7 @@ TEST_CASE("Per-pixel GI: with marked sources, pixels gather from the marked samp
   const shading::SolvedScene solved = shading::solve_scene(scene, floor_settings(true), pool);
   const gi::SampledScene& sampled = solved.sampled;
   // Receivers on the floor around the block, facing up.
-  std::vector<gi::Sample> receivers;
-  for (int i = 0; i < 8; ++i)
-    for (int j = 0; j < 8; ++j) {
-      gi::Sample r;
-      r.position = vec3(-0.2f + 0.1f * i, 0.0f, -0.3f + 0.1f * j);
-      r.normal = vec3(0, 1, 0);
-      r.tangent = vec3(1, 0, 0);
-      r.bitangent = vec3(0, 0, -1);
-      receivers.push_back(r);
-    }
+  const std::vector<gi::Sample> receivers = floor_receivers(8, vec3(-0.2f, 0.0f, -0.3f), 0.1f);
   const std::vector<std::uint8_t> wanted(receivers.size(), 1);
   // No mark: every sample is a source.
   const shading::PixelSources all = shading::per_pixel_sources(scene, sampled, solved.irradiance);

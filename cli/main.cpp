@@ -84,13 +84,13 @@ pbgi::shading::RenderResult render_frame(const pbgi::cli::Options& options, cons
 }
 
 // The tessellated cage and its framing camera, as the --subdiv-* options ask.
-pbgi::scenes::subdivision::CageShot cage_shot(const pbgi::cli::Options& options, float aspect) {
+pbgi::scenes::subdivision::CageShot cage_shot(const pbgi::cli::Options& options, float aspect, pbgi::ThreadPool& pool) {
   pbgi::scenes::subdivision::CageSceneOptions cage_options;
   pbgi::scenes::subdivision::Scheme scheme;
   if (pbgi::scenes::subdivision::parse_scheme(options.subdiv_scheme, scheme)) cage_options.scheme = scheme;
   cage_options.uniform_rate = options.subdiv_rate;
   cage_options.adaptive.pixels_per_segment = options.subdiv_pixels;
-  pbgi::scenes::subdivision::CageShot shot = pbgi::scenes::subdivision::cage_shot(options.scene, aspect, options.height, cage_options, warn);
+  pbgi::scenes::subdivision::CageShot shot = pbgi::scenes::subdivision::cage_shot(options.scene, aspect, options.height, cage_options, warn, &pool);
   if (!options.quiet) {
     const pbgi::vec3 eye(shot.camera.camera_to_world[3]);
     std::fprintf(stderr, "pbgi: %s is a subdivision cage: %zu limit-surface triangles, seen by a default three-quarter camera at (%g, %g, %g), +z up, that frames the cage\n",
@@ -112,9 +112,10 @@ int run(int argc, char** argv) {
   if (!fp_problem.empty()) throw std::runtime_error("floating-point environment: " + fp_problem + "; images would not be reproducible");
 
   const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+  pbgi::ThreadPool pool(options.threads);
   // An OBJ subdivision cage is tessellated once, for its framing camera (it does not move).
   std::optional<pbgi::scenes::subdivision::CageShot> cage;
-  if (pbgi::scenes::subdivision::is_obj_path(options.scene)) cage = cage_shot(options, aspect);
+  if (pbgi::scenes::subdivision::is_obj_path(options.scene)) cage = cage_shot(options, aspect, pool);
   // Read a glTF file once; pose it per frame.
   const pbgi::scenes::GltfAsset asset = cage ? pbgi::scenes::GltfAsset{}
                                         : options.scene.empty() ? pbgi::scenes::load_default_asset(warn)
@@ -140,7 +141,6 @@ int run(int argc, char** argv) {
   settings.solver = options.solver == "brute" ? Solver::brute_force
                     : options.solver == "hierarchy" ? Solver::hierarchy : Solver::automatic;
   if (options.hierarchy_error >= 0.0f) settings.solve.hierarchy.error = options.hierarchy_error;
-  pbgi::ThreadPool pool(options.threads);
   // A file that names an artist proxy asks for proxy mode: ratio 1 unless --proxy-ratio says otherwise.
   const bool names_proxy = std::find(asset.proxy_only.begin(), asset.proxy_only.end(), true) != asset.proxy_only.end();
   settings.proxy_ratio = options.proxy_ratio > 0 ? options.proxy_ratio : names_proxy ? 1.0f : 0.0f;

@@ -75,14 +75,14 @@ inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
   float aspect = static_cast<float>(g.width) / static_cast<float>(g.height);
   // As the program does: an OBJ subdivision cage, tessellated for its own framing camera.
   if (scenes::subdivision::is_obj_path(g.scene)) {
-    const scenes::subdivision::CageShot shot = scenes::subdivision::cage_shot(g.scene, aspect, g.height, {}, quiet);
+    const scenes::subdivision::CageShot shot = scenes::subdivision::cage_shot(g.scene, aspect, g.height, {}, quiet, &pool);
     return shading::render(shot.scene, shot.camera, settings, pool).image;
   }
   scenes::SceneSelection selection;
   selection.time = g.time;
   scenes::Scene scene = g.scene.empty() ? scenes::load_default_scene(quiet, selection)
                                         : scenes::load_gltf_file(g.scene, quiet, selection);
-  scenes::subdivision::GltfSubdivision().apply(scene);  // as the program does: glTF subdivision meshes
+  scenes::subdivision::GltfSubdivision().apply(scene, &pool);  // as the program does: glTF subdivision meshes
   // As the program does: a missing camera frames the scene posed at time 0.
   scenes::Camera camera;
   if (scene.camera) {

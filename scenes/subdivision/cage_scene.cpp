@@ -67,7 +67,7 @@ Primitive cage_area_light(const Bounds& bounds, std::vector<Material>& materials
 }
 
 CageShot cage_shot(const std::string& path, float aspect, int height, const CageSceneOptions& options,
-                   const WarningFn& warn) {
+                   const WarningFn& warn, ThreadPool* pool) {
   const SubdivisionSurface surface(read_obj_cage_file(path, warn, options.scheme));
   CageShot shot;
   shot.camera = cage_framing_camera(cage_bounds(surface.cage()), aspect);
@@ -75,7 +75,7 @@ CageShot cage_shot(const std::string& path, float aspect, int height, const Cage
                                                    : adaptive_edge_rates(surface, shot.camera, height, options.adaptive);
   shot.scene.source = path;
   shot.scene.materials.push_back(cage_material());
-  const TessellatedMesh mesh = tessellate_limit(surface, rates);
+  const TessellatedMesh mesh = tessellate_limit(surface, rates, pool);
   Primitive primitive = to_primitive(mesh, std::string(scheme_name(surface.cage().scheme)) + " limit surface", 0);
   if (options.gi_on_cage) primitive.cage_gi = std::make_shared<const CageGi>(build_cage_gi(surface, mesh));
   shot.scene.primitives.push_back(std::move(primitive));

@@ -53,7 +53,8 @@ struct CageShot {
 };
 
 // Reads the OBJ cage at `path` and tessellates it for an image of `height` pixels at `aspect`.
+// `pool` (may be null) tessellates the faces in parallel; the result is the same.
 CageShot cage_shot(const std::string& path, float aspect, int height, const CageSceneOptions& options,
-                   const WarningFn& warn);
+                   const WarningFn& warn, ThreadPool* pool = nullptr);
 
 }  // namespace pbgi::scenes::subdivision

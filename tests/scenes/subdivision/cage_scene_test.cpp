@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "scenes/subdivision/cage_scene.h"
 #include "subdivision_test_util.h"
@@ -56,4 +57,20 @@ TEST_CASE("Cage scene: the limit surface with GI on its cage and an area light, 
   const std::size_t small = cage_shot(path, 1.0f, 64, options, ignore_warning).scene.triangle_count();
   const std::size_t large = cage_shot(path, 1.0f, 512, options, ignore_warning).scene.triangle_count();
   CHECK(small < large);
+}
+
+TEST_CASE("Cage scene: tessellated on a thread pool, the same scene bit for bit") {
+  const std::string path = kOsdAssets + "/shapes/catmark_pawn.obj";
+  CageSceneOptions options;
+  options.uniform_rate = 4;
+  pbgi::ThreadPool three(3);
+  const CageShot alone = cage_shot(path, 1.0f, 64, options, ignore_warning);
+  const CageShot pooled = cage_shot(path, 1.0f, 64, options, ignore_warning, &three);
+  const pbgi::scenes::Primitive& a = alone.scene.primitives[0];
+  const pbgi::scenes::Primitive& b = pooled.scene.primitives[0];
+  REQUIRE(a.positions.size() == b.positions.size());
+  CHECK(a.indices == b.indices);
+  CHECK(std::memcmp(a.positions.data(), b.positions.data(), a.positions.size() * sizeof(pbgi::vec3)) == 0);
+  CHECK(std::memcmp(a.normals.data(), b.normals.data(), a.normals.size() * sizeof(pbgi::vec3)) == 0);
+  CHECK(std::memcmp(a.tangents.data(), b.tangents.data(), a.tangents.size() * sizeof(pbgi::vec4)) == 0);
 }

@@ -2,13 +2,9 @@
 // The packet traversal that reads them is gi/hierarchy_packet.cpp.
 #include "gi/hierarchy.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include "core/error.h"
 #include "gi/form_factor.h"
 #include "gi/gather_scaling.h"
-#include "gi/irradiance_basis.h"
 #include "gi/solver.h"
 
 namespace pbgi::gi {
@@ -27,8 +23,6 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
     : tree_(tree),
       samples_(samples),
       error_(options.error),
-      emitter_error_scale_(options.emitter_error_scale),
-      vector_width_(vector_width),
       build_(pick_build(vector_width)),
       dependencies_(dependencies) {
   PBGI_ASSERT(tree.sample_count() == samples.size());

@@ -101,8 +101,8 @@ struct PacketCut {
 // samples), the samples' geometry in tree order, and the radiance sums of every node.
 class HierarchicalEmitters {
  public:
-  // vector_width as SolveOptions::vector_width: 0 picks the AVX2 build when the CPU has it; 1 or 4
-  // force the generic build (the results are the same bits).
+  // vector_width as SolveOptions::vector_width, which picks the build (pick_build below; the
+  // results are the same bits).
   HierarchicalEmitters(const ClusterTree& tree, std::span<const Sample> samples, const HierarchyOptions& options,
                        const GroupDependencies& dependencies, int vector_width = 0);
 
@@ -147,8 +147,7 @@ class HierarchicalEmitters {
 
   const ClusterTree& tree_;
   std::span<const Sample> samples_;
-  float error_, emitter_error_scale_;
-  int vector_width_;
+  float error_;
   Build build_;
   const GroupDependencies& dependencies_;
   // Members in tree order: position, normal, a = A / pi, a B+ and a B- per channel

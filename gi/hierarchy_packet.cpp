@@ -6,7 +6,6 @@
 // every ISA; and a lane's weights depend on its own receiver only, the other lanes of its packet
 // adding exact zeros to its sums, so its result is the same in a packet of 8 or of 16. Members
 // and clusters are broadcast to all lanes.
-#include <algorithm>
 #include <cmath>
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -109,16 +108,16 @@ struct VectorTypes<16> {
 namespace {
 
 // One function per build and phase, each compiled for its ISA
-template <int N, class Tables>
+template <class Tables>
 void find_cut_generic(const Tables& tables, bool use_clusters, std::span<const std::uint32_t> roots,
                       const float* root_weights, std::span<const Sample> receivers, PacketCut& cut,
                       std::size_t* counters, PacketSums* out) {
-  PacketTraversal<N>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters, out);
+  PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters, out);
 }
-template <int N, class Tables>
+template <class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
                           PacketSums& out) {
-  PacketTraversal<N>::evaluate_cut_packet(tables, receivers, cut, out);
+  PacketTraversal<8>::evaluate_cut_packet(tables, receivers, cut, out);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -194,7 +193,7 @@ void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut
     find_cut_avx2(tables, use_clusters, roots, root_weights, receivers, cut, counters, out ? &sums : nullptr);
   else
 #endif
-    find_cut_generic<8>(tables, use_clusters, roots, root_weights, receivers, cut, counters, out ? &sums : nullptr);
+    find_cut_generic(tables, use_clusters, roots, root_weights, receivers, cut, counters, out ? &sums : nullptr);
   if (counting_) {
     counters_.cluster_evaluations += counts[0];
     counters_.member_evaluations += counts[1];
@@ -216,7 +215,7 @@ void HierarchicalEmitters::gather_cut(std::span<const Sample> receivers, const P
     evaluate_cut_avx2(tables, receivers, cut, sums);
   else
 #endif
-    evaluate_cut_generic<8>(tables, receivers, cut, sums);
+    evaluate_cut_generic(tables, receivers, cut, sums);
   to_basis(sums, receivers.size(), out);
 }
 

@@ -13,7 +13,7 @@
 //    to 20 000 samples, above that estimated from gi::gather_at on every 100th receiver (the
 //    output says which; at 10 000 both are printed so the estimate can be checked).
 //
-// Usage: hierarchy_bench [--quick] [--max-samples N] [--profile N [SAMPLES]]
+// Usage: hierarchy_bench [--quick] [--max-samples N] [--profile N [SAMPLES]] [--profile-find N [SAMPLES]]
 //   --quick: accuracy at the default setting only, and speed up to 10 000 samples;
 //   --max-samples N: speed up to N samples (default 1 000 000).
 #include <algorithm>
@@ -135,6 +135,20 @@ Timing brute_from_subset(const std::vector<Sample>& samples, const std::vector<S
   return {t.wall_ms * scale, t.cpu_ms * scale};
 }
 
+// The solver's packets: the tree's leaves, consecutive ones merged while they fit in a packet
+// (8 or 16 receivers, by the build), receivers in tree order
+std::vector<std::vector<Sample>> solver_packets(const pbgi::gi::ClusterTree& tree, const std::vector<Sample>& samples,
+                                                std::size_t packet_size) {
+  std::vector<std::vector<Sample>> packets;
+  for (const pbgi::gi::ClusterNode& node : tree.nodes()) {
+    if (!node.leaf()) continue;
+    if (packets.empty() || packets.back().size() + node.count > packet_size) packets.emplace_back();
+    for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
+      packets.back().push_back(samples[tree.order()[k]]);
+  }
+  return packets;
+}
+
 void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
   std::printf("\nspeed: one iteration of the Cornell box (HierarchyOptions::error = %.3f); wall and CPU ms "
               "(CPU = all threads)\n", pbgi::gi::HierarchyOptions{}.error);
@@ -164,16 +178,8 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
     const pbgi::gi::ClusterTree& tree = solver.tree();
     const double build_ms = time_runs(1, [&] { pbgi::gi::ClusterTree().build(samples, 1); }).wall_ms;
 
-    // The solver's packets: the tree's leaves, consecutive ones merged while they fit in a
-    // packet (8 or 16 receivers, by the build), receivers in tree order
     pbgi::gi::HierarchicalEmitters emitters(tree, samples, options.hierarchy, options.dependencies);
-    std::vector<std::vector<Sample>> packets;
-    for (const pbgi::gi::ClusterNode& node : tree.nodes()) {
-      if (!node.leaf()) continue;
-      if (packets.empty() || packets.back().size() + node.count > emitters.packet_size()) packets.emplace_back();
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
-        packets.back().push_back(samples[tree.order()[k]]);
-    }
+    const std::vector<std::vector<Sample>> packets = solver_packets(tree, samples, emitters.packet_size());
 
     // Interactions per packet, counted on one thread over up to 512 packets spread over the tree
     emitters.set_radiance(current);
@@ -197,7 +203,12 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
     std::size_t cut_bytes = 0;
     if (cache) {
       pbgi::ThreadPool pool(2);
-      pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) { emitters.find_cut(packets[p], cuts[p]); });
+      // (found in a reused buffer and kept at their exact size, as the solver keeps them)
+      pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
+        thread_local pbgi::gi::PacketCut scratch;
+        emitters.find_cut(packets[p], scratch);
+        cuts[p] = scratch;
+      });
       for (const pbgi::gi::PacketCut& cut : cuts) cut_bytes += sizeof(cut) + cut.memory_bytes();
     }
 
@@ -281,13 +292,40 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
 
 // --profile N [SAMPLES]: only the hierarchy's iterations at SAMPLES (10 000) samples, N of them on
 // one thread, for a profiler (perf record build/bench/hierarchy_bench --profile 200)
-int profile(const pbgi::scenes::Scene& scene, int iterations, std::size_t target) {
+// --profile-find N [SAMPLES]: N times, on one thread, every packet's gather finding its cut (as
+// in a frame whose samples moved), every cut found alone, and every cut summed
+int profile(const pbgi::scenes::Scene& scene, int iterations, std::size_t target, bool find) {
   const pbgi::gi::SampledScene sampled = sample_scene(scene, target);
   pbgi::gi::SolveOptions options;
-  options.fixed_iterations = iterations;
+  options.fixed_iterations = find ? 1 : iterations;
   pbgi::ThreadPool pool(1);
   pbgi::gi::HierarchicalSolver solver;
   const auto result = solver.solve(sampled.samples, options, pool);
+  if (find) {
+    pbgi::gi::HierarchicalEmitters emitters(solver.tree(), sampled.samples, options.hierarchy, options.dependencies);
+    const auto packets = solver_packets(solver.tree(), sampled.samples, emitters.packet_size());
+    emitters.set_radiance(result.irradiance);
+    std::vector<SampleIrradiance> gathered(packets.size() * pbgi::gi::kPacketSize);
+    std::vector<pbgi::gi::PacketCut> cuts(packets.size());
+    double fused = 0, found = 0, summed = 0;
+    for (int i = 0; i < iterations; ++i) {
+      double start = now_seconds();
+      for (std::size_t p = 0; p < packets.size(); ++p)
+        emitters.gather_packet(packets[p], &gathered[p * pbgi::gi::kPacketSize]);
+      fused += now_seconds() - start;
+      start = now_seconds();
+      for (std::size_t p = 0; p < packets.size(); ++p) emitters.find_cut(packets[p], cuts[p]);
+      found += now_seconds() - start;
+      start = now_seconds();
+      for (std::size_t p = 0; p < packets.size(); ++p)
+        emitters.gather_cut(packets[p], cuts[p], &gathered[p * pbgi::gi::kPacketSize]);
+      summed += now_seconds() - start;
+    }
+    std::printf("%zu samples, %d gathers on one thread, ms each: find and sum %.2f, find %.2f, sum %.2f\n",
+                sampled.samples.size(), iterations, 1e3 * fused / iterations, 1e3 * found / iterations,
+                1e3 * summed / iterations);
+    return 0;
+  }
   std::printf("%zu samples, %d iterations: %.2f ms per iteration on one thread\n", sampled.samples.size(),
               result.stats.iterations, 1e3 * result.stats.seconds / result.stats.iterations);
   return 0;
@@ -297,9 +335,10 @@ int main(int argc, char** argv) {
   bool quick = false;
   std::size_t max_samples = 1000000;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--profile") == 0 && i + 1 < argc)
+    if ((std::strcmp(argv[i], "--profile") == 0 || std::strcmp(argv[i], "--profile-find") == 0) && i + 1 < argc)
       return profile(pbgi::scenes::load_default_scene([](const std::string&) {}), std::atoi(argv[i + 1]),
-                     i + 2 < argc ? std::strtoul(argv[i + 2], nullptr, 10) : 10000);
+                     i + 2 < argc ? std::strtoul(argv[i + 2], nullptr, 10) : 10000,
+                     std::strcmp(argv[i], "--profile-find") == 0);
     if (std::strcmp(argv[i], "--quick") == 0) quick = true, max_samples = 10000;
     else if (std::strcmp(argv[i], "--max-samples") == 0 && i + 1 < argc) max_samples = std::strtoul(argv[++i], nullptr, 10);
   }

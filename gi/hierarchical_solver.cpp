@@ -46,7 +46,7 @@ std::vector<PacketRange> leaf_packets(const ClusterTree& tree, std::size_t size)
 // Gathers (unscaled) for one packet: sums[l] for receiver samples[index(packet.first + l)],
 // whose index lands in receiver_index[l].
 // With `cut`, the packet's cached cut (PacketCut) is summed; with `find_into`, the cut is found,
-// summed in the same pass and kept there; with neither, found and summed and not kept.
+// summed and kept there; with neither, found and summed and not kept.
 template <class Index>
 void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
                       const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],

@@ -20,9 +20,9 @@
 // children (for a leaf: its members, exactly) with 1 - t, recursively. Each factor is a
 // smoothstep of a ramp, so t is a continuous function of the geometry and nothing pops when
 // samples move across a threshold:
-//   - t_distance: 0 for r <= r_full / 2, 1 for r >= r_full, r_full = radius / error
-//     (HierarchyOptions::error, the largest angle the cluster's bounding sphere may subtend,
-//     in radians, for it to be used alone);
+//   - t_distance: 0 for r <= r_full, 1 for r >= 1.32 r_full (a smoothstep of r2 from r_full^2 to
+//     1.75 r_full^2), r_full = radius / error (HierarchyOptions::error, about the angle in
+//     radians that the cluster's bounding sphere may subtend for it to start standing alone);
 //   - t_receiver: 0 for |n_i . v| <= radius, 1 for >= 2 radius: the cluster must lie clearly
 //     on one side of the receiver's tangent plane (the receiver's cosine is clamped per member);
 //   - t_emitter: for a cluster whose normals spread in a cone of half-angle theta, the receiver
@@ -34,15 +34,16 @@
 // receiver weights that whole subtree by its dependency on the group and skips it at weight 0.
 //
 // Receivers are processed in packets, one lane each (16 lanes with AVX-512, else 8), in two
-// phases. find_cut decides the packet's cut node by node (a node is opened when any lane needs
-// its children) and records it (PacketCut): the clusters used and the leaves opened, with each
-// lane's weights, summing it on the way if asked; gather_cut sums a recorded cut with the current
-// radiance, with the same bits. A cut depends on the geometry only, so a solve finds it once and
-// every later iteration only sums it (gi/hierarchical_solver.h).
+// phases. find_cut decides the packet's cut level by level from the roots (a node is opened when
+// any lane needs its children) and records it (PacketCut): the clusters used and the leaves
+// opened, with each lane's weights; gather_cut sums a recorded cut with the current radiance.
+// A cut depends on the geometry only, so a solve finds it once and every later iteration only
+// sums it (gi/hierarchical_solver.h).
 // A lane's own weights make its result independent of the other lanes of its packet except for
 // added zeros, so it is the same as a single-receiver traversal, in a packet of 8 or of 16. Every
-// lane's sums run in the fixed depth-first order of the tree (clusters and members in two sums,
-// added at the end); no thread count or vector width enters the arithmetic.
+// lane's sums run in a fixed order of the tree's nodes, by depth and then by index (clusters
+// and members in two sums, added at the end); no thread count or vector width enters the
+// arithmetic.
 #pragma once
 
 #include <cstddef>
@@ -118,11 +119,11 @@ class HierarchicalEmitters {
   // Receivers per packet: 16 when the AVX-512 build runs, else 8. A receiver's result does not
   // depend on it (nor on which receivers share its packet).
   std::size_t packet_size() const { return build_ == Build::avx512 ? 16 : 8; }
-  // Gathers, unscaled, for up to packet_size() receivers: find_cut with its sums, in one pass.
+  // Gathers, unscaled, for up to packet_size() receivers: find_cut, then its sums.
   void gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const;
-  // The two phases of a gather: the packet's cut (with `out`, also its sums with the current
-  // radiance, as gather_cut would give them), then its sums with the current radiance (the
-  // receivers must be those of the cut).
+  // The two phases of a gather: the packet's cut (with `out`, then also its sums with the current
+  // radiance, by gather_cut), then its sums with the current radiance (the receivers must be
+  // those of the cut).
   void find_cut(std::span<const Sample> receivers, PacketCut& cut, SampleIrradiance* out = nullptr) const;
   void gather_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
 

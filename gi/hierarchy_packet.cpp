@@ -25,8 +25,6 @@ namespace {
 typedef float V8 __attribute__((vector_size(32)));
 typedef int M8 __attribute__((vector_size(32)));
 
-constexpr std::size_t kMaxStack = 256;
-
 // any8() and vsqrt8() use SSE on x86 (part of x86-64, so every build has it, encoded with VEX or
 // EVEX): one movemask instead of eight lane extractions, and sqrtps, which rounds exactly as
 // sqrtss (IEEE), instead of eight scalar roots each with an errno check.
@@ -111,8 +109,8 @@ namespace {
 template <class Tables>
 void find_cut_generic(const Tables& tables, bool use_clusters, std::span<const std::uint32_t> roots,
                       const float* root_weights, std::span<const Sample> receivers, PacketCut& cut,
-                      std::size_t* counters, PacketSums* out) {
-  PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters, out);
+                      std::size_t* counters) {
+  PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
 }
 template <class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
@@ -124,9 +122,8 @@ void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receiver
 template <class Tables>
 [[gnu::target("avx2")]] void find_cut_avx2(const Tables& tables, bool use_clusters,
                                            std::span<const std::uint32_t> roots, const float* root_weights,
-                                           std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters,
-                                           PacketSums* out) {
-  PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters, out);
+                                           std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters) {
+  PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
 }
 template <class Tables>
 [[gnu::target("avx2")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
@@ -137,8 +134,8 @@ template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
                                                          std::span<const std::uint32_t> roots,
                                                          const float* root_weights, std::span<const Sample> receivers,
-                                                         PacketCut& cut, std::size_t* counters, PacketSums* out) {
-  PacketTraversal512<16>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters, out);
+                                                         PacketCut& cut, std::size_t* counters) {
+  PacketTraversal512<16>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
 }
 template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
@@ -185,21 +182,20 @@ void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut
                                                                            members_.data(), node_radiance_.data()};
   const bool use_clusters = error_ > 0.0f;
   cut.lanes = static_cast<std::uint32_t>(packet_size());
-  PacketSums sums;
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
-    find_cut_avx512(tables, use_clusters, roots, root_weights, receivers, cut, counters, out ? &sums : nullptr);
+    find_cut_avx512(tables, use_clusters, roots, root_weights, receivers, cut, counters);
   else if (build_ == Build::avx2)
-    find_cut_avx2(tables, use_clusters, roots, root_weights, receivers, cut, counters, out ? &sums : nullptr);
+    find_cut_avx2(tables, use_clusters, roots, root_weights, receivers, cut, counters);
   else
 #endif
-    find_cut_generic(tables, use_clusters, roots, root_weights, receivers, cut, counters, out ? &sums : nullptr);
+    find_cut_generic(tables, use_clusters, roots, root_weights, receivers, cut, counters);
   if (counting_) {
     counters_.cluster_evaluations += counts[0];
     counters_.member_evaluations += counts[1];
     counters_.node_visits += counts[2];
   }
-  if (out) to_basis(sums, receivers.size(), out);
+  if (out) gather_cut(receivers, cut, out);
 }
 
 void HierarchicalEmitters::gather_cut(std::span<const Sample> receivers, const PacketCut& cut,

@@ -62,23 +62,6 @@ struct PBGI_PACKET_TRAVERSAL {
     return r;
   }
 
-  // A cut entry's weights: none stored when they are the unit weights (1 in every receiver's
-  // lane, 0 in empty lanes), the common case; else 16-bit fixed point, w = q / 2^15 (PacketCut).
-  // Returns the weights as gather_cut reads them back (unit: 1 and 0 exactly, as 2^15 / 2^15 and 0).
-  [[gnu::always_inline]] static V add_entry(std::uint32_t node, V w, V unit, std::vector<std::uint32_t>& entries,
-                                            std::vector<std::uint16_t>& weights) {
-    if (!any((M)(w != unit))) {
-      entries.push_back(node);
-      return unit;
-    }
-    entries.push_back(node | PacketCut::kWeighted);
-    const V q = w * splat(PacketCut::kWeightOne) + splat(0.5f);  // w in [0, 1]: q in [0.5, 32768.5]
-    const Q stored = __builtin_convertvector(__builtin_convertvector(q, M), Q);  // truncation, then exact
-    const std::size_t at = weights.size();
-    weights.resize(at + N);
-    __builtin_memcpy(weights.data() + at, &stored, sizeof(Q));
-    return __builtin_convertvector(__builtin_convertvector(stored, M), V) * splat(1.0f / PacketCut::kWeightOne);
-  }
   // The weights as the evaluation uses them: the stored ones, or the unit weights
   [[gnu::always_inline]] static V entry_weights(const std::uint16_t* q) {
     Q stored;
@@ -159,108 +142,146 @@ struct PBGI_PACKET_TRAVERSAL {
     }
   }
 
+  // The cluster's weight t per lane (gi/hierarchy.h): distance, receiver horizon, emitter
+  // horizon. 0 in every lane that is too close (t_distance = 0), 1 in every lane in full use.
+  template <class Visit, class Shape>
+  [[gnu::always_inline]] static V cluster_weight(const Visit& node, const Shape& shape, const Lanes& lanes, V r2,
+                                                 V vx, V vy, V vz) {
+    const V zero = {};
+    const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
+    const V t_distance = smooth_ramp(distance_ramp(node, r2), splat(0.75f) * splat(node.full2));
+    // Receiver side. The members' heights over the receiver's tangent plane lie in hc -+ he
+    // (their box). Members on the minority side (behind the receiver while the centre is in
+    // front, or the reverse) are misjudged by the cluster; the error they cause, relative to
+    // the cluster's share, is at most (minority height) / r, so the cluster stays in full use
+    // while that angle is below error / 4 and not at all from `error` on.
+    const V r = vsqrt(r2);
+    const V hc = (nx * (splat(shape.bx) - px) + ny * (splat(shape.by) - py)) + nz * (splat(shape.bz) - pz);
+    const V abs_nx = (V)((M)nx & 0x7fffffff), abs_ny = (V)((M)ny & 0x7fffffff), abs_nz = (V)((M)nz & 0x7fffffff);
+    const V he = (abs_nx * splat(shape.hx) + abs_ny * splat(shape.hy)) + abs_nz * splat(shape.hz);
+    const V minority = select(hc >= zero, zero - (hc - he), hc + he);
+    // Emitter side. Each member's n_j . v_j differs from the centre's n_C . v by at most
+    // sigma = sin theta (r + radius) + thickness; members may face the receiver with the
+    // other side only while |n_C . v| < sigma, and then by at most sigma - |n_C . v|: the
+    // same angle test as above
+    const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
+    const V cj_abs = (V)((M)cj & 0x7fffffff);
+    const V sigma = splat(shape.cone_sin) * (r + splat(shape.radius)) + splat(shape.thickness);
+    const V inv_error_r = splat(4.0f / 3.0f) / (splat(shape.error) * r);
+    const V t_receiver = splat(1.0f) - smooth_unit(minority * inv_error_r - splat(1.0f / 3.0f));
+    const V t_emitter = splat(1.0f) - smooth_unit((sigma - cj_abs) * inv_error_r - splat(1.0f / 3.0f));
+    // (r2 = 0: the receiver at the centre, where inv_error_r is infinite, uses the children)
+    return select(r2 > zero, (t_distance * t_receiver) * t_emitter, zero);
+  }
+  // t_distance ramps over x = r2 - r_full^2 / 4 in [lo, 2 lo], lo = 3 r_full^2 / 4 (so from r_full
+  // to 1.32 r_full), and is 1 everywhere when r_full = 0
+  template <class Visit>
+  [[gnu::always_inline]] static V distance_ramp(const Visit& node, V r2) {
+    return r2 - splat(0.25f) * splat(node.full2);
+  }
+  // Whether t_distance is 0 in every lane (x - lo <= 0), so that t is 0 without the rest
+  template <class Visit>
+  [[gnu::always_inline]] static bool too_close_in_every_lane(const Visit& node, V r2) {
+    return node.full2 != 0.0f && !any(distance_ramp(node, r2) - splat(0.75f) * splat(node.full2) > V{});
+  }
+
+  // Appends an entry at entries[count] and its weights at weights[stored]: no weights (and no
+  // kWeighted flag) when they are the unit weights (1 in every receiver's lane, 0 in empty lanes),
+  // else 16-bit fixed point, w = q / 2^15 (PacketCut). Both are written in any case; count and
+  // stored advance only if `take` (no branch: whether a node is used, opened or weighted is
+  // about as likely as not).
+  [[gnu::always_inline]] static void append_entry(bool take, std::uint32_t node, V w, V unit, std::uint32_t* entries,
+                                                  std::size_t& count, std::uint16_t* weights, std::size_t& stored) {
+    const bool weighted = any((M)(w != unit));
+    entries[count] = node | (weighted ? PacketCut::kWeighted : 0u);
+    const V q = w * splat(PacketCut::kWeightOne) + splat(0.5f);  // w in [0, 1]: q in [0.5, 32768.5]
+    const Q quantised = __builtin_convertvector(__builtin_convertvector(q, M), Q);  // truncation, then exact
+    __builtin_memcpy(weights + stored, &quantised, sizeof(Q));
+    count += take;
+    stored += (take && weighted) ? N : 0;
+  }
+
   // Phase 1, the cut: which clusters are used and which leaves opened, with what lane weights.
-  // With `out`, the cut's sums too, as each entry is found (the same terms, weights and order as
-  // evaluate_cut_packet: the same bits, one pass).
+  // Level by level from the group roots (the frontier: nodes and the weights they are entered
+  // with), each level in the order of its parents; a node's decisions are written without
+  // branches, and the nodes of a level do not depend on one another, so they overlap.
   template <class Visit, class Shape, class Member, class Radiance>
   [[gnu::always_inline]] static void find_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                      bool use_clusters, std::span<const std::uint32_t> roots,
                                                      const float* root_weights, std::span<const Sample> receivers,
-                                                     PacketCut& cut, std::size_t* counters, PacketSums* out) {
+                                                     PacketCut& cut, std::size_t* counters) {
     const Lanes lanes = load_lanes(receivers);
-    Sums sums;
-    const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
     const V zero = {};
     V unit = zero;
     for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;
-    cut.clusters.clear();
-    cut.leaves.clear();
-    cut.cluster_weights.clear();
-    cut.leaf_weights.clear();
 
-    // The stack keeps node indices and lane weights apart, so a weight moves as one vector
-    std::uint32_t stack_node[kMaxStack];
-    V stack_weight[kMaxStack];
-    std::size_t top = 0;
-    for (std::size_t g = roots.size(); g-- > 0;) {
+    // (A vector type's alignment depends on the target the code around it is compiled for: 16
+    // outside the AVX-512 functions, so the allocator is told.)
+    struct alignas(sizeof(V)) Weight {
+      V v;
+    };
+    struct Frontier {
+      std::vector<std::uint32_t> node;
+      std::vector<Weight> weight;
+    };
+    thread_local Frontier frontier[2];
+    Frontier* level = &frontier[0];
+    Frontier* next = &frontier[1];
+    level->node.clear();
+    level->weight.clear();
+    for (std::size_t g = 0; g < roots.size(); ++g) {
       V w;
       for (int l = 0; l < N; ++l) w[l] = root_weights[g * kPacketSize + l];
-      if (roots[g] != kNoChild && any(w > zero)) stack_node[top] = roots[g], stack_weight[top++] = w;
+      if (roots[g] != kNoChild && any(w > zero)) level->node.push_back(roots[g]), level->weight.push_back({w});
     }
 
-    while (top > 0) {
-      --top;
-      const std::uint32_t index = stack_node[top];
-      const V w = stack_weight[top];
-      const Visit& node = tables.visit[index];
-      if (counters) ++counters[2];
-      const V vx = splat(node.cx) - px, vy = splat(node.cy) - py, vz = splat(node.cz) - pz;
-      const V r2 = (vx * vx + vy * vy) + vz * vz;
-
-      // The cluster's weight t (gi/hierarchy.h): distance, receiver horizon, emitter horizon.
-      // t_distance ramps over r2 - r_full^2 / 4 in [lo, 2 lo], lo = 3 r_full^2 / 4. Most visited
-      // nodes are too close for every lane (r2 - r_full^2 / 4 - lo <= 0, so t_distance = 0 in
-      // every lane): they skip the ramp's division and the horizon tests.
-      V t = zero;
-      const V full2 = splat(node.full2);
-      const V ramp_x = r2 - splat(0.25f) * full2, ramp_lo = splat(0.75f) * full2;
-      if (use_clusters && (node.full2 == 0.0f || any(ramp_x - ramp_lo > zero))) {
-        const Shape& shape = tables.shape[index];
-        // Receiver side. The members' heights over the receiver's tangent plane lie in hc -+ he
-        // (their box). Members on the minority side (behind the receiver while the centre is in
-        // front, or the reverse) are misjudged by the cluster; the error they cause, relative to
-        // the cluster's share, is at most (minority height) / r, so the cluster stays in full use
-        // while that angle is below error / 4 and not at all from `error` on.
-        const V r = vsqrt(r2);
-        const V radius = splat(shape.radius);
-        const V hc = (nx * (splat(shape.bx) - px) + ny * (splat(shape.by) - py)) + nz * (splat(shape.bz) - pz);
-        const V abs_nx = (V)((M)nx & 0x7fffffff), abs_ny = (V)((M)ny & 0x7fffffff), abs_nz = (V)((M)nz & 0x7fffffff);
-        const V he = (abs_nx * splat(shape.hx) + abs_ny * splat(shape.hy)) + abs_nz * splat(shape.hz);
-        const V minority = select(hc >= zero, zero - (hc - he), hc + he);
-        // Emitter side. Each member's n_j . v_j differs from the centre's n_C . v by at most
-        // sigma = sin theta (r + radius) + thickness; members may face the receiver with the
-        // other side only while |n_C . v| < sigma, and then by at most sigma - |n_C . v|: the
-        // same angle test as above
-        const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
-        const V cj_abs = (V)((M)cj & 0x7fffffff);
-        const V sigma = splat(shape.cone_sin) * (r + radius) + splat(shape.thickness);
-        // In full use in every lane that has weight (about half the clusters that pass the
-        // distance test): each factor below is exactly 1 there, so t = 1 without the divisions.
-        // (x - lo >= lo gives (x - lo) / lo >= 1; minority <= 0 and sigma <= |n_C . v| give
-        // smooth_unit(<= -1/3) = 0.)
-        const M full_distance = (node.full2 == 0.0f) ? (M)(r2 == r2) : (M)(ramp_x - ramp_lo >= ramp_lo);
-        const M full = ((full_distance & (minority <= zero)) & (sigma - cj_abs <= zero)) & (r2 > zero);
-        if (!any((w > zero) & ~full)) {
-          t = splat(1.0f);
-        } else {
-          const V t_distance = smooth_ramp(ramp_x, ramp_lo);
-          const V inv_error_r = splat(4.0f / 3.0f) / (splat(shape.error) * r);
-          const V t_receiver = splat(1.0f) - smooth_unit(minority * inv_error_r - splat(1.0f / 3.0f));
-          const V t_emitter = splat(1.0f) - smooth_unit((sigma - cj_abs) * inv_error_r - splat(1.0f / 3.0f));
-          t = (t_distance * t_receiver) * t_emitter;
-          t = select(r2 > zero, t, zero);
+    std::size_t clusters = 0, cluster_weights = 0, leaves = 0, leaf_weights = 0;
+    while (!level->node.empty()) {
+      const std::size_t width = level->node.size();
+      // Room for every node of the level to be used, opened and weighted
+      next->node.resize(2 * width);
+      next->weight.resize(2 * width);
+      cut.clusters.resize(clusters + width);
+      cut.cluster_weights.resize(cluster_weights + width * N);
+      cut.leaves.resize(leaves + width);
+      cut.leaf_weights.resize(leaf_weights + width * N);
+      std::size_t children = 0;
+      for (std::size_t k = 0; k < width; ++k) {
+        const std::uint32_t index = level->node[k];
+        const V w = level->weight[k].v;
+        const Visit& node = tables.visit[index];
+        const V vx = splat(node.cx) - lanes.px, vy = splat(node.cy) - lanes.py, vz = splat(node.cz) - lanes.pz;
+        const V r2 = (vx * vx + vy * vy) + vz * vz;
+        // (The one branch: most nodes of the upper levels are too close, most of the lower ones not.)
+        const V t = use_clusters && !too_close_in_every_lane(node, r2)
+                        ? cluster_weight(node, tables.shape[index], lanes, r2, vx, vy, vz)
+                        : zero;
+        const V w_cluster = w * t;
+        const V w_open = w - w_cluster;
+        const bool used = any(w_cluster > zero);
+        append_entry(used, index, w_cluster, unit, cut.clusters.data(), clusters, cut.cluster_weights.data(),
+                     cluster_weights);
+        const bool open = any(w_open > zero);
+        const bool inner = node.second_child != kNoChild;
+        next->node[children] = index + 1, next->node[children + 1] = node.second_child;
+        next->weight[children].v = w_open, next->weight[children + 1].v = w_open;
+        children += (open && inner) ? 2 : 0;
+        append_entry(open && !inner, index, w_open, unit, cut.leaves.data(), leaves, cut.leaf_weights.data(),
+                     leaf_weights);
+        if (counters) {
+          ++counters[2];
+          counters[0] += used;
+          counters[1] += (open && !inner) ? node.count : 0;
         }
       }
-      const V w_cluster = w * t;
-      const V w_open = w - w_cluster;
-
-      if (any(w_cluster > zero)) {
-        if (counters) ++counters[0];
-        const V used = add_entry(index, w_cluster, unit, cut.clusters, cut.cluster_weights);
-        if (out) add_cluster_terms(tables, lanes, index, used, sums);
-      }
-      if (!any(w_open > zero)) continue;
-      if (node.second_child != kNoChild) {
-        PBGI_ASSERT(top + 2 <= kMaxStack);
-        stack_node[top] = node.second_child, stack_weight[top++] = w_open;
-        stack_node[top] = index + 1, stack_weight[top++] = w_open;
-        continue;
-      }
-      if (counters) counters[1] += node.count;
-      const V open = add_entry(index, w_open, unit, cut.leaves, cut.leaf_weights);
-      if (out) add_leaf_terms(tables, lanes, index, open, sums);
+      next->node.resize(children);
+      next->weight.resize(children);
+      std::swap(level, next);
     }
-    if (out) finish(lanes, sums, *out);
+    cut.clusters.resize(clusters);
+    cut.cluster_weights.resize(cluster_weights);
+    cut.leaves.resize(leaves);
+    cut.leaf_weights.resize(leaf_weights);
   }
 
   // Phase 2: the cut's sums, in its order.

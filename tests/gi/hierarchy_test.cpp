@@ -68,7 +68,7 @@ TEST_CASE("Hierarchy: with error 0 every cluster is opened and the result is bru
   const SolveResult tree = HierarchicalSolver().solve(samples, options, pool);
   const Error e = error_against(brute.irradiance, tree.irradiance);
   MESSAGE("error 0: RMS " << 100 * e.rms << " %, max " << 100 * e.max << " %");
-  CHECK(e.max < 1e-5);  // only the order of the sums differs
+  CHECK(e.max < 5e-5);  // only the order of the float sums differs (the cut's, level by level)
 }
 
 TEST_CASE("Hierarchy: at the default setting the RMS error on the default scene is at most 1 %") {
@@ -99,7 +99,7 @@ TEST_CASE("Hierarchy: group dependencies weight whole subtrees exactly as brute 
   const SolveResult brute = solve(samples, options, pool);
   options.hierarchy.error = 0.0f;
   const Error exact = error_against(brute.irradiance, HierarchicalSolver().solve(samples, options, pool).irradiance);
-  CHECK(exact.max < 1e-5);
+  CHECK(exact.max < 5e-5);  // the order of the float sums differs
   options.hierarchy = HierarchyOptions{};
   const SolveResult tree = HierarchicalSolver().solve(samples, options, pool);
   const Error e = error_against(brute.irradiance, tree.irradiance);

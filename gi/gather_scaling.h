@@ -59,6 +59,8 @@ class GatherScaling {
   }
 
   std::size_t bounded_count() const { return bounded_.size(); }
+  // Receiver i's k in collect_bounded(), or kUnbounded
+  std::uint32_t bounded_slot(std::size_t i) const { return slot_[i]; }
 
   // The direct light of receiver collect_bounded()[k]: its gather with B+ = E, B- = 0. One writer per k.
   void set_direct(std::size_t k, const SampleIrradiance& direct) {
@@ -80,8 +82,9 @@ class GatherScaling {
     for (int d = 0; d < 3; ++d) gathered.ir[d] = bounce_[i] * gathered.ir[d] + offset.ir[d];
   }
 
+ static constexpr std::uint32_t kUnbounded = ~std::uint32_t{0};
+
  private:
-  static constexpr std::uint32_t kUnbounded = ~std::uint32_t{0};
   bool bound_row_sums_;
   std::vector<float> scale_;   // 1 / max(1, N_i): the whole gather
   std::vector<float> bounce_;  // what multiplies the bounce: scale_i, or kRowSumBound / A_i

@@ -47,11 +47,12 @@ std::vector<PacketRange> leaf_packets(const ClusterTree& tree, std::size_t size)
 // whose index lands in receiver_index[l].
 // With `cut`, the packet's cached cut (PacketCut) is summed; with `find_into`, the cut is found,
 // summed and kept there; with neither, found and summed and not kept.
+// With `emitting_only` (and `cut`), gather_cut_emitting.
 template <class Index>
 void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
                       const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],
                       std::size_t (&receiver_index)[kPacketSize], const PacketCut* cut = nullptr,
-                      PacketCut* find_into = nullptr) {
+                      PacketCut* find_into = nullptr, bool emitting_only = false) {
   Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {
     receiver_index[l] = index(packet.first + l);
@@ -63,6 +64,8 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
     thread_local PacketCut scratch;
     emitters.find_cut(lanes, scratch, sums);
     *find_into = scratch;
+  } else if (cut && emitting_only) {
+    emitters.gather_cut_emitting(lanes, *cut, sums);
   } else if (cut) {
     emitters.gather_cut(lanes, *cut, sums);
   } else {
@@ -101,10 +104,27 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
     for (std::size_t l = 0; l < packets[p].count; ++l) scaling.measure(packet_index[l], sums[l]);
   });
   // Direct light: the gather of B+ = E, B- = 0, which R = 0 gives. A lane's result does not
-  // depend on the other lanes of its packet, so the bounded receivers make their own packets
+  // depend on the other lanes of its packet. With the packets' cuts, those that hold a bounded
+  // receiver sum their cut's emitting entries (the same bits as all of them); without, the
+  // bounded receivers make their own packets.
   const std::vector<std::size_t>& bounded = scaling.collect_bounded();
   if (bounded.empty()) return scaling;
   emitters.set_radiance(std::vector<SampleIrradiance>(emitter_count));
+  if (const std::vector<PacketCut>* found = cuts ? cuts : find_into) {
+    pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
+      bool any_bounded = false;
+      for (std::uint32_t l = 0; l < packets[p].count; ++l)
+        any_bounded = any_bounded || scaling.bounded_slot(index(packets[p].first + l)) != GatherScaling::kUnbounded;
+      if (!any_bounded) return;
+      SampleIrradiance direct[kPacketSize];
+      std::size_t packet_index[kPacketSize];
+      gather_packet_at(packets[p], receivers, index, emitters, direct, packet_index, &(*found)[p], nullptr, true);
+      for (std::size_t l = 0; l < packets[p].count; ++l)
+        if (const std::uint32_t k = scaling.bounded_slot(packet_index[l]); k != GatherScaling::kUnbounded)
+          scaling.set_direct(k, direct[l]);
+    });
+    return scaling;
+  }
   const std::vector<PacketRange> direct_packets = fixed_packets(bounded.size(), emitters.packet_size());
   auto bounded_index = [&](std::size_t k) { return bounded[k]; };
   pool.parallel_for(direct_packets.size(), [&](std::size_t p, unsigned) {

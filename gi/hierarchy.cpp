@@ -50,13 +50,21 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
   shape_.resize(nodes.size());
   // Per node, the sum of its members' a^2, bottom-up: a_C's far field uses the members' own
   // disk term a_member = sum a_j^2 / sum a_j (see the file comment)
+  // Likewise whether a member emits (from the samples themselves: the tree's `emissive` is
+  // "emission > 0", and a refit tree keeps the flags of its build)
   std::vector<float> sum_a2(nodes.size());
+  std::vector<std::uint32_t> emits(nodes.size(), 0);
   for (std::size_t i = nodes.size(); i-- > 0;) {
     const ClusterNode& node = nodes[i];
     if (node.leaf()) {
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) sum_a2[i] += members_[k].a * members_[k].a;
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+        sum_a2[i] += members_[k].a * members_[k].a;
+        const vec3& e = samples[tree.order()[k]].emission;
+        emits[i] |= (e.x != 0.0f || e.y != 0.0f || e.z != 0.0f) ? 1u : 0u;
+      }
     } else {
       sum_a2[i] = sum_a2[node.child[0]] + sum_a2[node.child[1]];
+      emits[i] = emits[node.child[0]] | emits[node.child[1]];
     }
   }
   for (std::size_t i = 0; i < nodes.size(); ++i) {
@@ -65,7 +73,7 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
     const float member_a = node.a > 0.0f ? sum_a2[i] / node.a : 0.0f;
     const float full2 = node.radius * node.radius * (node.emissive ? inv_emitter_error2 : inv_error2);
     visit_[i] = {plus_zero(node.centre.x), plus_zero(node.centre.y), plus_zero(node.centre.z), plus_zero(full2),
-                 node.leaf() ? kNoChild : node.child[1], node.first, node.count, 0};
+                 node.leaf() ? kNoChild : node.child[1], node.first, node.count, emits[i]};
     shape_[i] = {plus_zero(node.normal.x), plus_zero(node.normal.y), plus_zero(node.normal.z),
                  plus_zero(node.cone_sin), plus_zero(node.box_centre.x), plus_zero(node.box_centre.y),
                  plus_zero(node.box_centre.z), plus_zero(node.thickness), plus_zero(node.box_half.x),

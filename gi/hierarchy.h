@@ -126,6 +126,10 @@ class HierarchicalEmitters {
   // those of the cut).
   void find_cut(std::span<const Sample> receivers, PacketCut& cut, SampleIrradiance* out = nullptr) const;
   void gather_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
+  // gather_cut over the cut's entries whose members include an emitter (Sample::emission != 0)
+  // only: the same bits as gather_cut while only emitters radiate (set_radiance of R = 0: the
+  // direct light), since every other entry then adds exact zeros.
+  void gather_cut_emitting(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
 
   // Interactions evaluated by the last gathers, summed over calls (not thread-safe: for
   // benchmarks, with one thread). Counted only when counting is on.
@@ -145,6 +149,8 @@ class HierarchicalEmitters {
   enum class Build { generic, avx2, avx512 };
   static Build pick_build(int vector_width);
   static void to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out);
+  template <bool kEmittingOnly>
+  void evaluate_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
 
   const ClusterTree& tree_;
   std::span<const Sample> samples_;
@@ -163,7 +169,8 @@ class HierarchicalEmitters {
   struct alignas(32) NodeVisit {
     float cx, cy, cz, full2;       // full2 = r_full^2 = radius^2 / error^2 (0 with error 0)
     std::uint32_t second_child;    // kNoChild for a leaf; the first child is the next node (pre-order)
-    std::uint32_t first, count, pad;  // a leaf's members
+    std::uint32_t first, count;       // a leaf's members
+    std::uint32_t emits;              // 1 if a member's emission is not 0 (gather_cut_emitting)
   };
   struct alignas(64) NodeShape {
     float nx, ny, nz, cone_sin;

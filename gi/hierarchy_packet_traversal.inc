@@ -284,8 +284,9 @@ struct PBGI_PACKET_TRAVERSAL {
     cut.leaf_weights.resize(leaf_weights);
   }
 
-  // Phase 2: the cut's sums, in its order.
-  template <class Visit, class Shape, class Member, class Radiance>
+  // Phase 2: the cut's sums, in its order; with kEmittingOnly, of the entries whose members
+  // include an emitter only (the others add exact zeros to the direct light).
+  template <bool kEmittingOnly, class Visit, class Shape, class Member, class Radiance>
   [[gnu::always_inline]] static void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                          std::span<const Sample> receivers, const PacketCut& cut,
                                                          PacketSums& out) {
@@ -303,12 +304,17 @@ struct PBGI_PACKET_TRAVERSAL {
       weights += stored ? N : 0;
       return w;
     };
+    auto skipped = [&](std::uint32_t node) { return kEmittingOnly && !tables.visit[node].emits; };
     const std::uint16_t* weights = cut.cluster_weights.data();
-    for (const std::uint32_t entry : cut.clusters)
-      add_cluster_terms(tables, lanes, entry & ~PacketCut::kWeighted, next_weights(entry, weights), sums);
+    for (const std::uint32_t entry : cut.clusters) {
+      const V w = next_weights(entry, weights);
+      if (!skipped(entry & ~PacketCut::kWeighted)) add_cluster_terms(tables, lanes, entry & ~PacketCut::kWeighted, w, sums);
+    }
     weights = cut.leaf_weights.data();
-    for (const std::uint32_t entry : cut.leaves)
-      add_leaf_terms(tables, lanes, entry & ~PacketCut::kWeighted, next_weights(entry, weights), sums);
+    for (const std::uint32_t entry : cut.leaves) {
+      const V w = next_weights(entry, weights);
+      if (!skipped(entry & ~PacketCut::kWeighted)) add_leaf_terms(tables, lanes, entry & ~PacketCut::kWeighted, w, sums);
+    }
     finish(lanes, sums, out);
   }
 

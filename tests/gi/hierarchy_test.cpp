@@ -182,6 +182,39 @@ TEST_CASE("Hierarchy: packet cuts are kept while the geometry stays, and change 
   CHECK(solver.cut_finds() == 4);
 }
 
+TEST_CASE("Hierarchy: the direct light over a cut's emitting entries only has the bits of the whole cut") {
+  // (The solver takes the bounded receivers' direct light this way, gi/gather_scaling.h.)
+  const std::vector<Sample> samples = cornell_samples(1500);
+  ClusterTree tree;
+  tree.build(samples, 1);
+  const SolveOptions options;
+  HierarchicalEmitters emitters(tree, samples, options.hierarchy, options.dependencies);
+  std::vector<SampleIrradiance> bounce(samples.size());
+  for (SampleIrradiance& e : bounce) e.ir[0] = e.ir[1] = e.ir[2] = vec3(0.5f);
+  std::size_t lit = 0, differs_with_bounce = 0, packets = 0;
+  for (std::size_t first = 0; first < samples.size(); first += emitters.packet_size()) {
+    std::vector<Sample> receivers;
+    for (std::size_t k = first; k < std::min(samples.size(), first + emitters.packet_size()); ++k)
+      receivers.push_back(samples[tree.order()[k]]);
+    PacketCut cut;
+    emitters.find_cut(receivers, cut);
+    std::vector<SampleIrradiance> whole(receivers.size()), emitting(receivers.size());
+    emitters.set_radiance(std::vector<SampleIrradiance>(samples.size()));  // R = 0: only emitters radiate
+    emitters.gather_cut(receivers, cut, whole.data());
+    emitters.gather_cut_emitting(receivers, cut, emitting.data());
+    CHECK(same_bits(whole, emitting));
+    for (const SampleIrradiance& e : whole) lit += received_along_normal(e).x > 0.0f ? 1 : 0;
+    // With bounce light the other entries count: the emitting ones alone are not the gather
+    emitters.set_radiance(bounce);
+    emitters.gather_cut(receivers, cut, whole.data());
+    emitters.gather_cut_emitting(receivers, cut, emitting.data());
+    differs_with_bounce += same_bits(whole, emitting) ? 0 : 1;
+    ++packets;
+  }
+  CHECK(lit > samples.size() / 2);
+  CHECK(differs_with_bounce == packets);
+}
+
 TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that hold, one subtree per group") {
   std::vector<Sample> samples = cornell_samples(2000);
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i].group = (i * 7 / samples.size()) % 3;

@@ -43,34 +43,37 @@ std::vector<PacketRange> leaf_packets(const ClusterTree& tree, std::size_t size)
   return packets;
 }
 
+// Which sums a packet's gather takes (HierarchicalEmitters): gather_cut's, gather_cut_row_sums'
+// (the row-sum pass, gi/gather_scaling.h) or gather_cut_emitting's (the direct light)
+enum class PacketSumsOf { radiance, row_sums, emitters };
+
 // Gathers (unscaled) for one packet: sums[l] for receiver samples[index(packet.first + l)],
 // whose index lands in receiver_index[l].
 // With `cut`, the packet's cached cut (PacketCut) is summed; with `find_into`, the cut is found,
 // summed and kept there; with neither, found and summed and not kept.
-// With `emitting_only` (and `cut`), gather_cut_emitting.
 template <class Index>
 void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
                       const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],
                       std::size_t (&receiver_index)[kPacketSize], const PacketCut* cut = nullptr,
-                      PacketCut* find_into = nullptr, bool emitting_only = false) {
+                      PacketCut* find_into = nullptr, PacketSumsOf of = PacketSumsOf::radiance) {
   Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {
     receiver_index[l] = index(packet.first + l);
     receivers[l] = samples[receiver_index[l]];
   }
   const std::span<const Sample> lanes(receivers, packet.count);
-  if (find_into) {
-    // Found in a reused buffer, kept at its exact size (no growth slack in the cache)
-    thread_local PacketCut scratch;
-    emitters.find_cut(lanes, scratch, sums);
-    *find_into = scratch;
-  } else if (cut && emitting_only) {
-    emitters.gather_cut_emitting(lanes, *cut, sums);
-  } else if (cut) {
-    emitters.gather_cut(lanes, *cut, sums);
-  } else {
-    emitters.gather_packet(lanes, sums);
+  thread_local PacketCut scratch;
+  if (!cut) {
+    // Found in a reused buffer, then kept at its exact size (no growth slack in the cache)
+    emitters.find_cut(lanes, scratch);
+    cut = &scratch;
   }
+  switch (of) {
+    case PacketSumsOf::radiance: emitters.gather_cut(lanes, *cut, sums); break;
+    case PacketSumsOf::row_sums: emitters.gather_cut_row_sums(lanes, *cut, sums); break;
+    case PacketSumsOf::emitters: emitters.gather_cut_emitting(lanes, *cut, sums); break;
+  }
+  if (find_into) *find_into = scratch;
 }
 
 // What a packet's cut depends on in a sample: its frame, area and group, and whether it emits
@@ -100,7 +103,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
     SampleIrradiance sums[kPacketSize];
     std::size_t packet_index[kPacketSize];
     gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index, cuts ? &(*cuts)[p] : nullptr,
-                     find_into ? &(*find_into)[p] : nullptr);
+                     find_into ? &(*find_into)[p] : nullptr, PacketSumsOf::row_sums);
     for (std::size_t l = 0; l < packets[p].count; ++l) scaling.measure(packet_index[l], sums[l]);
   });
   // Direct light: the gather of B+ = E, B- = 0, which R = 0 gives. A lane's result does not
@@ -118,7 +121,8 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
       if (!any_bounded) return;
       SampleIrradiance direct[kPacketSize];
       std::size_t packet_index[kPacketSize];
-      gather_packet_at(packets[p], receivers, index, emitters, direct, packet_index, &(*found)[p], nullptr, true);
+      gather_packet_at(packets[p], receivers, index, emitters, direct, packet_index, &(*found)[p], nullptr,
+                       PacketSumsOf::emitters);
       for (std::size_t l = 0; l < packets[p].count; ++l)
         if (const std::uint32_t k = scaling.bounded_slot(packet_index[l]); k != GatherScaling::kUnbounded)
           scaling.set_direct(k, direct[l]);
@@ -130,7 +134,8 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
   pool.parallel_for(direct_packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance direct[kPacketSize];
     std::size_t packet_index[kPacketSize];
-    gather_packet_at(direct_packets[p], receivers, bounded_index, emitters, direct, packet_index);
+    gather_packet_at(direct_packets[p], receivers, bounded_index, emitters, direct, packet_index, nullptr, nullptr,
+                     PacketSumsOf::emitters);
     for (std::size_t l = 0; l < direct_packets[p].count; ++l) scaling.set_direct(direct_packets[p].first + l, direct[l]);
   });
   return scaling;

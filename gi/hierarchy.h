@@ -130,6 +130,9 @@ class HierarchicalEmitters {
   // only: the same bits as gather_cut while only emitters radiate (set_radiance of R = 0: the
   // direct light), since every other entry then adds exact zeros.
   void gather_cut_emitting(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
+  // gather_cut in the first two channels only, the third 0: what set_unit_radiance's row sums
+  // (gi/gather_scaling.h) use, with the same bits there.
+  void gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
 
   // Interactions evaluated by the last gathers, summed over calls (not thread-safe: for
   // benchmarks, with one thread). Counted only when counting is on.
@@ -149,7 +152,7 @@ class HierarchicalEmitters {
   enum class Build { generic, avx2, avx512 };
   static Build pick_build(int vector_width);
   static void to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out);
-  template <bool kEmittingOnly>
+  template <bool kEmittingOnly, int kChannels>
   void evaluate_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
 
   const ClusterTree& tree_;

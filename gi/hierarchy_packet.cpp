@@ -112,10 +112,10 @@ void find_cut_generic(const Tables& tables, bool use_clusters, std::span<const s
                       std::size_t* counters) {
   PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
 }
-template <bool kEmittingOnly, class Tables>
+template <bool kEmittingOnly, int kChannels, class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
                           PacketSums& out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly>(tables, receivers, cut, out);
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, out);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -125,10 +125,10 @@ template <class Tables>
                                            std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters) {
   PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
 }
-template <bool kEmittingOnly, class Tables>
+template <bool kEmittingOnly, int kChannels, class Tables>
 [[gnu::target("avx2")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
                                                const PacketCut& cut, PacketSums& out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly>(tables, receivers, cut, out);
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, out);
 }
 template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
@@ -137,10 +137,10 @@ template <class Tables>
                                                          PacketCut& cut, std::size_t* counters) {
   PacketTraversal512<16>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
 }
-template <bool kEmittingOnly, class Tables>
+template <bool kEmittingOnly, int kChannels, class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
                                                              const PacketCut& cut, PacketSums& out) {
-  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly>(tables, receivers, cut, out);
+  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, out);
 }
 #endif
 
@@ -198,7 +198,7 @@ void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut
   if (out) gather_cut(receivers, cut, out);
 }
 
-template <bool kEmittingOnly>
+template <bool kEmittingOnly, int kChannels>
 void HierarchicalEmitters::evaluate_cut(std::span<const Sample> receivers, const PacketCut& cut,
                                         SampleIrradiance* out) const {
   PBGI_ASSERT(receivers.size() <= packet_size() && cut.lanes == packet_size());
@@ -207,23 +207,28 @@ void HierarchicalEmitters::evaluate_cut(std::span<const Sample> receivers, const
                                                                            members_.data(), node_radiance_.data()};
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
-    evaluate_cut_avx512<kEmittingOnly>(tables, receivers, cut, sums);
+    evaluate_cut_avx512<kEmittingOnly, kChannels>(tables, receivers, cut, sums);
   else if (build_ == Build::avx2)
-    evaluate_cut_avx2<kEmittingOnly>(tables, receivers, cut, sums);
+    evaluate_cut_avx2<kEmittingOnly, kChannels>(tables, receivers, cut, sums);
   else
 #endif
-    evaluate_cut_generic<kEmittingOnly>(tables, receivers, cut, sums);
+    evaluate_cut_generic<kEmittingOnly, kChannels>(tables, receivers, cut, sums);
   to_basis(sums, receivers.size(), out);
 }
 
 void HierarchicalEmitters::gather_cut(std::span<const Sample> receivers, const PacketCut& cut,
                                       SampleIrradiance* out) const {
-  evaluate_cut<false>(receivers, cut, out);
+  evaluate_cut<false, 3>(receivers, cut, out);
 }
 
 void HierarchicalEmitters::gather_cut_emitting(std::span<const Sample> receivers, const PacketCut& cut,
                                                SampleIrradiance* out) const {
-  evaluate_cut<true>(receivers, cut, out);
+  evaluate_cut<true, 3>(receivers, cut, out);
+}
+
+void HierarchicalEmitters::gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut,
+                                               SampleIrradiance* out) const {
+  evaluate_cut<false, 2>(receivers, cut, out);
 }
 
 void HierarchicalEmitters::to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out) {

@@ -75,8 +75,8 @@ struct PBGI_PACKET_TRAVERSAL {
   struct Sums {
     V gx[3] = {}, gy[3] = {}, gz[3] = {}, hx[3] = {}, hy[3] = {}, hz[3] = {};
   };
-  // A cluster's far field with lane weights w
-  template <class Tables>
+  // A cluster's far field with lane weights w, in the first kChannels colour channels
+  template <int kChannels, class Tables>
   [[gnu::always_inline]] static void add_cluster_terms(const Tables& tables, const Lanes& lanes, std::uint32_t index,
                                                        V w, Sums& sums) {
     const V zero = {};
@@ -90,7 +90,7 @@ struct PBGI_PACKET_TRAVERSAL {
     const M in_front = cj < zero;
     const V f = w / (r2 * (r2 + splat(shape.a)));
     const V fm = (V)((ci > zero) & (M)f);
-    for (int c = 0; c < 3; ++c) {
+    for (int c = 0; c < kChannels; ++c) {
       // In front of the cluster it sends -F . v, behind it K . v
       const vec3& fr = rad.neg_front[c];
       const vec3& bk = rad.back[c];
@@ -104,7 +104,7 @@ struct PBGI_PACKET_TRAVERSAL {
     }
   }
   // An open leaf: its members exactly, as the brute-force kernel does, times the open weight
-  template <class Tables>
+  template <int kChannels, class Tables>
   [[gnu::always_inline]] static void add_leaf_terms(const Tables& tables, const Lanes& lanes, std::uint32_t index,
                                                     V w_open, Sums& sums) {
     const V zero = {};
@@ -119,7 +119,7 @@ struct PBGI_PACKET_TRAVERSAL {
       const V cos_j = (V)((M)mcj & 0x7fffffff);
       const V f_all = cos_j / (mr2 * (mr2 + splat(m.a)));
       const V f = (V)((mci > zero) & (M)(f_all * w_open));
-      for (int c = 0; c < 3; ++c) {
+      for (int c = 0; c < kChannels; ++c) {
         const V x = select(faces_receiver, splat(m.front[c]), splat(m.back[c])) * f;
         sums.hx[c] += x * mx;
         sums.hy[c] += x * my;
@@ -128,8 +128,12 @@ struct PBGI_PACKET_TRAVERSAL {
     }
   }
   // The packet's S0, St, Sb: the two vector sums added, then the dot products with the frames
+  // (0 in the channels from kChannels on)
+  template <int kChannels>
   [[gnu::always_inline]] static void finish(const Lanes& lanes, const Sums& sums, PacketSums& out) {
-    for (int c = 0; c < 3; ++c) {
+    for (int c = kChannels; c < 3; ++c)
+      for (int l = 0; l < N; ++l) out.s0[c][l] = out.st[c][l] = out.sb[c][l] = 0.0f;
+    for (int c = 0; c < kChannels; ++c) {
       const V sx = sums.gx[c] + sums.hx[c], sy = sums.gy[c] + sums.hy[c], sz = sums.gz[c] + sums.hz[c];
       const V e0 = (lanes.nx * sx + lanes.ny * sy) + lanes.nz * sz;
       const V et = (lanes.tx * sx + lanes.ty * sy) + lanes.tz * sz;
@@ -284,9 +288,10 @@ struct PBGI_PACKET_TRAVERSAL {
     cut.leaf_weights.resize(leaf_weights);
   }
 
-  // Phase 2: the cut's sums, in its order; with kEmittingOnly, of the entries whose members
-  // include an emitter only (the others add exact zeros to the direct light).
-  template <bool kEmittingOnly, class Visit, class Shape, class Member, class Radiance>
+  // Phase 2: the cut's sums, in its order, in the first kChannels colour channels; with
+  // kEmittingOnly, of the entries whose members include an emitter only (the others add exact
+  // zeros to the direct light).
+  template <bool kEmittingOnly, int kChannels, class Visit, class Shape, class Member, class Radiance>
   [[gnu::always_inline]] static void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                          std::span<const Sample> receivers, const PacketCut& cut,
                                                          PacketSums& out) {
@@ -308,14 +313,16 @@ struct PBGI_PACKET_TRAVERSAL {
     const std::uint16_t* weights = cut.cluster_weights.data();
     for (const std::uint32_t entry : cut.clusters) {
       const V w = next_weights(entry, weights);
-      if (!skipped(entry & ~PacketCut::kWeighted)) add_cluster_terms(tables, lanes, entry & ~PacketCut::kWeighted, w, sums);
+      if (!skipped(entry & ~PacketCut::kWeighted))
+        add_cluster_terms<kChannels>(tables, lanes, entry & ~PacketCut::kWeighted, w, sums);
     }
     weights = cut.leaf_weights.data();
     for (const std::uint32_t entry : cut.leaves) {
       const V w = next_weights(entry, weights);
-      if (!skipped(entry & ~PacketCut::kWeighted)) add_leaf_terms(tables, lanes, entry & ~PacketCut::kWeighted, w, sums);
+      if (!skipped(entry & ~PacketCut::kWeighted))
+        add_leaf_terms<kChannels>(tables, lanes, entry & ~PacketCut::kWeighted, w, sums);
     }
-    finish(lanes, sums, out);
+    finish<kChannels>(lanes, sums, out);
   }
 
 };

@@ -182,8 +182,8 @@ TEST_CASE("Hierarchy: packet cuts are kept while the geometry stays, and change 
   CHECK(solver.cut_finds() == 4);
 }
 
-TEST_CASE("Hierarchy: the direct light over a cut's emitting entries only has the bits of the whole cut") {
-  // (The solver takes the bounded receivers' direct light this way, gi/gather_scaling.h.)
+TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row sums over two channels, have the bits of the whole cut") {
+  // (The solver's row-sum pass and the bounded receivers' direct light, gi/gather_scaling.h.)
   const std::vector<Sample> samples = cornell_samples(1500);
   ClusterTree tree;
   tree.build(samples, 1);
@@ -209,6 +209,17 @@ TEST_CASE("Hierarchy: the direct light over a cut's emitting entries only has th
     emitters.gather_cut(receivers, cut, whole.data());
     emitters.gather_cut_emitting(receivers, cut, emitting.data());
     differs_with_bounce += same_bits(whole, emitting) ? 0 : 1;
+    // The row sums: channels 0 and 1 of the whole gather (channel 2 of their radiance is 0)
+    emitters.set_unit_radiance();
+    std::vector<SampleIrradiance> rows(receivers.size());
+    emitters.gather_cut(receivers, cut, whole.data());
+    emitters.gather_cut_row_sums(receivers, cut, rows.data());
+    for (std::size_t l = 0; l < receivers.size(); ++l)
+      for (int k = 0; k < 3; ++k) {
+        CHECK(std::bit_cast<std::uint32_t>(rows[l].ir[k].x) == std::bit_cast<std::uint32_t>(whole[l].ir[k].x));
+        CHECK(std::bit_cast<std::uint32_t>(rows[l].ir[k].y) == std::bit_cast<std::uint32_t>(whole[l].ir[k].y));
+        CHECK(rows[l].ir[k].z == 0.0f);
+      }
     ++packets;
   }
   CHECK(lit > samples.size() / 2);

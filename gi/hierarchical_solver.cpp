@@ -56,6 +56,7 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
                       const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],
                       std::size_t (&receiver_index)[kPacketSize], const PacketCut* cut = nullptr,
                       PacketCut* find_into = nullptr, PacketSumsOf of = PacketSumsOf::radiance) {
+  PBGI_ASSERT(!(cut && find_into));
   Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {
     receiver_index[l] = index(packet.first + l);

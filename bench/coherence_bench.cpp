@@ -48,6 +48,9 @@ void run(const Shot& shot, int frames, std::size_t samples, bool per_frame, pbgi
   const pbgi::scenes::GltfAsset asset = pbgi::scenes::load_gltf_asset_file(shot.path, [](const std::string&) {});
   pbgi::shading::RenderSettings settings;
   settings.target_samples = samples;
+  // The game-engine solver, whose state coherence keeps (refit tree, cuts), at any sample count
+  // (the automatic choice would take brute force below 8 192 samples)
+  settings.solver = pbgi::shading::RenderSettings::Solver::hierarchy;
   pbgi::shading::FrameCoherence warm, one;
   one.iterations_per_frame = 1;
   Totals t;

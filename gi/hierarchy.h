@@ -121,10 +121,9 @@ class HierarchicalEmitters {
   std::size_t packet_size() const { return build_ == Build::avx512 ? 16 : 8; }
   // Gathers, unscaled, for up to packet_size() receivers: find_cut, then its sums.
   void gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const;
-  // The two phases of a gather: the packet's cut (with `out`, then also its sums with the current
-  // radiance, by gather_cut), then its sums with the current radiance (the receivers must be
-  // those of the cut).
-  void find_cut(std::span<const Sample> receivers, PacketCut& cut, SampleIrradiance* out = nullptr) const;
+  // The two phases of a gather: the packet's cut, then its sums with the current radiance (the
+  // receivers must be those of the cut).
+  void find_cut(std::span<const Sample> receivers, PacketCut& cut) const;
   void gather_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
   // gather_cut over the cut's entries whose members include an emitter (Sample::emission != 0)
   // only: the same bits as gather_cut while only emitters radiate (set_radiance of R = 0: the

@@ -159,7 +159,7 @@ HierarchicalEmitters::Build HierarchicalEmitters::pick_build(int vector_width) {
   return Build::generic;
 }
 
-void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut& cut, SampleIrradiance* out) const {
+void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut& cut) const {
   PBGI_ASSERT(receivers.size() <= packet_size());
   // Per group: the subtree and each lane's dependency on it (0 for empty lanes)
   const std::vector<std::uint32_t>& roots = tree_.group_root();
@@ -195,7 +195,6 @@ void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut
     counters_.member_evaluations += counts[1];
     counters_.node_visits += counts[2];
   }
-  if (out) gather_cut(receivers, cut, out);
 }
 
 template <bool kEmittingOnly, int kChannels>
@@ -241,7 +240,8 @@ void HierarchicalEmitters::to_basis(const PacketSums& sums, std::size_t lanes, S
 
 void HierarchicalEmitters::gather_packet(std::span<const Sample> receivers, SampleIrradiance* out) const {
   thread_local PacketCut scratch;
-  find_cut(receivers, scratch, out);
+  find_cut(receivers, scratch);
+  gather_cut(receivers, scratch, out);
 }
 
 }  // namespace pbgi::gi

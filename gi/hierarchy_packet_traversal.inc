@@ -313,14 +313,14 @@ struct PBGI_PACKET_TRAVERSAL {
     const std::uint16_t* weights = cut.cluster_weights.data();
     for (const std::uint32_t entry : cut.clusters) {
       const V w = next_weights(entry, weights);
-      if (!skipped(entry & ~PacketCut::kWeighted))
-        add_cluster_terms<kChannels>(tables, lanes, entry & ~PacketCut::kWeighted, w, sums);
+      const std::uint32_t node = entry & ~PacketCut::kWeighted;
+      if (!skipped(node)) add_cluster_terms<kChannels>(tables, lanes, node, w, sums);
     }
     weights = cut.leaf_weights.data();
     for (const std::uint32_t entry : cut.leaves) {
       const V w = next_weights(entry, weights);
-      if (!skipped(entry & ~PacketCut::kWeighted))
-        add_leaf_terms<kChannels>(tables, lanes, entry & ~PacketCut::kWeighted, w, sums);
+      const std::uint32_t node = entry & ~PacketCut::kWeighted;
+      if (!skipped(node)) add_leaf_terms<kChannels>(tables, lanes, node, w, sums);
     }
     finish<kChannels>(lanes, sums, out);
   }

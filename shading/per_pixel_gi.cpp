@@ -50,7 +50,7 @@ PixelGather gather_per_pixel(std::span<const gi::Sample> receivers, std::span<co
       out.slot[p] = static_cast<std::uint32_t>(compact.size());
       compact.push_back(receivers[p]);
     }
-  // Gather from every sample.
+  // Gather from every sample (through a cluster tree over them when `hierarchy` is given).
   if (hierarchy) {
     gi::HierarchicalSolver tree;
     tree.fit(samples, *hierarchy);

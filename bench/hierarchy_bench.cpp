@@ -13,7 +13,8 @@
 //    to 20 000 samples, above that estimated from gi::gather_at on every 100th receiver (the
 //    output says which; at 10 000 both are printed so the estimate can be checked).
 //
-// Usage: hierarchy_bench [--quick] [--max-samples N] [--profile | --profile-find | --profile-moving N [SAMPLES]]
+// Usage: hierarchy_bench [--quick] [--max-samples N]
+//                        [--profile | --profile-find | --profile-moving | --profile-block N [SAMPLES]]
 //   --quick: accuracy at the default setting only, and speed up to 10 000 samples;
 //   --max-samples N: speed up to N samples (default 1 000 000).
 #include <algorithm>
@@ -159,8 +160,13 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
   struct StaticFrame {
     unsigned threads;
     std::size_t samples;
-    Timing timing, moving;
+    Timing timing, moving, block;
+    pbgi::gi::HierarchicalSolver::CutCounts block_cuts;
   };
+  // The same box with its tall block animated (nodes: floor, ceiling, 3 walls, 2 blocks, light):
+  // the block is its own part of the tree, and its frames move it alone
+  pbgi::scenes::Scene block_scene = scene;
+  block_scene.primitives.at(6).animated = true;
   std::vector<StaticFrame> static_frames;
   for (std::size_t target : {std::size_t{1000}, std::size_t{10000}, std::size_t{100000}, std::size_t{1000000}}) {
     if (target > max_samples) break;
@@ -254,10 +260,13 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
         brute = brute_from_subset(samples, current, 100, pool);
       }
       // A whole frame with frame-to-frame coherence: HierarchicalSolver::solve, one iteration
-      // from the last result, the samples unchanged (cuts and row scaling kept); and the same
-      // with every sample moved since the last frame (the box shifted by 1e-4 and back, frame
-      // after frame: the tree refit, the cuts found and the row scaling measured again)
-      Timing frame{0, 0}, moving{0, 0};
+      // from the last result, the samples unchanged (cuts and row scaling kept); the same with
+      // every sample moved since the last frame (the box shifted by 1e-4 and back, frame after
+      // frame: the tree refit, the cuts found and the row scaling measured again); and with the
+      // tall block moved alone (the same, but every packet of the rest keeps its cut into the
+      // rest and finds only its cut into the block again)
+      Timing frame{0, 0}, moving{0, 0}, block{0, 0};
+      pbgi::gi::HierarchicalSolver::CutCounts block_cuts;
       if (cache) {
         pbgi::gi::HierarchicalSolver frame_solver;
         pbgi::gi::SolveOptions one;
@@ -271,7 +280,17 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
           flip = !flip;
           frame_solver.solve(flip ? shifted : samples, one, pool, {}, current);
         });
-        static_frames.push_back({threads, n, frame, moving});
+        const std::vector<Sample> still = sample_scene(block_scene, target).samples;
+        std::vector<Sample> slid = still;
+        for (Sample& s : slid) s.position.x += s.moves ? 1e-4f : 0.0f;
+        pbgi::gi::HierarchicalSolver block_solver;
+        block_solver.solve(still, one, pool, {}, current);
+        block = time_runs(repeats * 2 + 1, [&] {
+          flip = !flip;
+          block_solver.solve(flip ? slid : still, one, pool, {}, current);
+        });
+        block_cuts = block_solver.last_cut_counts();
+        static_frames.push_back({threads, n, frame, moving, block, block_cuts});
       }
       const Timing best = cache ? cached : hier;
       std::printf("%7u %8zu %10.2f %10.2f %10.2f %10.2f %10.1f%s %10.1f%s %8.1fx %8.1fx %8.0f %8.0f %8.0f %8.0f %8.0f %8.1f\n",
@@ -287,10 +306,13 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
     }
   }
   std::printf("a frame, 1 iteration from the last result (HierarchicalSolver::solve): static (cuts and row scaling "
-              "kept) | every sample moved (both found again)\n");
+              "kept) | every sample moved (both found again) | the tall block moved (packets: cut kept / found "
+              "again in part / whole)\n");
   for (const StaticFrame& f : static_frames)
-    std::printf("  %u threads, %zu samples: %.2f ms wall, %.2f ms CPU | %.2f ms wall, %.2f ms CPU\n", f.threads,
-                f.samples, f.timing.wall_ms, f.timing.cpu_ms, f.moving.wall_ms, f.moving.cpu_ms);
+    std::printf("  %u threads, %zu samples: %.2f ms wall, %.2f ms CPU | %.2f ms wall, %.2f ms CPU | %.2f ms wall, "
+                "%.2f ms CPU (%zu / %zu / %zu)\n",
+                f.threads, f.samples, f.timing.wall_ms, f.timing.cpu_ms, f.moving.wall_ms, f.moving.cpu_ms,
+                f.block.wall_ms, f.block.cpu_ms, f.block_cuts.kept, f.block_cuts.partly_found, f.block_cuts.found);
   std::printf("(hier: each packet finds its cut and evaluates it; cache: the cuts found once before (the solver keeps "
               "them up to %zu samples, gi/hierarchical_solver.h), only evaluated; up: brute force over cache, or over hier "
               "where there is no cache; * brute force estimated from gi::gather_at on every 100th receiver, see "
@@ -304,7 +326,10 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
 // one thread, for a profiler (perf record build/bench/hierarchy_bench --profile 200)
 // --profile-find N [SAMPLES]: N times, on one thread, every packet's gather finding its cut (as
 // in a frame whose samples moved), every cut found alone, and every cut summed
-int profile(const pbgi::scenes::Scene& scene, int iterations, std::size_t target, bool find, bool moving) {
+// --profile-moving N [SAMPLES]: N frames in which every sample moved; --profile-block N
+// [SAMPLES]: N frames in which the tall block moved alone
+int profile(pbgi::scenes::Scene scene, int iterations, std::size_t target, bool find, bool moving, bool block) {
+  if (block) scene.primitives.at(6).animated = true;
   const pbgi::gi::SampledScene sampled = sample_scene(scene, target);
   pbgi::gi::SolveOptions options;
   options.fixed_iterations = find || moving ? 1 : iterations;
@@ -314,14 +339,14 @@ int profile(const pbgi::scenes::Scene& scene, int iterations, std::size_t target
   if (moving) {
     // As the speed table's "every sample moved" frames: the box shifted by 1e-4 and back
     std::vector<Sample> shifted = sampled.samples;
-    for (Sample& s : shifted) s.position.x += 1e-4f;
+    for (Sample& s : shifted) s.position.x += !block || s.moves ? 1e-4f : 0.0f;
     pbgi::gi::SolveOptions one;
     one.fixed_iterations = 1;
     const double start = now_seconds();
     for (int i = 0; i < iterations; ++i)
       solver.solve(i % 2 ? sampled.samples : shifted, one, pool, {}, result.irradiance);
-    std::printf("%zu samples, %d frames in which every sample moved: %.2f ms each on one thread\n",
-                sampled.samples.size(), iterations, 1e3 * (now_seconds() - start) / iterations);
+    std::printf("%zu samples, %d frames in which %s moved: %.2f ms each on one thread\n", sampled.samples.size(),
+                iterations, block ? "the tall block" : "every sample", 1e3 * (now_seconds() - start) / iterations);
     return 0;
   }
   if (find) {
@@ -358,10 +383,11 @@ int main(int argc, char** argv) {
   bool quick = false;
   std::size_t max_samples = 1000000;
   for (int i = 1; i < argc; ++i) {
-    const bool find = std::strcmp(argv[i], "--profile-find") == 0, moving = std::strcmp(argv[i], "--profile-moving") == 0;
+    const bool find = std::strcmp(argv[i], "--profile-find") == 0, block = std::strcmp(argv[i], "--profile-block") == 0;
+    const bool moving = block || std::strcmp(argv[i], "--profile-moving") == 0;
     if ((std::strcmp(argv[i], "--profile") == 0 || find || moving) && i + 1 < argc)
       return profile(pbgi::scenes::load_default_scene([](const std::string&) {}), std::atoi(argv[i + 1]),
-                     i + 2 < argc ? std::strtoul(argv[i + 2], nullptr, 10) : 10000, find, moving);
+                     i + 2 < argc ? std::strtoul(argv[i + 2], nullptr, 10) : 10000, find, moving, block);
     if (std::strcmp(argv[i], "--quick") == 0) quick = true, max_samples = 10000;
     else if (std::strcmp(argv[i], "--max-samples") == 0 && i + 1 < argc) max_samples = std::strtoul(argv[++i], nullptr, 10);
   }

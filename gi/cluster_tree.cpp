@@ -36,8 +36,10 @@ std::uint32_t normal_bin(const vec3& n) {
   return n.z >= 0.0f ? 4u : 5u;
 }
 
+// Key fields from the top: group, moves (the part), emissive, normal bin (3 bits), Morton code
 std::uint64_t segment_of(std::uint64_t key) { return key >> kMortonBits; }
-std::uint32_t group_of_key(std::uint64_t key) { return static_cast<std::uint32_t>(key >> (kMortonBits + 4)); }
+std::uint64_t part_of_key(std::uint64_t key) { return key >> (kMortonBits + 4); }
+std::uint32_t group_of_key(std::uint64_t key) { return static_cast<std::uint32_t>(key >> (kMortonBits + 5)); }
 
 // The sine of angle(a) + angle(b) for angles in [0, 90] degrees given by their sines; 1 when the sum
 // reaches 90 degrees.
@@ -55,10 +57,11 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   PBGI_ASSERT(n < 0xffffffffu);
   order_.clear();
   nodes_.clear();
+  parts_.clear();
   group_root_.assign(groups, kNoChild);
   if (n == 0) return;
 
-  // Sort keys: (group, normal bin, Morton code of the position in the bounding box)
+  // Sort keys: (group, moves, emissive, normal bin, Morton code of the position in the bounding box)
   vec3 lo = samples[0].position, hi = lo;
   for (const Sample& s : samples) {
     lo = glm::min(lo, s.position);
@@ -73,7 +76,8 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
                                  (spread_bits(quantise(s.position.y, lo.y, extent.y)) << 1) |
                                  (spread_bits(quantise(s.position.z, lo.z, extent.z)) << 2);
     const bool emissive = s.emission.x > 0.0f || s.emission.y > 0.0f || s.emission.z > 0.0f;
-    key[i] = (static_cast<std::uint64_t>(s.group) << (kMortonBits + 4)) |
+    key[i] = (static_cast<std::uint64_t>(s.group) << (kMortonBits + 5)) |
+             (static_cast<std::uint64_t>(s.moves != 0) << (kMortonBits + 4)) |
              (static_cast<std::uint64_t>(emissive) << (kMortonBits + 3)) |
              (static_cast<std::uint64_t>(normal_bin(s.normal)) << kMortonBits) | morton;
   }
@@ -85,7 +89,7 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   sorted_key_.resize(n);
   for (std::size_t k = 0; k < n; ++k) sorted_key_[k] = key[order_[k]];
   nodes_.reserve(n / 2 + 16);
-  build_range(0, static_cast<std::uint32_t>(n));
+  build_range(0, static_cast<std::uint32_t>(n), false);
   sorted_key_ = {};
 
   // Each group's subtree: the highest node all of whose members are in that group
@@ -97,10 +101,13 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   refit(samples);
 }
 
-std::uint32_t ClusterTree::build_range(std::uint32_t first, std::uint32_t last) {
+std::uint32_t ClusterTree::build_range(std::uint32_t first, std::uint32_t last, bool in_part) {
   const std::uint32_t index = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back(ClusterNode{});
   const std::uint64_t first_key = sorted_key_[first], last_key = sorted_key_[last - 1];
+  // The highest node within one part is its root (pre-order: parts come in key order)
+  const bool one_part = part_of_key(first_key) == part_of_key(last_key);
+  if (one_part && !in_part) parts_.push_back({index, group_of_key(first_key), first, last - first});
   {
     ClusterNode& node = nodes_[index];
     node.first = first;
@@ -116,12 +123,13 @@ std::uint32_t ClusterTree::build_range(std::uint32_t first, std::uint32_t last) 
   const std::uint32_t middle = first + (last - first) / 2;
   std::uint32_t split = 0;
   if (!one_segment) {
-    // Group boundaries first, so that every group ends up in one subtree
+    // Group boundaries first, so that every group ends up in one subtree, then the boundary of
+    // a group's static and moving parts, so that each part does too
     const bool one_group = group_of_key(first_key) == group_of_key(last_key);
+    const int field = !one_group ? kMortonBits + 5 : !one_part ? kMortonBits + 4 : kMortonBits;  // key >> field
     std::uint32_t best_distance = 0xffffffffu;
     for (std::uint32_t k = first + 1; k < last; ++k) {
-      const bool boundary = one_group ? segment_of(sorted_key_[k]) != segment_of(sorted_key_[k - 1])
-                                      : group_of_key(sorted_key_[k]) != group_of_key(sorted_key_[k - 1]);
+      const bool boundary = (sorted_key_[k] >> field) != (sorted_key_[k - 1] >> field);
       if (!boundary) continue;
       const std::uint32_t distance = k > middle ? k - middle : middle - k;
       if (distance < best_distance) {
@@ -143,8 +151,8 @@ std::uint32_t ClusterTree::build_range(std::uint32_t first, std::uint32_t last) 
     split = lo;
   }
   PBGI_ASSERT(split > first && split < last);
-  const std::uint32_t left = build_range(first, split);
-  const std::uint32_t right = build_range(split, last);
+  const std::uint32_t left = build_range(first, split, one_part);
+  const std::uint32_t right = build_range(split, last, one_part);
   nodes_[index].child[0] = left;
   nodes_[index].child[1] = right;
   return index;
@@ -233,7 +241,7 @@ void ClusterTree::refit(std::span<const Sample> samples) {
 
 std::size_t ClusterTree::memory_bytes() const {
   return order_.capacity() * sizeof(std::uint32_t) + nodes_.capacity() * sizeof(ClusterNode) +
-         group_root_.capacity() * sizeof(std::uint32_t);
+         group_root_.capacity() * sizeof(std::uint32_t) + parts_.capacity() * sizeof(Part);
 }
 
 }  // namespace pbgi::gi

@@ -2,21 +2,25 @@
 // stand for their members when a receiver is far enough away (gi/hierarchy.h).
 //
 // Conventions:
-//  - Sort order. Samples are sorted by (group, emissive, normal bin, Morton code of the position), with the
+//  - Sort order. Samples are sorted by (group, moves, emissive, normal bin, Morton code of the position), with the
 //    sample index breaking ties, so the order and the tree are a pure function of the samples.
 //    The normal bin is the dominant axis of the normal with its sign (6 bins), so a node never
 //    mixes normals more than 90 degrees apart below the bin level and its mean normal decides
 //    well which of its sides a receiver sees. The Morton code quantises the position to 10 bits
 //    per axis inside the samples' bounding box.
 //  - Shape. Top-down over runs of the sorted order: a run that spans several groups splits at
-//    the group boundary nearest its middle, one that spans several (emissive, bin) segments of
-//    one group at the segment boundary nearest its middle; a run within one segment is a
+//    the group boundary nearest its middle, one that spans both parts of a group (static and
+//    moving) at their boundary, one that spans several (emissive, bin) segments of one part at
+//    the segment boundary nearest its middle; a run within one segment is a
 //    leaf if it has at most kLeafSize samples, else it splits at the highest Morton bit in which
 //    its first and last keys differ (an octree cell boundary, which keeps nodes compact: fixed
 //    runs of 8 would let a leaf straddle a jump of the Morton curve), or in the middle if all
 //    its keys are equal. An inner node has exactly two children. Nodes are stored parents first (pre-order), so a reverse
 //    loop visits children before parents. Every group's samples form one subtree
 //    (group_root), so a receiver can weight or skip a whole group (gi/group_dependencies.h).
+//    Within a group, its static samples and its moving ones (Sample::moves) form one subtree
+//    each, the group's *parts* (parts()), so that a receiver's cut into a part that did not
+//    change can be kept while another part moves (gi/hierarchical_solver.h).
 //  - Topology vs geometry. build() fixes the order and the topology; refit() recomputes every
 //    node's geometry from the samples' current positions, normals and areas, keeping the
 //    topology. Animated scenes build once and refit every frame: the same clusters stand for the
@@ -78,16 +82,24 @@ class ClusterTree {
   const std::vector<ClusterNode>& nodes() const { return nodes_; }
   // The node whose subtree holds exactly the samples of group g, or kNoChild if g is empty.
   const std::vector<std::uint32_t>& group_root() const { return group_root_; }
+  // The parts (a group's static or moving samples, by Sample::moves), in the order of their
+  // groups, static first: the subtree of each and the run of sorted positions it holds.
+  struct Part {
+    std::uint32_t root, group, first, count;
+  };
+  const std::vector<Part>& parts() const { return parts_; }
   // Bytes held by the tree (order and nodes).
   std::size_t memory_bytes() const;
 
  private:
-  std::uint32_t build_range(std::uint32_t first, std::uint32_t last);
+  // in_part: the parent's samples all lie in one part
+  std::uint32_t build_range(std::uint32_t first, std::uint32_t last, bool in_part);
 
   std::vector<std::uint32_t> order_;
   std::vector<std::uint64_t> sorted_key_;  // during build(): the sort key of each sorted position
   std::vector<ClusterNode> nodes_;
   std::vector<std::uint32_t> group_root_;
+  std::vector<Part> parts_;
 };
 
 }  // namespace pbgi::gi

@@ -16,12 +16,7 @@ std::size_t group_count(std::span<const Sample> samples, const GroupDependencies
   return groups;
 }
 
-// Receiver packets: `packets` lists runs [first, first + count) of receiver positions k, at most
-// kPacketSize long; receiver k is samples[index(k)].
-struct PacketRange {
-  std::uint32_t first, count;
-};
-
+// Receiver packets (PacketRange): receiver k is samples[index(k)].
 std::vector<PacketRange> fixed_packets(std::size_t n, std::size_t size) {
   std::vector<PacketRange> packets;
   for (std::size_t k = 0; k < n; k += size)
@@ -47,16 +42,28 @@ std::vector<PacketRange> leaf_packets(const ClusterTree& tree, std::size_t size)
 // (the row-sum pass, gi/gather_scaling.h) or gather_cut_emitting's (the direct light)
 enum class PacketSumsOf { radiance, row_sums, emitters };
 
+// How a packet's gather gets its cut: summed as it is (`kept`); found, summed and kept in
+// `update` (with `changed_parts`, only those parts found again, the others copied from what
+// `update` held); or, with neither, found, summed and not kept.
+struct PacketCutUse {
+  const PacketCut* kept = nullptr;
+  PacketCut* update = nullptr;
+  std::span<const std::uint8_t> changed_parts;
+
+  static PacketCutUse keep(const PacketCut* cut) { return {cut, nullptr, {}}; }
+  static PacketCutUse find_into(PacketCut* cut, std::span<const std::uint8_t> changed_parts = {}) {
+    return {nullptr, cut, changed_parts};
+  }
+};
+
 // Gathers (unscaled) for one packet: sums[l] for receiver samples[index(packet.first + l)],
 // whose index lands in receiver_index[l].
-// With `cut`, the packet's cached cut (PacketCut) is summed; with `find_into`, the cut is found,
-// summed and kept there; with neither, found and summed and not kept.
 template <class Index>
 void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
                       const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],
-                      std::size_t (&receiver_index)[kPacketSize], const PacketCut* cut = nullptr,
-                      PacketCut* find_into = nullptr, PacketSumsOf of = PacketSumsOf::radiance) {
-  PBGI_ASSERT(!(cut && find_into));
+                      std::size_t (&receiver_index)[kPacketSize], PacketCutUse use = {},
+                      PacketSumsOf of = PacketSumsOf::radiance) {
+  PBGI_ASSERT(!(use.kept && use.update));
   Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {
     receiver_index[l] = index(packet.first + l);
@@ -64,9 +71,11 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
   }
   const std::span<const Sample> lanes(receivers, packet.count);
   thread_local PacketCut scratch;
+  const PacketCut* cut = use.kept;
   if (!cut) {
-    // Found in a reused buffer, then kept at its exact size (no growth slack in the cache)
-    emitters.find_cut(lanes, scratch);
+    // Found in a reused buffer, then kept (no growth slack in the cache while the sizes hold)
+    if (use.update && !use.changed_parts.empty()) emitters.refind_cut(lanes, *use.update, use.changed_parts, scratch);
+    else emitters.find_cut(lanes, scratch);
     cut = &scratch;
   }
   switch (of) {
@@ -74,7 +83,7 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
     case PacketSumsOf::row_sums: emitters.gather_cut_row_sums(lanes, *cut, sums); break;
     case PacketSumsOf::emitters: emitters.gather_cut_emitting(lanes, *cut, sums); break;
   }
-  if (find_into) *find_into = scratch;
+  if (use.update) *use.update = scratch;
 }
 
 // What a packet's cut depends on in a sample: its frame, area and group, and whether it emits
@@ -90,21 +99,20 @@ bool same_cut_geometry(const Sample& a, const Sample& b) {
 }
 
 // Net form-factor sums and absolute row sums per receiver, and the direct light of the receivers
-// whose bounce the bound scales (gi/gather_scaling.h), through the tree: with the packets' `cuts`
-// if given, else finding them into `find_into` if given (this is the first gather of a solve).
+// whose bounce the bound scales (gi/gather_scaling.h), through the tree: with the packets' cuts
+// `use(p)` (PacketCutUse; after it, `cuts` holds every packet's cut if not null).
 // Leaves the emitters' radiance undefined.
-template <class Index>
+template <class Index, class Use>
 GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const std::vector<PacketRange>& packets,
                                      Index index, HierarchicalEmitters& emitters, std::size_t emitter_count,
-                                     bool bound_row_sums, ThreadPool& pool, const std::vector<PacketCut>* cuts,
-                                     std::vector<PacketCut>* find_into = nullptr) {
+                                     bool bound_row_sums, ThreadPool& pool, Use use,
+                                     const std::vector<PacketCut>* cuts) {
   GatherScaling scaling(receivers.size(), bound_row_sums);
   emitters.set_unit_radiance();
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance sums[kPacketSize];
     std::size_t packet_index[kPacketSize];
-    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index, cuts ? &(*cuts)[p] : nullptr,
-                     find_into ? &(*find_into)[p] : nullptr, PacketSumsOf::row_sums);
+    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index, use(p), PacketSumsOf::row_sums);
     for (std::size_t l = 0; l < packets[p].count; ++l) scaling.measure(packet_index[l], sums[l]);
   });
   // Direct light: the gather of B+ = E, B- = 0, which R = 0 gives. A lane's result does not
@@ -114,7 +122,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
   const std::vector<std::size_t>& bounded = scaling.collect_bounded();
   if (bounded.empty()) return scaling;
   emitters.set_radiance(std::vector<SampleIrradiance>(emitter_count));
-  if (const std::vector<PacketCut>* found = cuts ? cuts : find_into) {
+  if (const std::vector<PacketCut>* found = cuts) {
     pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
       bool any_bounded = false;
       for (std::uint32_t l = 0; l < packets[p].count; ++l)
@@ -122,7 +130,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
       if (!any_bounded) return;
       SampleIrradiance direct[kPacketSize];
       std::size_t packet_index[kPacketSize];
-      gather_packet_at(packets[p], receivers, index, emitters, direct, packet_index, &(*found)[p], nullptr,
+      gather_packet_at(packets[p], receivers, index, emitters, direct, packet_index, PacketCutUse::keep(&(*found)[p]),
                        PacketSumsOf::emitters);
       for (std::size_t l = 0; l < packets[p].count; ++l)
         if (const std::uint32_t k = scaling.bounded_slot(packet_index[l]); k != GatherScaling::kUnbounded)
@@ -135,7 +143,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
   pool.parallel_for(direct_packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance direct[kPacketSize];
     std::size_t packet_index[kPacketSize];
-    gather_packet_at(direct_packets[p], receivers, bounded_index, emitters, direct, packet_index, nullptr, nullptr,
+    gather_packet_at(direct_packets[p], receivers, bounded_index, emitters, direct, packet_index, {},
                      PacketSumsOf::emitters);
     for (std::size_t l = 0; l < direct_packets[p].count; ++l) scaling.set_direct(direct_packets[p].first + l, direct[l]);
   });
@@ -146,7 +154,8 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
 
 HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Sample> samples,
                                                             const SolveOptions& options, std::size_t packets,
-                                                            std::size_t lanes) {
+                                                            std::size_t lanes, std::span<const PacketRange> ranges) {
+  last_cut_counts_ = {};
   // (Error 0 opens every leaf for every packet: cuts as large as n^2 / 8 entries.)
   if (samples.size() > kCachedCutSamples || options.hierarchy.error <= 0.0f) {
     cuts_.clear();
@@ -156,18 +165,62 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
     return {};
   }
   const HierarchyOptions& h = options.hierarchy;
-  const bool same = cuts_.size() == packets && (packets == 0 || cuts_[0].lanes == lanes) &&
-                    cut_samples_.size() == samples.size() &&
-                    cut_options_.error == h.error && cut_options_.emitter_error_scale == h.emitter_error_scale &&
-                    cut_dependencies_.groups == options.dependencies.groups &&
-                    cut_dependencies_.weight == options.dependencies.weight &&
-                    std::equal(samples.begin(), samples.end(), cut_samples_.begin(), same_cut_geometry);
-  ++(same ? cut_reuses_ : cut_finds_);
-  if (same) return {&cuts_, nullptr};
-  cuts_.assign(packets, PacketCut{});
+  const std::vector<std::uint32_t>& order = tree_.order();
+  const std::vector<ClusterTree::Part>& parts = tree_.parts();
+  // Cuts found on this topology, with these options and packets
+  const bool comparable = cuts_.size() == packets && (packets == 0 || cuts_[0].lanes == lanes) &&
+                          cut_builds_ == builds_ && cut_samples_.size() == samples.size() &&
+                          cut_options_.error == h.error && cut_options_.emitter_error_scale == h.emitter_error_scale &&
+                          cut_dependencies_.groups == options.dependencies.groups;
+  refresh_.assign(packets, Refresh::find_all);
+  changed_parts_.assign(packets * parts.size(), 1);
+  if (comparable) {
+    // What changed: samples (by sorted position), parts, and dependencies (receiver group,
+    // emitter group), each bit for bit
+    std::vector<std::uint8_t> moved(samples.size());
+    for (std::size_t k = 0; k < samples.size(); ++k)
+      moved[k] = !same_cut_geometry(samples[order[k]], cut_samples_[order[k]]);
+    std::vector<std::uint8_t> part_moved(parts.size());
+    for (std::size_t q = 0; q < parts.size(); ++q)
+      part_moved[q] = std::any_of(moved.begin() + parts[q].first, moved.begin() + parts[q].first + parts[q].count,
+                                  [](std::uint8_t m) { return m != 0; });
+    const std::size_t groups = groups_;
+    auto weight = [](const GroupDependencies& d, std::uint32_t r, std::uint32_t e) {
+      return d.all_ones() || r >= d.groups || e >= d.groups ? 1.0f : d(r, e);
+    };
+    std::vector<std::uint8_t> dependency_changed(groups * groups);
+    for (std::uint32_t r = 0; r < groups; ++r)
+      for (std::uint32_t e = 0; e < groups; ++e) {
+        const float before = weight(cut_dependencies_, r, e), now = weight(options.dependencies, r, e);
+        dependency_changed[r * groups + e] = std::memcmp(&before, &now, sizeof(float)) != 0;
+      }
+    for (std::size_t p = 0; p < packets; ++p) {
+      const PacketRange& range = ranges[p];
+      if (std::any_of(moved.begin() + range.first, moved.begin() + range.first + range.count,
+                      [](std::uint8_t m) { return m != 0; }))
+        continue;  // the receivers moved: find all
+      std::size_t changed = 0;
+      for (std::size_t q = 0; q < parts.size(); ++q) {
+        bool part_changed = part_moved[q];
+        for (std::uint32_t l = 0; l < range.count && !part_changed; ++l)
+          part_changed = dependency_changed[samples[order[range.first + l]].group * groups + parts[q].group];
+        changed_parts_[p * parts.size() + q] = part_changed;
+        changed += part_changed;
+      }
+      refresh_[p] = changed == 0 ? Refresh::keep : changed < parts.size() ? Refresh::find_changed_parts : Refresh::find_all;
+    }
+  } else {
+    cuts_.assign(packets, PacketCut{});
+  }
+  for (const Refresh r : refresh_)
+    ++(r == Refresh::keep ? last_cut_counts_.kept : r == Refresh::find_all ? last_cut_counts_.found
+                                                                            : last_cut_counts_.partly_found);
+  const bool all_kept = last_cut_counts_.kept == packets;
+  ++(all_kept ? cut_reuses_ : cut_finds_);
   cut_options_ = h;
   cut_dependencies_ = options.dependencies;
-  return {nullptr, &cuts_};
+  cut_builds_ = builds_;
+  return {&cuts_, refresh_, changed_parts_, parts.size(), all_kept};
 }
 
 std::size_t HierarchicalSolver::cut_memory_bytes() const {
@@ -202,22 +255,33 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   const std::vector<std::uint32_t>& order = tree_.order();
   auto tree_index = [&](std::size_t k) { return static_cast<std::size_t>(order[k]); };
   const std::vector<PacketRange> packets = leaf_packets(tree_, emitters.packet_size());
-  // The cuts: kept from the last solve, or found by the first gather below (the row scaling's)
-  const CutUse cut_use = prepare_cuts(samples, options, packets.size(), emitters.packet_size());
+  // The cuts: kept from the last solve, or brought up to date by the first gather below (the
+  // row scaling's)
+  const CutUse cut_use = prepare_cuts(samples, options, packets.size(), emitters.packet_size(), packets);
   // The row scaling depends on the samples (all of their fields) and the cuts: kept with them
-  static_assert(sizeof(Sample) == 21 * sizeof(float), "Sample has no padding: memcmp compares its fields");
-  const bool keep_scaling = cut_use.kept && scaling_ && scaling_bound_ == options.bound_row_sums &&
+  static_assert(sizeof(Sample) == 22 * sizeof(float), "Sample has no padding: memcmp compares its fields");
+  const bool keep_scaling = cut_use.all_kept && scaling_ && scaling_bound_ == options.bound_row_sums &&
                             std::memcmp(cut_samples_.data(), samples.data(), n * sizeof(Sample)) == 0;
   if (keep_scaling) {
     ++scaling_reuses_;
   } else {
-    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool,
-                                      cut_use.kept, cut_use.find_into);
+    auto use = [&](std::size_t p) -> PacketCutUse {
+      if (!cut_use.cuts) return {};
+      switch (cut_use.refresh[p]) {
+        case Refresh::keep: return PacketCutUse::keep(&(*cut_use.cuts)[p]);
+        case Refresh::find_changed_parts:
+          return PacketCutUse::find_into(&(*cut_use.cuts)[p], cut_use.changed.subspan(p * cut_use.parts, cut_use.parts));
+        case Refresh::find_all: break;
+      }
+      return PacketCutUse::find_into(&(*cut_use.cuts)[p]);
+    };
+    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool, use,
+                                      cut_use.cuts);
     scaling_bound_ = options.bound_row_sums;
   }
-  if (cut_use.kept || cut_use.find_into) cut_samples_.assign(samples.begin(), samples.end());
+  if (cut_use.cuts) cut_samples_.assign(samples.begin(), samples.end());
   const GatherScaling& scaling = *scaling_;
-  const std::vector<PacketCut>* cuts = cut_use.kept ? cut_use.kept : cut_use.find_into;
+  const std::vector<PacketCut>* cuts = cut_use.cuts;
 
   SolveResult result = jacobi_solve(
       n, packets.size(), options, pool, on_iteration, initial,
@@ -225,7 +289,8 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
       [&](std::size_t p, auto&& store) {
         SampleIrradiance gathered[kPacketSize];
         std::size_t packet_index[kPacketSize];
-        gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index, cuts ? &(*cuts)[p] : nullptr);
+        gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index,
+                         PacketCutUse::keep(cuts ? &(*cuts)[p] : nullptr));
         for (std::size_t l = 0; l < packets[p].count; ++l) {
           scaling.apply(packet_index[l], gathered[l]);
           store(packet_index[l], gathered[l]);
@@ -249,7 +314,7 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   const std::vector<PacketRange> packets = fixed_packets(n, emitters.packet_size());
   const GatherScaling scaling =
       measure_gather_scaling(receivers, packets, identity, emitters, samples.size(), options.bound_row_sums, pool,
-                             nullptr);
+                             [](std::size_t) { return PacketCutUse{}; }, nullptr);
   emitters.set_radiance(solved);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance gathered[kPacketSize];

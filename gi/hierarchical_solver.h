@@ -34,6 +34,12 @@ namespace pbgi::gi {
 
 inline constexpr std::size_t kCachedCutSamples = 131072;
 
+// A packet of receivers: positions [first, first + count) of the receivers' order, at most
+// kPacketSize long.
+struct PacketRange {
+  std::uint32_t first, count;
+};
+
 class HierarchicalSolver {
  public:
   SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, ThreadPool& pool,
@@ -48,11 +54,19 @@ class HierarchicalSolver {
                                           ThreadPool& pool) const;
 
   void rebuild() { built_ = false; }
+  // The next solve finds every packet's cut afresh (for tests and benchmarks: the same bits).
+  void forget_cuts() { cuts_.clear(); }
 
   // Packet cuts (PacketCut, gi/hierarchy.h) are found once per solve and kept for the next solve
   // while the geometry stays: solves so far that found them, and that reused them.
+  // A solve reuses them if every packet keeps its cut; else it finds them (some or all).
   int cut_finds() const { return cut_finds_; }
   int cut_reuses() const { return cut_reuses_; }
+  // The last solve's packets by what they did with their cuts (all 0 without cached cuts).
+  struct CutCounts {
+    std::size_t kept = 0, partly_found = 0, found = 0;
+  };
+  const CutCounts& last_cut_counts() const { return last_cut_counts_; }
   // The row scaling (gi/gather_scaling.h) of a solve, one gather, is kept too while the cuts are
   // and no field of any sample changed (a static scene): solves that reused it.
   int scaling_reuses() const { return scaling_reuses_; }
@@ -64,15 +78,21 @@ class HierarchicalSolver {
 
  private:
   void prepare_tree(std::span<const Sample> samples, std::size_t groups);
-  // The cuts of the solve's packets: kept if nothing they depend on changed (`kept`), else to be
-  // found by the solve's first gather (`find_into`, cleared, one per packet); neither above
-  // kCachedCutSamples samples (each gather then finds its own).
+  // The cuts of the solve's packets (cuts_, one per packet), brought up to date by the solve's
+  // first gather: a packet whose receivers and whose parts (ClusterTree::parts) did not change
+  // keeps its cut; one whose receivers did not change finds again only the parts that did
+  // (their samples, or the receivers' dependencies on their group); any other finds its whole
+  // cut. `cuts` is null above kCachedCutSamples samples (each gather then finds its own).
+  enum class Refresh : std::uint8_t { keep, find_changed_parts, find_all };
   struct CutUse {
-    const std::vector<PacketCut>* kept = nullptr;
-    std::vector<PacketCut>* find_into = nullptr;
+    std::vector<PacketCut>* cuts = nullptr;
+    std::span<const Refresh> refresh;         // per packet
+    std::span<const std::uint8_t> changed;    // per packet and part: changed[packet * parts + part]
+    std::size_t parts = 0;
+    bool all_kept = false;
   };
   CutUse prepare_cuts(std::span<const Sample> samples, const SolveOptions& options, std::size_t packets,
-                      std::size_t lanes);
+                      std::size_t lanes, std::span<const PacketRange> packet_ranges);
 
   ClusterTree tree_;
   bool built_ = false;
@@ -83,6 +103,10 @@ class HierarchicalSolver {
                                      // and dependencies
   HierarchyOptions cut_options_;
   GroupDependencies cut_dependencies_;
+  int cut_builds_ = -1;  // builds_ when the cuts were found
+  std::vector<Refresh> refresh_;
+  std::vector<std::uint8_t> changed_parts_;
+  CutCounts last_cut_counts_;
   int cut_finds_ = 0, cut_reuses_ = 0;
   std::optional<GatherScaling> scaling_;  // for cut_samples_
   bool scaling_bound_ = true;

@@ -91,10 +91,18 @@ struct PacketCut {
   std::uint32_t lanes = 0;  // the packet size it was found for, floats per stored weight
   std::vector<std::uint32_t> clusters, leaves;
   std::vector<std::uint16_t> cluster_weights, leaf_weights;
+  // The cut is the cuts of the tree's parts (ClusterTree::parts()) one after another, in each
+  // of the four arrays; part_ends[p] is where part p's entries end. So the entries of a part
+  // that did not change can be kept while another part is found again (refind_cut).
+  struct Ends {
+    std::uint32_t clusters, cluster_weights, leaves, leaf_weights;
+  };
+  std::vector<Ends> part_ends;
 
   std::size_t memory_bytes() const {
     return (clusters.capacity() + leaves.capacity()) * sizeof(std::uint32_t) +
-           (cluster_weights.capacity() + leaf_weights.capacity()) * sizeof(std::uint16_t);
+           (cluster_weights.capacity() + leaf_weights.capacity()) * sizeof(std::uint16_t) +
+           part_ends.capacity() * sizeof(Ends);
   }
 };
 
@@ -124,6 +132,11 @@ class HierarchicalEmitters {
   // The two phases of a gather: the packet's cut, then its sums with the current radiance (the
   // receivers must be those of the cut).
   void find_cut(std::span<const Sample> receivers, PacketCut& cut) const;
+  // find_cut, with the entries of every part p whose changed[p] is 0 copied from `last`, the
+  // cut of the same receivers on this tree's topology when those parts' samples and the
+  // receivers' dependencies on them were what they are now: the same bits as find_cut.
+  void refind_cut(std::span<const Sample> receivers, const PacketCut& last, std::span<const std::uint8_t> changed,
+                  PacketCut& cut) const;
   void gather_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
   // gather_cut over the cut's entries whose members include an emitter (Sample::emission != 0)
   // only: the same bits as gather_cut while only emitters radiate (set_radiance of R = 0: the
@@ -151,6 +164,8 @@ class HierarchicalEmitters {
   enum class Build { generic, avx2, avx512 };
   static Build pick_build(int vector_width);
   static void to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out);
+  // Appends part p's cut for these receivers to `cut`
+  void find_part_cut(std::span<const Sample> receivers, std::size_t p, PacketCut& cut, std::size_t* counters) const;
   template <bool kEmittingOnly, int kChannels>
   void evaluate_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
 

@@ -107,10 +107,9 @@ namespace {
 
 // One function per build and phase, each compiled for its ISA
 template <class Tables>
-void find_cut_generic(const Tables& tables, bool use_clusters, std::span<const std::uint32_t> roots,
-                      const float* root_weights, std::span<const Sample> receivers, PacketCut& cut,
-                      std::size_t* counters) {
-  PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+void find_cut_generic(const Tables& tables, bool use_clusters, std::uint32_t root, const float* root_weight,
+                      std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters) {
+  PacketTraversal<8>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
 template <bool kEmittingOnly, int kChannels, class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
@@ -120,10 +119,10 @@ void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receiver
 
 #if defined(__x86_64__) || defined(__i386__)
 template <class Tables>
-[[gnu::target("avx2")]] void find_cut_avx2(const Tables& tables, bool use_clusters,
-                                           std::span<const std::uint32_t> roots, const float* root_weights,
-                                           std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters) {
-  PacketTraversal<8>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+[[gnu::target("avx2")]] void find_cut_avx2(const Tables& tables, bool use_clusters, std::uint32_t root,
+                                           const float* root_weight, std::span<const Sample> receivers,
+                                           PacketCut& cut, std::size_t* counters) {
+  PacketTraversal<8>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
 template <bool kEmittingOnly, int kChannels, class Tables>
 [[gnu::target("avx2")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
@@ -132,10 +131,10 @@ template <bool kEmittingOnly, int kChannels, class Tables>
 }
 template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
-                                                         std::span<const std::uint32_t> roots,
-                                                         const float* root_weights, std::span<const Sample> receivers,
-                                                         PacketCut& cut, std::size_t* counters) {
-  PacketTraversal512<16>::find_cut_packet(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+                                                         std::uint32_t root, const float* root_weight,
+                                                         std::span<const Sample> receivers, PacketCut& cut,
+                                                         std::size_t* counters) {
+  PacketTraversal512<16>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
 template <bool kEmittingOnly, int kChannels, class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
@@ -159,37 +158,67 @@ HierarchicalEmitters::Build HierarchicalEmitters::pick_build(int vector_width) {
   return Build::generic;
 }
 
-void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut& cut) const {
-  PBGI_ASSERT(receivers.size() <= packet_size());
-  // Per group: the subtree and each lane's dependency on it (0 for empty lanes)
-  const std::vector<std::uint32_t>& roots = tree_.group_root();
-  constexpr std::size_t kInlineGroups = 8;
-  float inline_weights[kInlineGroups * kPacketSize];
-  std::vector<float> heap_weights;
-  float* root_weights = inline_weights;
-  if (roots.size() > kInlineGroups) {
-    heap_weights.resize(roots.size() * kPacketSize);
-    root_weights = heap_weights.data();
-  }
-  for (std::size_t g = 0; g < roots.size(); ++g)
-    for (std::size_t l = 0; l < kPacketSize; ++l)
-      root_weights[g * kPacketSize + l] =
-          l < receivers.size() ? dependencies_(receivers[l].group, static_cast<std::uint32_t>(g)) : 0.0f;
-
-  std::size_t counts[3] = {0, 0, 0};
-  std::size_t* counters = counting_ ? counts : nullptr;
+void HierarchicalEmitters::find_part_cut(std::span<const Sample> receivers, std::size_t p, PacketCut& cut,
+                                         std::size_t* counters) const {
+  // Each lane's dependency on the part's group (0 for empty lanes)
+  const ClusterTree::Part& part = tree_.parts()[p];
+  float root_weight[kPacketSize];
+  for (std::size_t l = 0; l < kPacketSize; ++l)
+    root_weight[l] = l < receivers.size() ? dependencies_(receivers[l].group, part.group) : 0.0f;
   const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
                                                                            members_.data(), node_radiance_.data()};
   const bool use_clusters = error_ > 0.0f;
-  cut.lanes = static_cast<std::uint32_t>(packet_size());
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
-    find_cut_avx512(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+    find_cut_avx512(tables, use_clusters, part.root, root_weight, receivers, cut, counters);
   else if (build_ == Build::avx2)
-    find_cut_avx2(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+    find_cut_avx2(tables, use_clusters, part.root, root_weight, receivers, cut, counters);
   else
 #endif
-    find_cut_generic(tables, use_clusters, roots, root_weights, receivers, cut, counters);
+    find_cut_generic(tables, use_clusters, part.root, root_weight, receivers, cut, counters);
+}
+
+void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut& cut) const {
+  refind_cut(receivers, cut, {}, cut);
+}
+
+void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, const PacketCut& last,
+                                      std::span<const std::uint8_t> changed, PacketCut& cut) const {
+  PBGI_ASSERT(receivers.size() <= packet_size());
+  const std::size_t parts = tree_.parts().size();
+  const bool keep_any = !changed.empty();
+  PBGI_ASSERT(!keep_any || (changed.size() == parts && last.part_ends.size() == parts && &last != &cut &&
+                            last.lanes == packet_size()));
+  std::size_t counts[3] = {0, 0, 0};
+  std::size_t* counters = counting_ ? counts : nullptr;
+  cut.lanes = static_cast<std::uint32_t>(packet_size());
+  cut.clusters.clear();
+  cut.cluster_weights.clear();
+  cut.leaves.clear();
+  cut.leaf_weights.clear();
+  cut.part_ends.resize(parts);
+  // Each of the four arrays holds part after part: a found part appends to each, a kept one is
+  // copied into each
+  PacketCut::Ends begin{0, 0, 0, 0};
+  for (std::size_t p = 0; p < parts; ++p) {
+    if (keep_any && !changed[p]) {
+      const PacketCut::Ends& end = last.part_ends[p];
+      auto copy = [](const auto& from, std::uint32_t first, std::uint32_t last_end, auto& to) {
+        to.insert(to.end(), from.begin() + first, from.begin() + last_end);
+      };
+      copy(last.clusters, begin.clusters, end.clusters, cut.clusters);
+      copy(last.cluster_weights, begin.cluster_weights, end.cluster_weights, cut.cluster_weights);
+      copy(last.leaves, begin.leaves, end.leaves, cut.leaves);
+      copy(last.leaf_weights, begin.leaf_weights, end.leaf_weights, cut.leaf_weights);
+    } else {
+      find_part_cut(receivers, p, cut, counters);
+    }
+    if (keep_any) begin = last.part_ends[p];
+    cut.part_ends[p] = {static_cast<std::uint32_t>(cut.clusters.size()),
+                        static_cast<std::uint32_t>(cut.cluster_weights.size()),
+                        static_cast<std::uint32_t>(cut.leaves.size()),
+                        static_cast<std::uint32_t>(cut.leaf_weights.size())};
+  }
   if (counting_) {
     counters_.cluster_evaluations += counts[0];
     counters_.member_evaluations += counts[1];

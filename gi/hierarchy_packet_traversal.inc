@@ -205,15 +205,16 @@ struct PBGI_PACKET_TRAVERSAL {
     stored += (take && weighted) ? N : 0;
   }
 
-  // Phase 1, the cut: which clusters are used and which leaves opened, with what lane weights.
-  // Level by level from the group roots (the frontier: nodes and the weights they are entered
-  // with), each level in the order of its parents; a node's decisions are written without
-  // branches, and the nodes of a level do not depend on one another, so they overlap.
+  // Phase 1, the cut: which clusters of the subtree at `root` are used and which leaves opened,
+  // with what lane weights (the root entered with root_weight[l] in lane l), appended to `cut`.
+  // Level by level (the frontier: nodes and the weights they are entered with), each level in
+  // the order of its parents; a node's decisions are written without branches, and the nodes of
+  // a level do not depend on one another, so they overlap.
   template <class Visit, class Shape, class Member, class Radiance>
   [[gnu::always_inline]] static void find_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
-                                                     bool use_clusters, std::span<const std::uint32_t> roots,
-                                                     const float* root_weights, std::span<const Sample> receivers,
-                                                     PacketCut& cut, std::size_t* counters) {
+                                                     bool use_clusters, std::uint32_t root, const float* root_weight,
+                                                     std::span<const Sample> receivers, PacketCut& cut,
+                                                     std::size_t* counters) {
     const Lanes lanes = load_lanes(receivers);
     const V zero = {};
     V unit = zero;
@@ -233,13 +234,12 @@ struct PBGI_PACKET_TRAVERSAL {
     Frontier* next = &frontier[1];
     level->node.clear();
     level->weight.clear();
-    for (std::size_t g = 0; g < roots.size(); ++g) {
-      V w;
-      for (int l = 0; l < N; ++l) w[l] = root_weights[g * kPacketSize + l];
-      if (roots[g] != kNoChild && any(w > zero)) level->node.push_back(roots[g]), level->weight.push_back({w});
-    }
+    V w_root;
+    for (int l = 0; l < N; ++l) w_root[l] = root_weight[l];
+    if (any(w_root > zero)) level->node.push_back(root), level->weight.push_back({w_root});
 
-    std::size_t clusters = 0, cluster_weights = 0, leaves = 0, leaf_weights = 0;
+    std::size_t clusters = cut.clusters.size(), cluster_weights = cut.cluster_weights.size();
+    std::size_t leaves = cut.leaves.size(), leaf_weights = cut.leaf_weights.size();
     while (!level->node.empty()) {
       const std::size_t width = level->node.size();
       // Room for every node of the level to be used, opened and weighted

@@ -47,7 +47,8 @@ bool same_materials(const scenes::Scene& scene, const std::vector<scenes::Materi
 }  // namespace
 
 bool same_placement_input(const scenes::Primitive& a, const scenes::Primitive& b) {
-  if (a.material != b.material || a.group != b.group || a.uvs.size() != b.uvs.size()) return false;
+  if (a.material != b.material || a.group != b.group || a.animated != b.animated || a.uvs.size() != b.uvs.size())
+    return false;
   for (std::size_t set = 0; set < a.uvs.size(); ++set)
     if (!same_bytes(a.uvs[set], b.uvs[set])) return false;
   return same_bytes(a.indices, b.indices) && same_bytes(a.positions, b.positions) &&

@@ -3,7 +3,7 @@
 //
 // Conventions:
 //  - A primitive is reused when its world-space input is bitwise equal to last frame's (positions,
-//    normals, tangents, uvs, colours, indices, material index, group), its material reads the same
+//    normals, tangents, uvs, colours, indices, material index, group, animated flag), its material reads the same
 //    factors and texture images, and the placement splits it into the same n x n as last frame
 //    (the spacing is chosen over the whole scene, so a moving primitive can change n elsewhere).
 //    Placement is a pure function of exactly these inputs, so a reused primitive's refined mesh

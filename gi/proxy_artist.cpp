@@ -46,6 +46,7 @@ std::vector<Sample> artist_proxy_samples(const scenes::Primitive& render, const 
       s.shadow += r.shadow * w[c];
     }
     s.group = render_samples[render.indices[3 * t]].group;
+    s.moves = render_samples[render.indices[3 * t]].moves;
   }
   return out;
 }

@@ -19,6 +19,12 @@ struct Sample {
   float shadow = 1;                                           // s in [0,1], "shadow intensity"
   vec3 emission{0};  // E: radiant exitance of an area light, 0 for other surfaces
   std::uint32_t group = 0;  // index into gi/group_dependencies.h's table; 0 by default
+  // 1: the sample may move from frame to frame (it lies on an animated or skinned node), 0: static.
+  // A hint: the cluster tree gives each group's moving samples their own subtree (a part), so
+  // that the cuts into the static part are kept while only the moving part changes
+  // (gi/hierarchical_solver.h). It shapes the tree (so the far field, within its error); a
+  // wrong hint costs time, never correctness.
+  std::uint32_t moves = 0;
 };
 
 }  // namespace pbgi::gi

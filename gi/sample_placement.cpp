@@ -72,6 +72,7 @@ void set_surface(Sample& s, const scenes::Scene& scene, const scenes::Primitive&
   s.emission = scenes::emission_at(scene, material, uvs, uv_count) * kPi;
   s.shadow = 1.0f;
   s.group = source.group;
+  s.moves = source.animated;
 }
 
 // A cage primitive's face samples (scenes/cage_gi.h), with its material's factors.

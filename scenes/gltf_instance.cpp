@@ -80,6 +80,7 @@ class Instancer {
     int animation = selected_animation(a_, selection_);
     if (animation >= 0) apply_animation(a_.animations[animation], selection_.time, poses_);
     world_ = node_world_matrices(poses_, a_.parents, a_.source);
+    mark_animated_nodes(animation);
 
     // The chosen scene's nodes, depth first in file order.
     std::vector<int> roots;
@@ -105,6 +106,27 @@ class Instancer {
   }
 
  private:
+  // animated_[i]: a channel of the chosen animation targets node i or one of its ancestors, so
+  // its world transform (or its morph weights) may change with time
+  void mark_animated_nodes(int animation) {
+    const std::size_t n = a_.nodes.size();
+    std::vector<char> targeted(n, 0);
+    if (animation >= 0)
+      for (const AnimationChannel& c : a_.animations[animation].channels)
+        if (c.node >= 0 && static_cast<std::size_t>(c.node) < n) targeted[c.node] = 1;
+    animated_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      // (node_world_matrices has checked that the parents form a forest)
+      for (int k = static_cast<int>(i); k >= 0 && !animated_[i]; k = a_.parents[k]) animated_[i] = targeted[k];
+    }
+  }
+  bool animated(const NodeAsset& node, int index) const {
+    if (animated_[index]) return true;
+    if (node.skin < 0) return false;
+    const std::vector<int>& joints = a_.skins[node.skin].joints;
+    return std::any_of(joints.begin(), joints.end(), [&](int j) { return animated_[j] != 0; });
+  }
+
   void visit(int index, Scene& scene) {
     const NodeAsset& node = a_.nodes[index];
     const mat4& world = world_[index];
@@ -113,6 +135,7 @@ class Instancer {
       for (const PrimitiveAsset& prim : a_.meshes[node.mesh]) {
         scene.primitives.push_back(pose(prim, node, index));
         scene.primitives.back().group = a_.groups.node_group[index];
+        scene.primitives.back().animated = animated(node, index);
       }
     if (node.camera >= 0) {
       Camera camera = a_.cameras[node.camera];
@@ -172,6 +195,7 @@ class Instancer {
   const SceneSelection& selection_;
   std::vector<NodePose> poses_;
   std::vector<mat4> world_;
+  std::vector<char> animated_;
   std::vector<Camera> cameras_;
 };
 

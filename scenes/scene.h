@@ -101,6 +101,9 @@ struct Primitive {
   std::vector<std::uint32_t> indices;  // three per triangle
   std::uint32_t material = 0;          // index into Scene::materials
   std::uint32_t group = 0;             // index into Scene::group_names (scenes/group_extras.h)
+  // Set: the primitive may move from frame to frame (the chosen animation targets its node or
+  // an ancestor, or a joint of its skin). A hint for the solver (gi::Sample::moves).
+  bool animated = false;
   // Set: a tessellated subdivision surface whose GI is solved on its cage's faces and carried
   // to these vertices (slide 18, scenes/cage_gi.h); shared, so posing copies no maps.
   std::shared_ptr<const CageGi> cage_gi;

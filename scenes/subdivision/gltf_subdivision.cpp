@@ -62,6 +62,7 @@ void GltfSubdivision::apply(Scene& scene, ThreadPool* pool) {
     const TessellatedMesh mesh = tessellate_limit(*e.surface, uniform_edge_rates(*e.surface, 1 << primitive.subdivision->level), pool);
     Primitive limit = to_primitive(mesh, primitive.name, primitive.material);
     limit.group = primitive.group;
+    limit.animated = primitive.animated;
     limit.cage_gi = std::make_shared<const CageGi>(build_cage_gi(*e.surface, mesh));
     primitive = std::move(limit);
   }

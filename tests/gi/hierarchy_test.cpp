@@ -182,6 +182,57 @@ TEST_CASE("Hierarchy: packet cuts are kept while the geometry stays, and change 
   CHECK(solver.cut_finds() == 4);
 }
 
+TEST_CASE("Hierarchy: when one part moves, the cuts into the others are kept, with the bits of finding every cut") {
+  // The Cornell box with its tall block animated (its own part of the tree), 1 500 samples
+  scenes::Scene scene = scenes::load_default_scene([](const std::string&) {});
+  REQUIRE(scene.primitives.size() == 8);
+  scene.primitives[6].animated = true;  // tall_block (nodes: floor, ceiling, 3 walls, 2 blocks, light)
+  std::vector<Sample> samples = place_samples(scene, 1500, scene.lights).samples;
+  const std::size_t moving = std::count_if(samples.begin(), samples.end(), [](const Sample& s) { return s.moves; });
+  CHECK(moving > 50);
+  CHECK(moving < samples.size() / 4);
+  SolveOptions options;
+  options.fixed_iterations = 2;
+  ThreadPool pool(2);
+  HierarchicalSolver solver, fresh;
+  solver.solve(samples, options, pool);
+  fresh.solve(samples, options, pool);
+  REQUIRE(solver.tree().parts().size() == 2);
+  auto solve_both = [&](const char* what) {
+    const std::string label = what;
+    CAPTURE(label);
+    const SolveResult kept = solver.solve(samples, options, pool);
+    fresh.forget_cuts();
+    const SolveResult found = fresh.solve(samples, options, pool);
+    CHECK(fresh.last_cut_counts().kept + fresh.last_cut_counts().partly_found == 0);
+    CHECK(same_bits(kept.irradiance, found.irradiance));
+    return solver.last_cut_counts();
+  };
+  // The block slides: the static receivers find again only their cuts into the block, the
+  // block's own receivers all of theirs
+  for (Sample& s : samples)
+    if (s.moves) s.position.x += 2e-3f;
+  const HierarchicalSolver::CutCounts slid = solve_both("the block moved");
+  CHECK(slid.partly_found > 0);
+  CHECK(slid.found > 0);
+  CHECK(slid.found < slid.partly_found);
+  CHECK(slid.kept == 0);  // every receiver sees the block (cluster or members)
+  // Two groups (the block in group 1): the static room's dependency on the block changes while
+  // nothing moves; only the room's packets find their cuts into the block again
+  for (Sample& s : samples) s.group = s.moves;
+  options.dependencies = GroupDependencies::uniform(2);
+  solve_both("groups given");
+  options.dependencies.weight[0 * 2 + 1] = 0.5f;  // receivers of group 0 on emitters of group 1
+  const HierarchicalSolver::CutCounts dimmed = solve_both("a dependency changed");
+  CHECK(dimmed.partly_found > 0);
+  CHECK(dimmed.kept > 0);  // the block's receivers
+  CHECK(dimmed.found == 0);
+  // Nothing changed: every cut kept
+  const HierarchicalSolver::CutCounts same = solve_both("nothing changed");
+  CHECK(same.kept > 0);
+  CHECK(same.partly_found + same.found == 0);
+}
+
 TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row sums over two channels, have the bits of the whole cut") {
   // (The solver's row-sum pass and the bounded receivers' direct light, gi/gather_scaling.h.)
   const std::vector<Sample> samples = cornell_samples(1500);
@@ -226,9 +277,10 @@ TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row su
   CHECK(differs_with_bounce == packets);
 }
 
-TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that hold, one subtree per group") {
+TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that hold, one subtree per group and part") {
   std::vector<Sample> samples = cornell_samples(2000);
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i].group = (i * 7 / samples.size()) % 3;
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].moves = i % 2;
   ClusterTree tree;
   tree.build(samples, 3);
   auto check_tree = [&](const ClusterTree& t) {
@@ -265,6 +317,22 @@ TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that ho
       for (const Sample& s : samples) in_group += s.group == g;
       CHECK(root.count == in_group);
       for (std::uint32_t k = root.first; k < root.first + root.count; ++k) CHECK(samples[t.order()[k]].group == g);
+    }
+    // Every group has static and moving samples here: two parts each, static first, each the
+    // subtree of exactly its samples
+    REQUIRE(t.parts().size() == 6);
+    for (std::size_t q = 0; q < 6; ++q) {
+      const ClusterTree::Part& part = t.parts()[q];
+      const ClusterNode& root = t.nodes()[part.root];
+      CHECK(part.group == q / 2);
+      CHECK((root.first == part.first && root.count == part.count));
+      std::size_t in_part = 0;
+      for (const Sample& s : samples) in_part += s.group == part.group && s.moves == q % 2;
+      CHECK(part.count == in_part);
+      for (std::uint32_t k = part.first; k < part.first + part.count; ++k) {
+        CHECK(samples[t.order()[k]].group == part.group);
+        CHECK(samples[t.order()[k]].moves == q % 2);
+      }
     }
   };
   check_tree(tree);

@@ -12,6 +12,7 @@
 #include "gi/hierarchical_solver.h"
 #include "gi/sample_placement.h"
 #include "gi/solver.h"
+#include "gi_test_util.h"
 #include "scenes/gltf_loader.h"
 
 namespace pbgi::gi {
@@ -126,6 +127,39 @@ TEST_CASE("Two rooms: colour shift -- the red room's light leaks with another co
   // down the bounce of the shared wall's receivers, it was 2.60 against 2.07.
   CHECK(red_to_green(leaky.b) > 1.04 * red_to_green(leaky.a));
   CHECK(fixed.b_exactly_zero);
+}
+
+TEST_CASE("Two rooms: the door is marked as moving, and while it turns the rooms' cuts into the static walls are kept") {
+  scenes::SceneSelection selection;
+  std::vector<Sample> frames[2];
+  GroupDependencies dependencies[2];
+  for (int f = 0; f < 2; ++f) {
+    selection.time = 0.5f + 0.1f * static_cast<float>(f);
+    const scenes::Scene scene = scenes::load_gltf_file(kScenes + "two_rooms.gltf", ignore, selection);
+    // The door's two sides hang from the animated hinge; nothing else is animated
+    std::size_t animated = 0;
+    for (const scenes::Primitive& p : scene.primitives) animated += p.animated;
+    CHECK(animated == 2);
+    frames[f] = place_samples(scene, kSamples, scene.lights).samples;
+    dependencies[f] = group_dependencies(scene);
+  }
+  ThreadPool pool(2);
+  SolveOptions options;
+  options.fixed_iterations = 2;
+  HierarchicalSolver coherent, fresh;
+  options.dependencies = dependencies[0];
+  coherent.solve(frames[0], options, pool);
+  fresh.solve(frames[0], options, pool);
+  CHECK(coherent.tree().parts().size() == 4);  // each room's walls, each room's side of the door
+  options.dependencies = dependencies[1];
+  const SolveResult kept = coherent.solve(frames[1], options, pool);
+  fresh.forget_cuts();
+  const SolveResult found = fresh.solve(frames[1], options, pool);
+  const HierarchicalSolver::CutCounts& counts = coherent.last_cut_counts();
+  MESSAGE("packets that kept their cut " << counts.kept << ", found it again in part " << counts.partly_found
+          << ", whole " << counts.found);
+  CHECK(counts.partly_found > 2 * counts.found);
+  CHECK(test::bit_identical(kept.irradiance, found.irradiance));
 }
 
 }  // namespace

@@ -49,10 +49,13 @@ struct PacketCutUse {
   const PacketCut* kept = nullptr;
   PacketCut* update = nullptr;
   std::span<const std::uint8_t> changed_parts;
+  // The row sums' part sums (HierarchicalEmitters::gather_cut_row_sums), if kept
+  std::span<PartSums> part_sums;
+  std::span<const std::uint8_t> keep_part_sums;
 
-  static PacketCutUse keep(const PacketCut* cut) { return {cut, nullptr, {}}; }
+  static PacketCutUse keep(const PacketCut* cut) { return {cut, nullptr, {}, {}, {}}; }
   static PacketCutUse find_into(PacketCut* cut, std::span<const std::uint8_t> changed_parts = {}) {
-    return {nullptr, cut, changed_parts};
+    return {nullptr, cut, changed_parts, {}, {}};
   }
 };
 
@@ -80,7 +83,9 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
   }
   switch (of) {
     case PacketSumsOf::radiance: emitters.gather_cut(lanes, *cut, sums); break;
-    case PacketSumsOf::row_sums: emitters.gather_cut_row_sums(lanes, *cut, sums); break;
+    case PacketSumsOf::row_sums:
+      emitters.gather_cut_row_sums(lanes, *cut, sums, use.part_sums, use.keep_part_sums);
+      break;
     case PacketSumsOf::emitters: emitters.gather_cut_emitting(lanes, *cut, sums); break;
   }
   if (use.update) *use.update = scratch;
@@ -174,6 +179,7 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
                           cut_dependencies_.groups == options.dependencies.groups;
   refresh_.assign(packets, Refresh::find_all);
   changed_parts_.assign(packets * parts.size(), 1);
+  part_samples_changed_.assign(parts.size(), 1);
   if (comparable) {
     // What changed: samples (by sorted position), parts, and dependencies (receiver group,
     // emitter group), each bit for bit
@@ -184,6 +190,12 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
     for (std::size_t q = 0; q < parts.size(); ++q)
       part_moved[q] = std::any_of(moved.begin() + parts[q].first, moved.begin() + parts[q].first + parts[q].count,
                                   [](std::uint8_t m) { return m != 0; });
+    // (Any field: the row sums read reflectance and shadow too)
+    for (std::size_t q = 0; q < parts.size(); ++q)
+      part_samples_changed_[q] = std::any_of(order.begin() + parts[q].first, order.begin() + parts[q].first + parts[q].count,
+                                             [&](std::uint32_t i) {
+                                               return std::memcmp(&samples[i], &cut_samples_[i], sizeof(Sample)) != 0;
+                                             });
     const std::size_t groups = groups_;
     auto weight = [](const GroupDependencies& d, std::uint32_t r, std::uint32_t e) {
       return d.all_ones() || r >= d.groups || e >= d.groups ? 1.0f : d(r, e);
@@ -265,18 +277,34 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   if (keep_scaling) {
     ++scaling_reuses_;
   } else {
+    // Each packet's row sums of a part are kept while its cut of the part and the part's
+    // samples (every field) stay
+    const std::size_t parts = cut_use.parts;
+    const bool sums_comparable = cut_use.cuts && part_sums_.size() == packets.size() * parts && part_sums_valid_;
+    part_sums_.resize(cut_use.cuts ? packets.size() * parts : 0);
+    keep_part_sums_.assign(part_sums_.size(), 0);
+    if (sums_comparable)
+      for (std::size_t p = 0; p < packets.size(); ++p)
+        for (std::size_t q = 0; q < parts; ++q)
+          keep_part_sums_[p * parts + q] = cut_use.refresh[p] != Refresh::find_all && !cut_use.changed[p * parts + q] &&
+                                           !part_samples_changed_[q];
     auto use = [&](std::size_t p) -> PacketCutUse {
       if (!cut_use.cuts) return {};
+      PacketCutUse u;
       switch (cut_use.refresh[p]) {
-        case Refresh::keep: return PacketCutUse::keep(&(*cut_use.cuts)[p]);
+        case Refresh::keep: u = PacketCutUse::keep(&(*cut_use.cuts)[p]); break;
         case Refresh::find_changed_parts:
-          return PacketCutUse::find_into(&(*cut_use.cuts)[p], cut_use.changed.subspan(p * cut_use.parts, cut_use.parts));
-        case Refresh::find_all: break;
+          u = PacketCutUse::find_into(&(*cut_use.cuts)[p], cut_use.changed.subspan(p * parts, parts));
+          break;
+        case Refresh::find_all: u = PacketCutUse::find_into(&(*cut_use.cuts)[p]); break;
       }
-      return PacketCutUse::find_into(&(*cut_use.cuts)[p]);
+      u.part_sums = std::span<PartSums>(part_sums_).subspan(p * parts, parts);
+      u.keep_part_sums = std::span<const std::uint8_t>(keep_part_sums_).subspan(p * parts, parts);
+      return u;
     };
     scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool, use,
                                       cut_use.cuts);
+    part_sums_valid_ = cut_use.cuts != nullptr;
     scaling_bound_ = options.bound_row_sums;
   }
   if (cut_use.cuts) cut_samples_.assign(samples.begin(), samples.end());

@@ -106,6 +106,12 @@ class HierarchicalSolver {
   int cut_builds_ = -1;  // builds_ when the cuts were found
   std::vector<Refresh> refresh_;
   std::vector<std::uint8_t> changed_parts_;
+  std::vector<std::uint8_t> part_samples_changed_;  // per part: a sample's field changed (bitwise)
+  // The row sums' part sums (PartSums) of the last measured row scaling, per packet and part,
+  // and which of them this solve keeps
+  std::vector<PartSums> part_sums_;
+  std::vector<std::uint8_t> keep_part_sums_;
+  bool part_sums_valid_ = false;
   CutCounts last_cut_counts_;
   int cut_finds_ = 0, cut_reuses_ = 0;
   std::optional<GatherScaling> scaling_;  // for cut_samples_

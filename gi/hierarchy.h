@@ -41,9 +41,9 @@
 // sums it (gi/hierarchical_solver.h).
 // A lane's own weights make its result independent of the other lanes of its packet except for
 // added zeros, so it is the same as a single-receiver traversal, in a packet of 8 or of 16. Every
-// lane's sums run in a fixed order of the tree's nodes, by depth and then by index (clusters
-// and members in two sums, added at the end); no thread count or vector width enters the
-// arithmetic.
+// lane's sums run in a fixed order: part by part (ClusterTree::parts), within a part by depth and
+// then by node index (clusters and members in two sums, added at the end of the part), the
+// parts' sums added in part order; no thread count or vector width enters the arithmetic.
 #pragma once
 
 #include <cstddef>
@@ -106,6 +106,13 @@ struct PacketCut {
   }
 };
 
+// A part's share of a packet's row sums (HierarchicalEmitters::gather_cut_row_sums): the vector
+// sums G of the part's entries, before the dot products with the receivers' frames. Kept per
+// packet and part by the solver, so that a part that did not change is not summed again.
+struct PartSums {
+  float v[2][3][kPacketSize];  // [channel][axis][lane]
+};
+
 // Emitter side of the hierarchical gather for one solve: the tree (built or refit on these
 // samples), the samples' geometry in tree order, and the radiance sums of every node.
 class HierarchicalEmitters {
@@ -143,8 +150,12 @@ class HierarchicalEmitters {
   // direct light), since every other entry then adds exact zeros.
   void gather_cut_emitting(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
   // gather_cut in the first two channels only, the third 0: what set_unit_radiance's row sums
-  // (gi/gather_scaling.h) use, with the same bits there.
-  void gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
+  // (gi/gather_scaling.h) use, with the same bits there. With `parts` (one per part of the
+  // tree), a part p with keep[p] = 1 adds its stored sums instead of its entries' (the same bits
+  // if neither its entries nor its samples changed since they were stored), and every other
+  // part stores its sums there.
+  void gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
+                           std::span<PartSums> parts = {}, std::span<const std::uint8_t> keep = {}) const;
 
   // Interactions evaluated by the last gathers, summed over calls (not thread-safe: for
   // benchmarks, with one thread). Counted only when counting is on.
@@ -167,7 +178,8 @@ class HierarchicalEmitters {
   // Appends part p's cut for these receivers to `cut`
   void find_part_cut(std::span<const Sample> receivers, std::size_t p, PacketCut& cut, std::size_t* counters) const;
   template <bool kEmittingOnly, int kChannels>
-  void evaluate_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
+  void evaluate_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
+                    PartSums* part_sums = nullptr, const std::uint8_t* keep = nullptr) const;
 
   const ClusterTree& tree_;
   std::span<const Sample> samples_;

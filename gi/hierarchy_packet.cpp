@@ -113,8 +113,8 @@ void find_cut_generic(const Tables& tables, bool use_clusters, std::uint32_t roo
 }
 template <bool kEmittingOnly, int kChannels, class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
-                          PacketSums& out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, out);
+                          PartSums* part_sums, const std::uint8_t* keep, PacketSums& out) {
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, out);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -126,8 +126,9 @@ template <class Tables>
 }
 template <bool kEmittingOnly, int kChannels, class Tables>
 [[gnu::target("avx2")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
-                                               const PacketCut& cut, PacketSums& out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, out);
+                                               const PacketCut& cut, PartSums* part_sums, const std::uint8_t* keep,
+                                               PacketSums& out) {
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, out);
 }
 template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
@@ -138,8 +139,9 @@ template <class Tables>
 }
 template <bool kEmittingOnly, int kChannels, class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
-                                                             const PacketCut& cut, PacketSums& out) {
-  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, out);
+                                                             const PacketCut& cut, PartSums* part_sums,
+                                                             const std::uint8_t* keep, PacketSums& out) {
+  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, out);
 }
 #endif
 
@@ -228,19 +230,20 @@ void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, const P
 
 template <bool kEmittingOnly, int kChannels>
 void HierarchicalEmitters::evaluate_cut(std::span<const Sample> receivers, const PacketCut& cut,
-                                        SampleIrradiance* out) const {
+                                        SampleIrradiance* out, PartSums* part_sums, const std::uint8_t* keep) const {
   PBGI_ASSERT(receivers.size() <= packet_size() && cut.lanes == packet_size());
+  PBGI_ASSERT(!part_sums || kChannels <= 2);  // (PartSums holds two channels)
   PacketSums sums;
   const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
                                                                            members_.data(), node_radiance_.data()};
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
-    evaluate_cut_avx512<kEmittingOnly, kChannels>(tables, receivers, cut, sums);
+    evaluate_cut_avx512<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, sums);
   else if (build_ == Build::avx2)
-    evaluate_cut_avx2<kEmittingOnly, kChannels>(tables, receivers, cut, sums);
+    evaluate_cut_avx2<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, sums);
   else
 #endif
-    evaluate_cut_generic<kEmittingOnly, kChannels>(tables, receivers, cut, sums);
+    evaluate_cut_generic<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, sums);
   to_basis(sums, receivers.size(), out);
 }
 
@@ -255,8 +258,11 @@ void HierarchicalEmitters::gather_cut_emitting(std::span<const Sample> receivers
 }
 
 void HierarchicalEmitters::gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut,
-                                               SampleIrradiance* out) const {
-  evaluate_cut<false, 2>(receivers, cut, out);
+                                               SampleIrradiance* out, std::span<PartSums> parts,
+                                               std::span<const std::uint8_t> keep) const {
+  PBGI_ASSERT(parts.empty() || parts.size() == cut.part_ends.size());
+  PBGI_ASSERT(keep.empty() || keep.size() == parts.size());
+  evaluate_cut<false, 2>(receivers, cut, out, parts.empty() ? nullptr : parts.data(), keep.empty() ? nullptr : keep.data());
 }
 
 void HierarchicalEmitters::to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out) {

@@ -127,14 +127,15 @@ struct PBGI_PACKET_TRAVERSAL {
       }
     }
   }
-  // The packet's S0, St, Sb: the two vector sums added, then the dot products with the frames
-  // (0 in the channels from kChannels on)
+  // The packet's S0, St, Sb from its vector sums G: the dot products with the frames (0 in the
+  // channels from kChannels on)
   template <int kChannels>
-  [[gnu::always_inline]] static void finish(const Lanes& lanes, const Sums& sums, PacketSums& out) {
+  [[gnu::always_inline]] static void finish(const Lanes& lanes, const V (&gx)[3], const V (&gy)[3], const V (&gz)[3],
+                                            PacketSums& out) {
     for (int c = kChannels; c < 3; ++c)
       for (int l = 0; l < N; ++l) out.s0[c][l] = out.st[c][l] = out.sb[c][l] = 0.0f;
     for (int c = 0; c < kChannels; ++c) {
-      const V sx = sums.gx[c] + sums.hx[c], sy = sums.gy[c] + sums.hy[c], sz = sums.gz[c] + sums.hz[c];
+      const V sx = gx[c], sy = gy[c], sz = gz[c];
       const V e0 = (lanes.nx * sx + lanes.ny * sy) + lanes.nz * sz;
       const V et = (lanes.tx * sx + lanes.ty * sy) + lanes.tz * sz;
       const V eb = (lanes.bx * sx + lanes.by * sy) + lanes.bz * sz;
@@ -288,17 +289,20 @@ struct PBGI_PACKET_TRAVERSAL {
     cut.leaf_weights.resize(leaf_weights);
   }
 
-  // Phase 2: the cut's sums, in its order, in the first kChannels colour channels; with
-  // kEmittingOnly, of the entries whose members include an emitter only (the others add exact
-  // zeros to the direct light).
+  // Phase 2: the cut's sums, part by part (each part's clusters, then its leaves' members, in
+  // the cut's order, the two added), the parts' sums added in part order; in the first
+  // kChannels colour channels; with kEmittingOnly, of the entries whose members include an
+  // emitter only (the others add exact zeros to the direct light). With `part_sums`
+  // (PartSums, one per part), a part p with keep[p] = 1 takes its stored sums instead of
+  // summing its entries again, and every other part stores what it summed.
   template <bool kEmittingOnly, int kChannels, class Visit, class Shape, class Member, class Radiance>
   [[gnu::always_inline]] static void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                          std::span<const Sample> receivers, const PacketCut& cut,
+                                                         PartSums* part_sums, const std::uint8_t* keep,
                                                          PacketSums& out) {
     const Lanes lanes = load_lanes(receivers);
     V unit = {};
     for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;
-    Sums sums;
     // Weights are read without a branch on kWeighted (which no predictor can guess): from the
     // stored weights or from `unit_weights`, advancing only past stored ones.
     std::uint16_t unit_weights[N];
@@ -310,20 +314,48 @@ struct PBGI_PACKET_TRAVERSAL {
       return w;
     };
     auto skipped = [&](std::uint32_t node) { return kEmittingOnly && !tables.visit[node].emits; };
-    const std::uint16_t* weights = cut.cluster_weights.data();
-    for (const std::uint32_t entry : cut.clusters) {
-      const V w = next_weights(entry, weights);
-      const std::uint32_t node = entry & ~PacketCut::kWeighted;
-      if (!skipped(node)) add_cluster_terms<kChannels>(tables, lanes, node, w, sums);
+    V gx[3] = {}, gy[3] = {}, gz[3] = {};
+    PacketCut::Ends begin{0, 0, 0, 0};
+    for (std::size_t p = 0; p < cut.part_ends.size(); ++p) {
+      const PacketCut::Ends& end = cut.part_ends[p];
+      V px[3] = {}, py[3] = {}, pz[3] = {};
+      if (part_sums && keep && keep[p]) {
+        for (int c = 0; c < kChannels; ++c)
+          for (int l = 0; l < N; ++l)
+            px[c][l] = part_sums[p].v[c][0][l], py[c][l] = part_sums[p].v[c][1][l], pz[c][l] = part_sums[p].v[c][2][l];
+      } else {
+        Sums sums;
+        const std::uint16_t* weights = cut.cluster_weights.data() + begin.cluster_weights;
+        for (std::uint32_t k = begin.clusters; k < end.clusters; ++k) {
+          const std::uint32_t entry = cut.clusters[k];
+          const V w = next_weights(entry, weights);
+          const std::uint32_t node = entry & ~PacketCut::kWeighted;
+          if (!skipped(node)) add_cluster_terms<kChannels>(tables, lanes, node, w, sums);
+        }
+        weights = cut.leaf_weights.data() + begin.leaf_weights;
+        for (std::uint32_t k = begin.leaves; k < end.leaves; ++k) {
+          const std::uint32_t entry = cut.leaves[k];
+          const V w = next_weights(entry, weights);
+          const std::uint32_t node = entry & ~PacketCut::kWeighted;
+          if (!skipped(node)) add_leaf_terms<kChannels>(tables, lanes, node, w, sums);
+        }
+        for (int c = 0; c < kChannels; ++c) {
+          px[c] = sums.gx[c] + sums.hx[c], py[c] = sums.gy[c] + sums.hy[c], pz[c] = sums.gz[c] + sums.hz[c];
+          if (part_sums)
+            for (int l = 0; l < N; ++l)
+              part_sums[p].v[c][0][l] = px[c][l], part_sums[p].v[c][1][l] = py[c][l], part_sums[p].v[c][2][l] = pz[c][l];
+        }
+      }
+      for (int c = 0; c < kChannels; ++c) {
+        gx[c] = p == 0 ? px[c] : gx[c] + px[c];
+        gy[c] = p == 0 ? py[c] : gy[c] + py[c];
+        gz[c] = p == 0 ? pz[c] : gz[c] + pz[c];
+      }
+      begin = end;
     }
-    weights = cut.leaf_weights.data();
-    for (const std::uint32_t entry : cut.leaves) {
-      const V w = next_weights(entry, weights);
-      const std::uint32_t node = entry & ~PacketCut::kWeighted;
-      if (!skipped(node)) add_leaf_terms<kChannels>(tables, lanes, node, w, sums);
-    }
-    finish<kChannels>(lanes, sums, out);
+    finish<kChannels>(lanes, gx, gy, gz, out);
   }
+
 
 };
 

@@ -231,6 +231,14 @@ TEST_CASE("Hierarchy: when one part moves, the cuts into the others are kept, wi
   const HierarchicalSolver::CutCounts same = solve_both("nothing changed");
   CHECK(same.kept > 0);
   CHECK(same.partly_found + same.found == 0);
+  // The block darkens: every cut is kept, the row sums of its part are summed again (they read
+  // the reflectance), the others' kept
+  for (Sample& s : samples)
+    if (s.moves) s.reflectance *= 0.5f;
+  const int scaling_reuses = solver.scaling_reuses();
+  const HierarchicalSolver::CutCounts darker = solve_both("the block's reflectance changed");
+  CHECK(darker.partly_found + darker.found == 0);
+  CHECK(solver.scaling_reuses() == scaling_reuses);  // measured again
 }
 
 TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row sums over two channels, have the bits of the whole cut") {

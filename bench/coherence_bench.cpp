@@ -41,6 +41,7 @@ struct Totals {
   double reused = 0, primitives = 0;
   double one_rms = 0, one_max = 0, worst_rms = 0, worst_max = 0;
   double warm_rms = 0, warm_max = 0;
+  double cuts_kept = 0, cuts_partly_found = 0, cuts_found = 0;  // the 1-iteration mode's packets
   int cold_unconverged = 0, warm_unconverged = 0;
 };
 
@@ -81,6 +82,10 @@ void run(const Shot& shot, int frames, std::size_t samples, bool per_frame, pbgi
     t.reused += static_cast<double>(w.stats.reused_primitives);
     t.primitives += static_cast<double>(scene.primitives.size());
     if (f > 0) {  // the first frame of the 1-iteration mode is a converged cold solve
+      const pbgi::gi::HierarchicalSolver::CutCounts& cuts = one.solver.last_cut_counts();
+      t.cuts_kept += static_cast<double>(cuts.kept);
+      t.cuts_partly_found += static_cast<double>(cuts.partly_found);
+      t.cuts_found += static_cast<double>(cuts.found);
       t.one_rms += e1.rms;
       t.one_max += e1.max;
       t.worst_rms = std::max(t.worst_rms, e1.rms);
@@ -98,6 +103,8 @@ void run(const Shot& shot, int frames, std::size_t samples, bool per_frame, pbgi
               1e3 * t.warm_solve / n, 1e3 * t.one_solve / n, t.cold_solve / t.warm_solve, 1e3 * t.cold_placement / n,
               1e3 * t.warm_placement / n, t.reused / n, t.primitives / n, 100 * t.one_rms / later,
               100 * t.one_max / later, 100 * t.worst_rms, 100 * t.worst_max, 100 * t.warm_rms, 100 * t.warm_max);
+  std::printf("%-12s 1-iteration frames 1..N-1, packets per frame: cut kept %.0f, found again in part %.0f, "
+              "whole %.0f\n", shot.name, t.cuts_kept / later, t.cuts_partly_found / later, t.cuts_found / later);
   if (t.cold_unconverged + t.warm_unconverged > 0)
     std::printf("%-12s frames that hit --max-iterations (%d) unconverged: cold %d, warm %d\n", shot.name,
                 settings.solve.max_iterations, t.cold_unconverged, t.warm_unconverged);

@@ -287,9 +287,13 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
   // Punctual lights become emissive samples after the surfaces' samples.
   out.light_sample_begin = out.samples.size();
   const scenes::Bounds bounds = scene.bounds();
+  // (A light's samples are sized, and a directional one's placed, by the scene's bounds, which
+  // any animated primitive may change)
+  const bool bounds_move = std::any_of(scene.primitives.begin(), scene.primitives.end(),
+                                       [](const scenes::Primitive& p) { return p.animated; });
   for (const auto& light : lights) {
     std::vector<Sample> emitters = light_samples(light, bounds);
-    for (Sample& s : emitters) s.group = light.group;
+    for (Sample& s : emitters) s.group = light.group, s.moves = light.animated || bounds_move;
     out.samples.insert(out.samples.end(), emitters.begin(), emitters.end());
   }
 

@@ -156,6 +156,7 @@ class Instancer {
       light.position = vec3(world[3]);
       light.direction = normalized_or(-vec3(world[2]), vec3(0, 0, -1));
       light.group = a_.groups.node_group[index];
+      light.animated = animated_[index] != 0;
       scene.lights.push_back(light);
     }
     for (int child : node.children) visit(child, scene);

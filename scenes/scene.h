@@ -141,6 +141,7 @@ struct Light {
   vec3 position{0.0f};
   vec3 direction{0, 0, -1};  // unit, the direction light travels (the node's -z)
   std::uint32_t group = 0;   // its node's group, index into Scene::group_names
+  bool animated = false;     // the chosen animation targets its node or an ancestor
 };
 
 struct Bounds {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gi/form_factor.h"
+#include "gi/sample_placement.h"
 
 using namespace pbgi;
 
@@ -99,4 +100,34 @@ TEST_CASE("Light samples: a scene with no emission gets the default light, the C
   dark.materials[0].emission = vec3(0.0f, 0.1f, 0.0f);
   CHECK(gi::scene_has_light(dark));
   CHECK(gi::default_light().type == scenes::Light::Type::Directional);
+}
+
+TEST_CASE("Light samples: move with the scene's bounds, so they are marked moving when a primitive or the light is animated") {
+  // (gi::Sample::moves: light samples are sized, a directional light's placed, by the bounds)
+  scenes::Scene scene;
+  scene.materials.push_back(scenes::Material{});
+  scenes::Primitive p;
+  p.positions = {vec3(0), vec3(1, 0, 0), vec3(0, 1, 0)};
+  p.normals = {vec3(0, 0, 1), vec3(0, 0, 1), vec3(0, 0, 1)};
+  p.tangents = {vec4(1, 0, 0, 1), vec4(1, 0, 0, 1), vec4(1, 0, 0, 1)};
+  p.indices = {0, 1, 2};
+  scene.primitives.push_back(p);
+  scenes::Light point;
+  point.position = vec3(0.3f, 0.3f, 2.0f);
+  auto moves = [&](bool primitive_animated, bool light_animated) {
+    scene.primitives[0].animated = primitive_animated;
+    point.animated = light_animated;
+    const gi::SampledScene placed = gi::place_samples(scene, 64, {point, gi::default_light()});
+    REQUIRE(placed.light_sample_begin < placed.samples.size());
+    std::size_t surface_moving = 0, light_moving = 0;
+    for (std::size_t i = 0; i < placed.samples.size(); ++i)
+      (i < placed.light_sample_begin ? surface_moving : light_moving) += placed.samples[i].moves;
+    CHECK(surface_moving == (primitive_animated ? placed.light_sample_begin : 0));
+    return light_moving;
+  };
+  CHECK(moves(false, false) == 0);
+  const std::size_t point_samples = gi::light_samples(point, unit_bounds()).size();
+  CHECK(moves(false, true) == point_samples);  // the point light alone; the default light stays
+  const std::size_t all = moves(true, false);
+  CHECK(all > point_samples);  // both lights
 }

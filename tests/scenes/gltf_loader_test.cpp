@@ -239,3 +239,21 @@ TEST_CASE("glTF loader: a missing external buffer is an error naming the file") 
   std::ofstream(dir / "Box0.bin", std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
   CHECK_THROWS_WITH_AS(scenes::load_gltf_file(path, ignore), doctest::Contains(path.c_str()), InputError);
 }
+
+TEST_CASE("glTF: a primitive is animated when the animation moves its node, an ancestor or a joint of its skin") {
+  // (Primitive::animated, the solver's hint gi::Sample::moves)
+  auto animated = [](const std::string& file, const std::string& animation) {
+    pbgi::scenes::SceneSelection selection;
+    selection.animation = animation;
+    const pbgi::scenes::Scene scene = pbgi::scenes::load_gltf_file(kAssets + "/khronos/" + file, [](const std::string&) {}, selection);
+    std::vector<bool> out;
+    for (const pbgi::scenes::Primitive& p : scene.primitives) out.push_back(p.animated);
+    return out;
+  };
+  // BoxAnimated: the outer box (node 3) is static, the inner one (node 2, under the translated node 0) turns
+  CHECK(animated("BoxAnimated/glTF-Binary/BoxAnimated.glb", "") == std::vector<bool>{false, true});
+  CHECK(animated("BoxAnimated/glTF-Binary/BoxAnimated.glb", "none") == std::vector<bool>{false, false});
+  // CesiumMan: skinned, its animation turns the joints (not the mesh's node)
+  CHECK(animated("CesiumMan/glTF-Binary/CesiumMan.glb", "") == std::vector<bool>{true});
+  CHECK(animated("CesiumMan/glTF-Binary/CesiumMan.glb", "none") == std::vector<bool>{false});
+}

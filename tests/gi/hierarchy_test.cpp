@@ -127,18 +127,26 @@ TEST_CASE("Hierarchy: gather_at other receivers matches brute force's gather_at"
 }
 
 TEST_CASE("Hierarchy: the same bits for any thread count and either kernel build") {
-  const std::vector<Sample> samples = cornell_samples(1500);
-  SolveOptions options;
-  options.fixed_iterations = 3;
-  ThreadPool one(1), three(3);
-  const SolveResult a = HierarchicalSolver().solve(samples, options, one);
-  const SolveResult b = HierarchicalSolver().solve(samples, options, three);
-  CHECK(same_bits(a.irradiance, b.irradiance));
-  for (int width : {4, 8, 16}) {  // the generic (SSE2) build, AVX2, AVX-512VL (where the CPU has them)
-    CAPTURE(width);
-    options.vector_width = width;
-    const SolveResult c = HierarchicalSolver().solve(samples, options, three);
-    CHECK(same_bits(a.irradiance, c.irradiance));
+  std::vector<Sample> samples = cornell_samples(1500);
+  for (const bool parts : {false, true}) {
+    CAPTURE(parts);
+    if (parts)  // two groups, each with a static and a moving part
+      for (std::size_t i = 0; i < samples.size(); ++i) samples[i].group = (i / 100) % 2, samples[i].moves = (i / 70) % 2;
+    SolveOptions options;
+    options.fixed_iterations = 3;
+    if (parts) options.dependencies = GroupDependencies::uniform(2), options.dependencies.weight[1] = 0.25f;
+    ThreadPool one(1), three(3);
+    const SolveResult a = HierarchicalSolver().solve(samples, options, one);
+    const SolveResult b = HierarchicalSolver().solve(samples, options, three);
+    CHECK(same_bits(a.irradiance, b.irradiance));
+    for (int width : {4, 8, 16}) {  // the generic (SSE2) build, AVX2, AVX-512VL (where the CPU has them)
+      CAPTURE(width);
+      options.vector_width = width;
+      HierarchicalSolver solver;
+      const SolveResult c = solver.solve(samples, options, three);
+      CHECK(solver.tree().parts().size() == (parts ? 4 : 1));
+      CHECK(same_bits(a.irradiance, c.irradiance));
+    }
   }
 }
 

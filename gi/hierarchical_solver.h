@@ -12,11 +12,18 @@
 //  - Receivers are solved in tree order, a packet (gi/hierarchy.h) at a time (neighbouring samples share a
 //    packet and so most of their cut); each packet writes only its own receivers.
 //  - Cuts. Which clusters a packet uses (PacketCut) depends on the geometry only, so a solve
-//    finds every packet's cut once and its iterations only evaluate them; the next solve keeps
-//    them if the samples' frames, areas, groups and emitting flags, the options and the group
-//    dependencies are unchanged (a static scene, frame after frame). Up to kCachedCutSamples
-//    samples (their memory grows like n log n); above, each gather finds its cut again. A cached
-//    cut and a fresh one are the same bits, so caching changes no result.
+//    finds every packet's cut once and its iterations only evaluate them. A cut is the cuts of
+//    the tree's parts (ClusterTree::parts: each group's static and moving samples) one after
+//    another, and the next solve keeps what did not change (slide 22, "skip samples in static
+//    parts"): with the same topology and options, a packet whose receivers kept their frames,
+//    areas, groups and emitting flags keeps its cut into every part whose samples kept theirs
+//    and whose group its receivers depend on as before, and finds the other parts again
+//    (HierarchicalEmitters::refind_cut); any other packet finds its whole cut. Up to
+//    kCachedCutSamples samples (their memory grows like n log n); above, each gather finds its
+//    cut again. A kept cut and a fresh one are the same bits, so keeping changes no result.
+//  - Row scaling. Measured by one gather of the row sums per solve (gi/gather_scaling.h), kept
+//    whole while nothing changed at all, and otherwise summed again only for the parts whose cut
+//    or samples (any field) changed: each packet keeps its row sums per part (PartSums).
 //  - Results are bit-identical for any thread count and on every ISA.
 #pragma once
 

@@ -30,15 +30,18 @@
 //     in magnitude, 1 from 2 sigma on, sigma = sin theta (1 + radius / r); 1 for flat clusters (sigma = 0),
 //     whose members always agree on the side.
 //
-// Groups (gi/group_dependencies.h): the tree holds each group's samples in one subtree, so a
-// receiver weights that whole subtree by its dependency on the group and skips it at weight 0.
+// Groups (gi/group_dependencies.h): the tree holds each group's samples in one subtree, and
+// within it the group's static and moving samples (Sample::moves) in one subtree each, the
+// group's parts (ClusterTree::parts). A receiver enters each part's subtree with its dependency
+// on the part's group, and skips it at weight 0.
 //
 // Receivers are processed in packets, one lane each (16 lanes with AVX-512, else 8), in two
-// phases. find_cut decides the packet's cut level by level from the roots (a node is opened when
-// any lane needs its children) and records it (PacketCut): the clusters used and the leaves
-// opened, with each lane's weights; gather_cut sums a recorded cut with the current radiance.
-// A cut depends on the geometry only, so a solve finds it once and every later iteration only
-// sums it (gi/hierarchical_solver.h).
+// phases. find_cut decides the packet's cut part by part, level by level from each part's root
+// (a node is opened when any lane needs its children), and records it (PacketCut): the clusters
+// used and the leaves opened, with each lane's weights; gather_cut sums a recorded cut with the
+// current radiance. A cut depends on the geometry only, so a solve finds it once and every
+// later iteration only sums it, and a part's share of it depends on that part and the receivers
+// only, so refind_cut finds again only the parts that changed (gi/hierarchical_solver.h).
 // A lane's own weights make its result independent of the other lanes of its packet except for
 // added zeros, so it is the same as a single-receiver traversal, in a packet of 8 or of 16. Every
 // lane's sums run in a fixed order: part by part (ClusterTree::parts), within a part by depth and

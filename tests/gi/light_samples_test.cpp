@@ -29,6 +29,19 @@ float intensity_towards(const std::vector<gi::Sample>& samples, vec3 d, int chan
   return sum;
 }
 
+// A scene of one triangle with the default material, no emission.
+scenes::Scene one_triangle_scene() {
+  scenes::Scene scene;
+  scene.materials.push_back(scenes::Material{});
+  scenes::Primitive p;
+  p.positions = {vec3(0), vec3(1, 0, 0), vec3(0, 1, 0)};
+  p.normals = {vec3(0, 0, 1), vec3(0, 0, 1), vec3(0, 0, 1)};
+  p.tangents = {vec4(1, 0, 0, 1), vec4(1, 0, 0, 1), vec4(1, 0, 0, 1)};
+  p.indices = {0, 1, 2};
+  scene.primitives.push_back(p);
+  return scene;
+}
+
 }  // namespace
 
 TEST_CASE("Light samples: a point light radiates its intensity in every direction") {
@@ -88,14 +101,7 @@ TEST_CASE("Light samples: a directional light gives its illuminance at the scene
 }
 
 TEST_CASE("Light samples: a scene with no emission gets the default light, the Cornell box does not") {
-  scenes::Scene dark;
-  dark.materials.push_back(scenes::Material{});
-  scenes::Primitive p;
-  p.positions = {vec3(0), vec3(1, 0, 0), vec3(0, 1, 0)};
-  p.normals = {vec3(0, 0, 1), vec3(0, 0, 1), vec3(0, 0, 1)};
-  p.tangents = {vec4(1, 0, 0, 1), vec4(1, 0, 0, 1), vec4(1, 0, 0, 1)};
-  p.indices = {0, 1, 2};
-  dark.primitives.push_back(p);
+  scenes::Scene dark = one_triangle_scene();
   CHECK(!gi::scene_has_light(dark));
   dark.materials[0].emission = vec3(0.0f, 0.1f, 0.0f);
   CHECK(gi::scene_has_light(dark));
@@ -104,14 +110,7 @@ TEST_CASE("Light samples: a scene with no emission gets the default light, the C
 
 TEST_CASE("Light samples: move with the scene's bounds, so they are marked moving when a primitive or the light is animated") {
   // (gi::Sample::moves: light samples are sized, a directional light's placed, by the bounds)
-  scenes::Scene scene;
-  scene.materials.push_back(scenes::Material{});
-  scenes::Primitive p;
-  p.positions = {vec3(0), vec3(1, 0, 0), vec3(0, 1, 0)};
-  p.normals = {vec3(0, 0, 1), vec3(0, 0, 1), vec3(0, 0, 1)};
-  p.tangents = {vec4(1, 0, 0, 1), vec4(1, 0, 0, 1), vec4(1, 0, 0, 1)};
-  p.indices = {0, 1, 2};
-  scene.primitives.push_back(p);
+  scenes::Scene scene = one_triangle_scene();
   scenes::Light point;
   point.position = vec3(0.3f, 0.3f, 2.0f);
   auto moves = [&](bool primitive_animated, bool light_animated) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/allocator.h"
 #include "core/thread_pool.h"
 #include "gi/irradiance_error.h"
 #include "scenes/gltf_asset.h"
@@ -113,6 +114,7 @@ void run(const Shot& shot, int frames, std::size_t samples, bool per_frame, pbgi
 }  // namespace
 
 int main(int argc, char** argv) {
+  pbgi::keep_freed_memory();  // as the program does (core/allocator.h)
   int frames = 24;
   std::size_t samples = 4096;
   unsigned threads = 2;

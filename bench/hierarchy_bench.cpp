@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "core/allocator.h"
 #include "core/thread_pool.h"
 #include "gi/hierarchical_solver.h"
 #include "gi/hierarchy.h"
@@ -380,6 +381,7 @@ int profile(pbgi::scenes::Scene scene, int iterations, std::size_t target, bool 
 }
 
 int main(int argc, char** argv) {
+  pbgi::keep_freed_memory();  // as the program does (core/allocator.h)
   bool quick = false;
   std::size_t max_samples = 1000000;
   for (int i = 1; i < argc; ++i) {

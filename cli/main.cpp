@@ -10,6 +10,7 @@
 
 #include "cli/options.h"
 #include "cli/sequence.h"
+#include "core/allocator.h"
 #include "core/error.h"
 #include "core/fp_environment.h"
 #include "core/image_io.h"
@@ -221,6 +222,7 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pbgi::keep_freed_memory();
   try {
     return run(argc, argv);
   } catch (const pbgi::InputError& e) {

@@ -1,6 +1,7 @@
 # pbgi_core: what every module shares. pbgi_image_io: image files through OpenImageIO, for the
 # program and the tests (the renderer itself produces an in-memory Image and needs no OIIO).
 add_library(pbgi_core
+  allocator.cpp
   detmath.cpp
   fp_environment.cpp
   image.cpp

@@ -59,6 +59,22 @@ struct PacketCutUse {
   }
 };
 
+// `to` = `from`, each array at its exact size when first kept; an array that grows later gets an
+// eighth more room, so that a cut whose size changes a little from frame to frame (a moving
+// part found again) is not allocated afresh every frame.
+void keep_cut(const PacketCut& from, PacketCut& to) {
+  auto keep = [](const auto& a, auto& b) {
+    if (b.capacity() != 0 && b.capacity() < a.size()) b.reserve(a.size() + a.size() / 8);
+    b.assign(a.begin(), a.end());
+  };
+  to.lanes = from.lanes;
+  keep(from.clusters, to.clusters);
+  keep(from.cluster_weights, to.cluster_weights);
+  keep(from.leaves, to.leaves);
+  keep(from.leaf_weights, to.leaf_weights);
+  keep(from.part_ends, to.part_ends);
+}
+
 // Gathers (unscaled) for one packet: sums[l] for receiver samples[index(packet.first + l)],
 // whose index lands in receiver_index[l].
 template <class Index>
@@ -88,7 +104,7 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
       break;
     case PacketSumsOf::emitters: emitters.gather_cut_emitting(lanes, *cut, sums); break;
   }
-  if (use.update) *use.update = scratch;
+  if (use.update) keep_cut(scratch, *use.update);
 }
 
 // What a packet's cut depends on in a sample: its frame, area and group, and whether it emits
@@ -109,7 +125,7 @@ bool same_cut_geometry(const Sample& a, const Sample& b) {
 // Leaves the emitters' radiance undefined.
 template <class Index, class Use>
 GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const std::vector<PacketRange>& packets,
-                                     Index index, HierarchicalEmitters& emitters, std::size_t emitter_count,
+                                     Index index, HierarchicalEmitters& emitters,
                                      bool bound_row_sums, ThreadPool& pool, Use use,
                                      const std::vector<PacketCut>* cuts) {
   GatherScaling scaling(receivers.size(), bound_row_sums);
@@ -126,7 +142,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
   // bounded receivers make their own packets.
   const std::vector<std::size_t>& bounded = scaling.collect_bounded();
   if (bounded.empty()) return scaling;
-  emitters.set_radiance(std::vector<SampleIrradiance>(emitter_count));
+  emitters.set_direct_radiance();
   if (const std::vector<PacketCut>* found = cuts) {
     pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
       bool any_bounded = false;
@@ -302,7 +318,7 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
       u.keep_part_sums = std::span<const std::uint8_t>(keep_part_sums_).subspan(p * parts, parts);
       return u;
     };
-    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, n, options.bound_row_sums, pool, use,
+    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, options.bound_row_sums, pool, use,
                                       cut_use.cuts);
     part_sums_valid_ = cut_use.cuts != nullptr;
     scaling_bound_ = options.bound_row_sums;
@@ -341,7 +357,7 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   auto identity = [](std::size_t k) { return k; };
   const std::vector<PacketRange> packets = fixed_packets(n, emitters.packet_size());
   const GatherScaling scaling =
-      measure_gather_scaling(receivers, packets, identity, emitters, samples.size(), options.bound_row_sums, pool,
+      measure_gather_scaling(receivers, packets, identity, emitters, options.bound_row_sums, pool,
                              [](std::size_t) { return PacketCutUse{}; }, nullptr);
   emitters.set_radiance(solved);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {

@@ -110,6 +110,20 @@ void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> curren
   refit_radiance();
 }
 
+void HierarchicalEmitters::set_direct_radiance() {
+  // (What set_radiance computes for R = 0: E + rho * 0 = E and -s * 0 = -0 become plus_zero's +0.)
+  for (std::size_t k = 0; k < members_.size(); ++k) {
+    Member& m = members_[k];
+    const Sample& s = samples_[tree_.order()[k]];
+    const vec3 bp = s.emission + s.reflectance * vec3(0.0f);
+    for (int c = 0; c < 3; ++c) {
+      m.front[c] = plus_zero(m.a * bp[c]);
+      m.back[c] = plus_zero(m.a * (-s.shadow * 0.0f));
+    }
+  }
+  refit_radiance();
+}
+
 // -F_c and K_c bottom-up: leaves sum their members in order, inner nodes add their two children.
 void HierarchicalEmitters::refit_radiance() {
   const std::vector<ClusterNode>& nodes = tree_.nodes();

@@ -133,6 +133,8 @@ class HierarchicalEmitters {
   void set_unit_radiance();
   // B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples).
   void set_radiance(std::span<const SampleIrradiance> current);
+  // set_radiance of R = 0 (the same bits): B+ = E, B- = 0, the direct light.
+  void set_direct_radiance();
 
   // Receivers per packet: 16 when the AVX-512 build runs, else 8. A receiver's result does not
   // depend on it (nor on which receivers share its packet).

@@ -346,8 +346,10 @@ int profile(pbgi::scenes::Scene scene, int iterations, std::size_t target, bool 
     const double start = now_seconds();
     for (int i = 0; i < iterations; ++i)
       solver.solve(i % 2 ? sampled.samples : shifted, one, pool, {}, result.irradiance);
-    std::printf("%zu samples, %d frames in which %s moved: %.2f ms each on one thread\n", sampled.samples.size(),
-                iterations, block ? "the tall block" : "every sample", 1e3 * (now_seconds() - start) / iterations);
+    std::printf("%zu samples, %d frames in which %s moved: %.2f ms each on one thread (cuts then %.0f B per sample)\n",
+                sampled.samples.size(), iterations, block ? "the tall block" : "every sample",
+                1e3 * (now_seconds() - start) / iterations,
+                static_cast<double>(solver.cut_memory_bytes()) / static_cast<double>(sampled.samples.size()));
     return 0;
   }
   if (find) {

@@ -43,8 +43,8 @@ std::vector<PacketRange> leaf_packets(const ClusterTree& tree, std::size_t size)
 enum class PacketSumsOf { radiance, row_sums, emitters };
 
 // How a packet's gather gets its cut: summed as it is (`kept`); found, summed and kept in
-// `update` (with `changed_parts`, only those parts found again, the others copied from what
-// `update` held); or, with neither, found, summed and not kept.
+// `update` (with `changed_parts`, only those parts found again in place, the others kept from
+// what `update` held); or, with neither, found, summed and not kept.
 struct PacketCutUse {
   const PacketCut* kept = nullptr;
   PacketCut* update = nullptr;
@@ -91,10 +91,13 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
   const std::span<const Sample> lanes(receivers, packet.count);
   thread_local PacketCut scratch;
   const PacketCut* cut = use.kept;
-  if (!cut) {
-    // Found in a reused buffer, then kept (no growth slack in the cache while the sizes hold)
-    if (use.update && !use.changed_parts.empty()) emitters.refind_cut(lanes, *use.update, use.changed_parts, scratch);
-    else emitters.find_cut(lanes, scratch);
+  const bool in_place = use.update && !use.changed_parts.empty();
+  if (in_place) {
+    emitters.refind_cut(lanes, use.changed_parts, *use.update);
+    cut = use.update;
+  } else if (!cut) {
+    // A whole cut is found in a reused buffer, then kept (keep_cut)
+    emitters.find_cut(lanes, scratch);
     cut = &scratch;
   }
   switch (of) {
@@ -104,7 +107,7 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
       break;
     case PacketSumsOf::emitters: emitters.gather_cut_emitting(lanes, *cut, sums); break;
   }
-  if (use.update) keep_cut(scratch, *use.update);
+  if (use.update && !in_place) keep_cut(scratch, *use.update);
 }
 
 // What a packet's cut depends on in a sample: its frame, area and group, and whether it emits

@@ -144,11 +144,11 @@ class HierarchicalEmitters {
   // The two phases of a gather: the packet's cut, then its sums with the current radiance (the
   // receivers must be those of the cut).
   void find_cut(std::span<const Sample> receivers, PacketCut& cut) const;
-  // find_cut, with the entries of every part p whose changed[p] is 0 copied from `last`, the
-  // cut of the same receivers on this tree's topology when those parts' samples and the
-  // receivers' dependencies on them were what they are now: the same bits as find_cut.
-  void refind_cut(std::span<const Sample> receivers, const PacketCut& last, std::span<const std::uint8_t> changed,
-                  PacketCut& cut) const;
+  // find_cut in place for the parts p with changed[p] = 1 (every part if `changed` is empty),
+  // keeping the others' entries: `cut` must be these receivers' cut on this tree's topology,
+  // found when the kept parts' samples and the receivers' dependencies on them were what they
+  // are now. The same bits as find_cut.
+  void refind_cut(std::span<const Sample> receivers, std::span<const std::uint8_t> changed, PacketCut& cut) const;
   void gather_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
   // gather_cut over the cut's entries whose members include an emitter (Sample::emission != 0)
   // only: the same bits as gather_cut while only emitters radiate (set_radiance of R = 0: the

@@ -6,6 +6,7 @@
 // every ISA; and a lane's weights depend on its own receiver only, the other lanes of its packet
 // adding exact zeros to its sums, so its result is the same in a packet of 8 or of 16. Members
 // and clusters are broadcast to all lanes.
+#include <algorithm>
 #include <cmath>
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -181,41 +182,54 @@ void HierarchicalEmitters::find_part_cut(std::span<const Sample> receivers, std:
 }
 
 void HierarchicalEmitters::find_cut(std::span<const Sample> receivers, PacketCut& cut) const {
-  refind_cut(receivers, cut, {}, cut);
+  refind_cut(receivers, {}, cut);
 }
 
-void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, const PacketCut& last,
-                                      std::span<const std::uint8_t> changed, PacketCut& cut) const {
+void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, std::span<const std::uint8_t> changed,
+                                      PacketCut& cut) const {
   PBGI_ASSERT(receivers.size() <= packet_size());
   const std::size_t parts = tree_.parts().size();
-  const bool keep_any = !changed.empty();
-  PBGI_ASSERT(!keep_any || (changed.size() == parts && last.part_ends.size() == parts && &last != &cut &&
-                            last.lanes == packet_size()));
+  const bool all = changed.empty();
+  PBGI_ASSERT(all || (changed.size() == parts && cut.part_ends.size() == parts && cut.lanes == packet_size()));
   std::size_t counts[3] = {0, 0, 0};
   std::size_t* counters = counting_ ? counts : nullptr;
+  // In place: the parts before the first changed one stay where they are; the kept parts after
+  // it are set aside (the only copy, and none when the changed parts are the last ones, as a
+  // group's moving part follows its static part), then every part from it on is found again or
+  // put back, in order.
+  const std::size_t first = all ? 0 : static_cast<std::size_t>(std::find(changed.begin(), changed.end(), 1) - changed.begin());
+  if (first == parts) return;
+  const PacketCut::Ends start = first == 0 ? PacketCut::Ends{0, 0, 0, 0} : cut.part_ends[first - 1];
+  thread_local PacketCut aside;
+  thread_local std::vector<PacketCut::Ends> old_ends;
+  if (!all && std::find(changed.begin() + first, changed.end(), 0) != changed.end()) {
+    aside.clusters.assign(cut.clusters.begin() + start.clusters, cut.clusters.end());
+    aside.cluster_weights.assign(cut.cluster_weights.begin() + start.cluster_weights, cut.cluster_weights.end());
+    aside.leaves.assign(cut.leaves.begin() + start.leaves, cut.leaves.end());
+    aside.leaf_weights.assign(cut.leaf_weights.begin() + start.leaf_weights, cut.leaf_weights.end());
+    old_ends = cut.part_ends;
+  }
   cut.lanes = static_cast<std::uint32_t>(packet_size());
-  cut.clusters.clear();
-  cut.cluster_weights.clear();
-  cut.leaves.clear();
-  cut.leaf_weights.clear();
+  cut.clusters.resize(start.clusters);
+  cut.cluster_weights.resize(start.cluster_weights);
+  cut.leaves.resize(start.leaves);
+  cut.leaf_weights.resize(start.leaf_weights);
   cut.part_ends.resize(parts);
-  // Each of the four arrays holds part after part: a found part appends to each, a kept one is
-  // copied into each
-  PacketCut::Ends begin{0, 0, 0, 0};
-  for (std::size_t p = 0; p < parts; ++p) {
-    if (keep_any && !changed[p]) {
-      const PacketCut::Ends& end = last.part_ends[p];
-      auto copy = [](const auto& from, std::uint32_t first, std::uint32_t last_end, auto& to) {
-        to.insert(to.end(), from.begin() + first, from.begin() + last_end);
-      };
-      copy(last.clusters, begin.clusters, end.clusters, cut.clusters);
-      copy(last.cluster_weights, begin.cluster_weights, end.cluster_weights, cut.cluster_weights);
-      copy(last.leaves, begin.leaves, end.leaves, cut.leaves);
-      copy(last.leaf_weights, begin.leaf_weights, end.leaf_weights, cut.leaf_weights);
-    } else {
+  for (std::size_t p = first; p < parts; ++p) {
+    if (all || changed[p]) {
       find_part_cut(receivers, p, cut, counters);
+    } else {
+      // Part p's entries in `aside`: from the end of part p - 1 to its own end, less `start`
+      auto put_back = [](const auto& from, std::uint32_t offset, std::uint32_t begin, std::uint32_t end, auto& to) {
+        to.insert(to.end(), from.begin() + (begin - offset), from.begin() + (end - offset));
+      };
+      const PacketCut::Ends& b = old_ends[p - 1];
+      const PacketCut::Ends& e = old_ends[p];
+      put_back(aside.clusters, start.clusters, b.clusters, e.clusters, cut.clusters);
+      put_back(aside.cluster_weights, start.cluster_weights, b.cluster_weights, e.cluster_weights, cut.cluster_weights);
+      put_back(aside.leaves, start.leaves, b.leaves, e.leaves, cut.leaves);
+      put_back(aside.leaf_weights, start.leaf_weights, b.leaf_weights, e.leaf_weights, cut.leaf_weights);
     }
-    if (keep_any) begin = last.part_ends[p];
     cut.part_ends[p] = {static_cast<std::uint32_t>(cut.clusters.size()),
                         static_cast<std::uint32_t>(cut.cluster_weights.size()),
                         static_cast<std::uint32_t>(cut.leaves.size()),

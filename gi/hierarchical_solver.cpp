@@ -219,12 +219,13 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
     auto weight = [](const GroupDependencies& d, std::uint32_t r, std::uint32_t e) {
       return d.all_ones() || r >= d.groups || e >= d.groups ? 1.0f : d(r, e);
     };
+    // A cut depends on whether a receiver's group sees an emitter's group at all (weight > 0),
+    // not on the weight, which scales the part's sums (HierarchicalEmitters::evaluate_cut)
     std::vector<std::uint8_t> dependency_changed(groups * groups);
     for (std::uint32_t r = 0; r < groups; ++r)
-      for (std::uint32_t e = 0; e < groups; ++e) {
-        const float before = weight(cut_dependencies_, r, e), now = weight(options.dependencies, r, e);
-        dependency_changed[r * groups + e] = std::memcmp(&before, &now, sizeof(float)) != 0;
-      }
+      for (std::uint32_t e = 0; e < groups; ++e)
+        dependency_changed[r * groups + e] =
+            (weight(cut_dependencies_, r, e) > 0.0f) != (weight(options.dependencies, r, e) > 0.0f);
     for (std::size_t p = 0; p < packets; ++p) {
       const PacketRange& range = ranges[p];
       if (std::any_of(moved.begin() + range.first, moved.begin() + range.first + range.count,
@@ -248,10 +249,14 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
                                                                             : last_cut_counts_.partly_found);
   const bool all_kept = last_cut_counts_.kept == packets;
   ++(all_kept ? cut_reuses_ : cut_finds_);
+  const bool same_dependencies =
+      comparable && cut_dependencies_.weight.size() == options.dependencies.weight.size() &&
+      std::memcmp(cut_dependencies_.weight.data(), options.dependencies.weight.data(),
+                  options.dependencies.weight.size() * sizeof(float)) == 0;
   cut_options_ = h;
   cut_dependencies_ = options.dependencies;
   cut_builds_ = builds_;
-  return {&cuts_, refresh_, changed_parts_, parts.size(), all_kept};
+  return {&cuts_, refresh_, changed_parts_, parts.size(), all_kept, same_dependencies};
 }
 
 std::size_t HierarchicalSolver::cut_memory_bytes() const {
@@ -291,7 +296,8 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   const CutUse cut_use = prepare_cuts(samples, options, packets.size(), emitters.packet_size(), packets);
   // The row scaling depends on the samples (all of their fields) and the cuts: kept with them
   static_assert(sizeof(Sample) == 22 * sizeof(float), "Sample has no padding: memcmp compares its fields");
-  const bool keep_scaling = cut_use.all_kept && scaling_ && scaling_bound_ == options.bound_row_sums &&
+  const bool keep_scaling = cut_use.all_kept && cut_use.same_dependencies && scaling_ &&
+                            scaling_bound_ == options.bound_row_sums &&
                             std::memcmp(cut_samples_.data(), samples.data(), n * sizeof(Sample)) == 0;
   if (keep_scaling) {
     ++scaling_reuses_;

@@ -88,8 +88,8 @@ class HierarchicalSolver {
   // The cuts of the solve's packets (cuts_, one per packet), brought up to date by the solve's
   // first gather: a packet whose receivers and whose parts (ClusterTree::parts) did not change
   // keeps its cut; one whose receivers did not change finds again only the parts that did
-  // (their samples, or the receivers' dependencies on their group); any other finds its whole
-  // cut. `cuts` is null above kCachedCutSamples samples (each gather then finds its own).
+  // (their samples, or whether the receivers depend on their group at all); any other finds
+  // its whole cut. `cuts` is null above kCachedCutSamples samples (each gather then finds its own).
   enum class Refresh : std::uint8_t { keep, find_changed_parts, find_all };
   struct CutUse {
     std::vector<PacketCut>* cuts = nullptr;
@@ -97,6 +97,7 @@ class HierarchicalSolver {
     std::span<const std::uint8_t> changed;    // per packet and part: changed[packet * parts + part]
     std::size_t parts = 0;
     bool all_kept = false;
+    bool same_dependencies = false;  // bit for bit: the row scaling depends on the weights
   };
   CutUse prepare_cuts(std::span<const Sample> samples, const SolveOptions& options, std::size_t packets,
                       std::size_t lanes, std::span<const PacketRange> packet_ranges);

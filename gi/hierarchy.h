@@ -32,8 +32,10 @@
 //
 // Groups (gi/group_dependencies.h): the tree holds each group's samples in one subtree, and
 // within it the group's static and moving samples (Sample::moves) in one subtree each, the
-// group's parts (ClusterTree::parts). A receiver enters each part's subtree with its dependency
-// on the part's group, and skips it at weight 0.
+// group's parts (ClusterTree::parts). A receiver enters each part's subtree with weight 1 if it
+// depends on the part's group at all and skips it at weight 0; its sums over the part are then
+// scaled by the dependency, so that a weight that changes (an animated dependency) leaves the
+// cut as it was.
 //
 // Receivers are processed in packets, one lane each (16 lanes with AVX-512, else 8), in two
 // phases. find_cut decides the packet's cut part by part, level by level from each part's root

@@ -114,8 +114,9 @@ void find_cut_generic(const Tables& tables, bool use_clusters, std::uint32_t roo
 }
 template <bool kEmittingOnly, int kChannels, class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
-                          PartSums* part_sums, const std::uint8_t* keep, PacketSums& out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, out);
+                          const float* part_weight, PartSums* part_sums, const std::uint8_t* keep, PacketSums& out) {
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight, part_sums,
+                                                                    keep, out);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -127,9 +128,10 @@ template <class Tables>
 }
 template <bool kEmittingOnly, int kChannels, class Tables>
 [[gnu::target("avx2")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
-                                               const PacketCut& cut, PartSums* part_sums, const std::uint8_t* keep,
-                                               PacketSums& out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, out);
+                                               const PacketCut& cut, const float* part_weight, PartSums* part_sums,
+                                               const std::uint8_t* keep, PacketSums& out) {
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight, part_sums,
+                                                                    keep, out);
 }
 template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
@@ -140,9 +142,11 @@ template <class Tables>
 }
 template <bool kEmittingOnly, int kChannels, class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
-                                                             const PacketCut& cut, PartSums* part_sums,
-                                                             const std::uint8_t* keep, PacketSums& out) {
-  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, out);
+                                                             const PacketCut& cut, const float* part_weight,
+                                                             PartSums* part_sums, const std::uint8_t* keep,
+                                                             PacketSums& out) {
+  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight,
+                                                                         part_sums, keep, out);
 }
 #endif
 
@@ -163,11 +167,13 @@ HierarchicalEmitters::Build HierarchicalEmitters::pick_build(int vector_width) {
 
 void HierarchicalEmitters::find_part_cut(std::span<const Sample> receivers, std::size_t p, PacketCut& cut,
                                          std::size_t* counters) const {
-  // Each lane's dependency on the part's group (0 for empty lanes)
+  // Each lane enters the part with weight 1 if it depends on the part's group at all, else 0
+  // (and empty lanes 0): the cut depends on which groups a receiver sees, not on how much;
+  // the sums scale each part by its weight (evaluate_cut)
   const ClusterTree::Part& part = tree_.parts()[p];
   float root_weight[kPacketSize];
   for (std::size_t l = 0; l < kPacketSize; ++l)
-    root_weight[l] = l < receivers.size() ? dependencies_(receivers[l].group, part.group) : 0.0f;
+    root_weight[l] = l < receivers.size() && dependencies_(receivers[l].group, part.group) > 0.0f ? 1.0f : 0.0f;
   const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
                                                                            members_.data(), node_radiance_.data()};
   const bool use_clusters = error_ > 0.0f;
@@ -247,17 +253,24 @@ void HierarchicalEmitters::evaluate_cut(std::span<const Sample> receivers, const
                                         SampleIrradiance* out, PartSums* part_sums, const std::uint8_t* keep) const {
   PBGI_ASSERT(receivers.size() <= packet_size() && cut.lanes == packet_size());
   PBGI_ASSERT(!part_sums || kChannels <= 2);  // (PartSums holds two channels)
+  PBGI_ASSERT(cut.part_ends.size() == tree_.parts().size());
+  // Each part's lane weights: the receivers' dependencies on its group (0 in empty lanes)
+  thread_local std::vector<float> part_weight;
+  part_weight.assign(tree_.parts().size() * kPacketSize, 0.0f);
+  for (std::size_t p = 0; p < tree_.parts().size(); ++p)
+    for (std::size_t l = 0; l < receivers.size(); ++l)
+      part_weight[p * kPacketSize + l] = dependencies_(receivers[l].group, tree_.parts()[p].group);
   PacketSums sums;
   const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
                                                                            members_.data(), node_radiance_.data()};
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
-    evaluate_cut_avx512<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, sums);
+    evaluate_cut_avx512<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight.data(), part_sums, keep, sums);
   else if (build_ == Build::avx2)
-    evaluate_cut_avx2<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, sums);
+    evaluate_cut_avx2<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight.data(), part_sums, keep, sums);
   else
 #endif
-    evaluate_cut_generic<kEmittingOnly, kChannels>(tables, receivers, cut, part_sums, keep, sums);
+    evaluate_cut_generic<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight.data(), part_sums, keep, sums);
   to_basis(sums, receivers.size(), out);
 }
 

@@ -290,16 +290,18 @@ struct PBGI_PACKET_TRAVERSAL {
   }
 
   // Phase 2: the cut's sums, part by part (each part's clusters, then its leaves' members, in
-  // the cut's order, the two added), the parts' sums added in part order; in the first
-  // kChannels colour channels; with kEmittingOnly, of the entries whose members include an
-  // emitter only (the others add exact zeros to the direct light). With `part_sums`
-  // (PartSums, one per part), a part p with keep[p] = 1 takes its stored sums instead of
-  // summing its entries again, and every other part stores what it summed.
+  // the cut's order, the two added), each part's sums times its lane weights
+  // part_weight[p * kPacketSize + l] (the receivers' dependencies on its group), the parts
+  // added in part order; in the first kChannels colour channels; with kEmittingOnly, of the
+  // entries whose members include an emitter only (the others add exact zeros to the direct
+  // light). With `part_sums` (PartSums, one per part), a part p with keep[p] = 1 takes its
+  // stored sums instead of summing its entries again, and every other part stores what it
+  // summed (before the weights).
   template <bool kEmittingOnly, int kChannels, class Visit, class Shape, class Member, class Radiance>
   [[gnu::always_inline]] static void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                          std::span<const Sample> receivers, const PacketCut& cut,
-                                                         PartSums* part_sums, const std::uint8_t* keep,
-                                                         PacketSums& out) {
+                                                         const float* part_weight, PartSums* part_sums,
+                                                         const std::uint8_t* keep, PacketSums& out) {
     const Lanes lanes = load_lanes(receivers);
     V unit = {};
     for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;
@@ -346,10 +348,12 @@ struct PBGI_PACKET_TRAVERSAL {
               part_sums[p].v[c][0][l] = px[c][l], part_sums[p].v[c][1][l] = py[c][l], part_sums[p].v[c][2][l] = pz[c][l];
         }
       }
+      V weight;
+      for (int l = 0; l < N; ++l) weight[l] = part_weight[p * kPacketSize + l];
       for (int c = 0; c < kChannels; ++c) {
-        gx[c] = p == 0 ? px[c] : gx[c] + px[c];
-        gy[c] = p == 0 ? py[c] : gy[c] + py[c];
-        gz[c] = p == 0 ? pz[c] : gz[c] + pz[c];
+        gx[c] = p == 0 ? px[c] * weight : gx[c] + px[c] * weight;
+        gy[c] = p == 0 ? py[c] * weight : gy[c] + py[c] * weight;
+        gz[c] = p == 0 ? pz[c] * weight : gz[c] + pz[c] * weight;
       }
       begin = end;
     }

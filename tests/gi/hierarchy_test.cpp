@@ -175,7 +175,8 @@ TEST_CASE("Hierarchy: packet cuts are kept while the geometry stays, and change 
   CHECK(solver.scaling_reuses() == 1);
   CHECK(same_bits(again.irradiance, reused.irradiance));
 
-  // A sample moves, or the dependencies change: found again
+  // A sample moves: found again. A dependency's weight changes: kept (the weight scales the
+  // sums, not the cut), the row scaling measured again; it falls to 0: found again
   samples[17].position.x += 1e-3f;
   const SolveResult moved = solver.solve(samples, options, pool);
   CHECK(solver.cut_finds() == 2);
@@ -183,8 +184,14 @@ TEST_CASE("Hierarchy: packet cuts are kept while the geometry stays, and change 
   options.dependencies = GroupDependencies::uniform(1);
   options.dependencies.weight[0] = 0.5f;
   const SolveResult half = solver.solve(samples, options, pool);
-  CHECK(solver.cut_finds() == 3);
+  CHECK(solver.cut_finds() == 2);
+  CHECK(solver.cut_reuses() == 3);
+  CHECK(solver.scaling_reuses() == 1);
   CHECK(same_bits(half.irradiance, HierarchicalSolver().solve(samples, options, pool).irradiance));
+  options.dependencies.weight[0] = 0.0f;
+  const SolveResult none = solver.solve(samples, options, pool);
+  CHECK(solver.cut_finds() == 3);
+  CHECK(same_bits(none.irradiance, HierarchicalSolver().solve(samples, options, pool).irradiance));
   options.hierarchy.error = 0.3f;
   solver.solve(samples, options, pool);
   CHECK(solver.cut_finds() == 4);
@@ -226,15 +233,19 @@ TEST_CASE("Hierarchy: when one part moves, the cuts into the others are kept, wi
   CHECK(slid.found < slid.partly_found);
   CHECK(slid.kept == 0);  // every receiver sees the block (cluster or members)
   // Two groups (the block in group 1): the static room's dependency on the block changes while
-  // nothing moves; only the room's packets find their cuts into the block again
+  // nothing moves. To 0.5: every cut kept (the weight scales the part's sums); to 0: only the
+  // room's packets find their cuts into the block again (now empty)
   for (Sample& s : samples) s.group = s.moves;
   options.dependencies = GroupDependencies::uniform(2);
   solve_both("groups given");
   options.dependencies.weight[0 * 2 + 1] = 0.5f;  // receivers of group 0 on emitters of group 1
   const HierarchicalSolver::CutCounts dimmed = solve_both("a dependency changed");
-  CHECK(dimmed.partly_found > 0);
-  CHECK(dimmed.kept > 0);  // the block's receivers
-  CHECK(dimmed.found == 0);
+  CHECK(dimmed.partly_found + dimmed.found == 0);
+  options.dependencies.weight[0 * 2 + 1] = 0.0f;
+  const HierarchicalSolver::CutCounts cut_off = solve_both("a dependency fell to 0");
+  CHECK(cut_off.partly_found > 0);
+  CHECK(cut_off.kept > 0);  // the block's receivers
+  CHECK(cut_off.found == 0);
   // Nothing changed: every cut kept
   const HierarchicalSolver::CutCounts same = solve_both("nothing changed");
   CHECK(same.kept > 0);

@@ -204,7 +204,8 @@ void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, std::sp
   // group's moving part follows its static part), then every part from it on is found again or
   // put back, in order.
   const std::size_t first = all ? 0 : static_cast<std::size_t>(std::find(changed.begin(), changed.end(), 1) - changed.begin());
-  if (first == parts) return;
+  cut.lanes = static_cast<std::uint32_t>(packet_size());
+  if (first == parts && !all) return;  // (with no parts at all, the empty cut below)
   const PacketCut::Ends start = first == 0 ? PacketCut::Ends{0, 0, 0, 0} : cut.part_ends[first - 1];
   thread_local PacketCut aside;
   thread_local std::vector<PacketCut::Ends> old_ends;

@@ -9,7 +9,6 @@ namespace pbgi::gi {
 namespace {
 
 constexpr int kMortonBits = 30;  // 10 per axis
-constexpr std::uint32_t kMixedGroup = 0xffffffffu;
 
 // Spreads the low 10 bits of x so that bit i lands at bit 3i.
 std::uint32_t spread_bits(std::uint32_t x) {
@@ -58,7 +57,6 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   order_.clear();
   nodes_.clear();
   parts_.clear();
-  group_root_.assign(groups, kNoChild);
   if (n == 0) return;
 
   // Sort keys: (group, moves, emissive, normal bin, Morton code of the position in the bounding box)
@@ -92,12 +90,6 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   build_range(0, static_cast<std::uint32_t>(n), false);
   sorted_key_ = {};
 
-  // Each group's subtree: the highest node all of whose members are in that group
-  for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
-    const ClusterNode& node = nodes_[i];
-    if (node.group == kMixedGroup) continue;
-    if (group_root_[node.group] == kNoChild) group_root_[node.group] = i;  // pre-order: first is highest
-  }
   refit(samples);
 }
 
@@ -112,7 +104,6 @@ std::uint32_t ClusterTree::build_range(std::uint32_t first, std::uint32_t last, 
     ClusterNode& node = nodes_[index];
     node.first = first;
     node.count = last - first;
-    node.group = group_of_key(first_key) == group_of_key(last_key) ? group_of_key(first_key) : kMixedGroup;
     node.emissive = ((first_key | last_key) >> (kMortonBits + 3)) & 1;
   }
   const bool one_segment = segment_of(first_key) == segment_of(last_key);
@@ -241,7 +232,7 @@ void ClusterTree::refit(std::span<const Sample> samples) {
 
 std::size_t ClusterTree::memory_bytes() const {
   return order_.capacity() * sizeof(std::uint32_t) + nodes_.capacity() * sizeof(ClusterNode) +
-         group_root_.capacity() * sizeof(std::uint32_t) + parts_.capacity() * sizeof(Part);
+         parts_.capacity() * sizeof(Part);
 }
 
 }  // namespace pbgi::gi

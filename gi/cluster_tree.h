@@ -16,11 +16,11 @@
 //    its first and last keys differ (an octree cell boundary, which keeps nodes compact: fixed
 //    runs of 8 would let a leaf straddle a jump of the Morton curve), or in the middle if all
 //    its keys are equal. An inner node has exactly two children. Nodes are stored parents first (pre-order), so a reverse
-//    loop visits children before parents. Every group's samples form one subtree
-//    (group_root), so a receiver can weight or skip a whole group (gi/group_dependencies.h).
-//    Within a group, its static samples and its moving ones (Sample::moves) form one subtree
-//    each, the group's *parts* (parts()), so that a receiver's cut into a part that did not
-//    change can be kept while another part moves (gi/hierarchical_solver.h).
+//    loop visits children before parents. Every group's samples form one subtree, and within
+//    it its static samples and its moving ones (Sample::moves) one subtree each, the group's
+//    *parts* (parts()): a receiver weights or skips a whole group (gi/group_dependencies.h)
+//    part by part, and its cut into a part that did not change can be kept while another part
+//    moves (gi/hierarchical_solver.h).
 //  - Topology vs geometry. build() fixes the order and the topology; refit() recomputes every
 //    node's geometry from the samples' current positions, normals and areas, keeping the
 //    topology. Animated scenes build once and refit every frame: the same clusters stand for the
@@ -60,7 +60,6 @@ struct ClusterNode {
   std::uint32_t first = 0;     // members: order[first .. first + count)
   std::uint32_t count = 0;
   std::uint32_t child[2] = {kNoChild, kNoChild};  // both kNoChild for a leaf
-  std::uint32_t group = 0;
   bool emissive = false;       // some member emits (Sample::emission > 0 in a channel)
 
   bool leaf() const { return child[0] == kNoChild; }
@@ -80,8 +79,6 @@ class ClusterTree {
   // order()[k] is the index of the k-th sample of the sorted order.
   const std::vector<std::uint32_t>& order() const { return order_; }
   const std::vector<ClusterNode>& nodes() const { return nodes_; }
-  // The node whose subtree holds exactly the samples of group g, or kNoChild if g is empty.
-  const std::vector<std::uint32_t>& group_root() const { return group_root_; }
   // The parts (a group's static or moving samples, by Sample::moves), in the order of their
   // groups, static first: the subtree of each and the run of sorted positions it holds.
   struct Part {
@@ -98,7 +95,6 @@ class ClusterTree {
   std::vector<std::uint32_t> order_;
   std::vector<std::uint64_t> sorted_key_;  // during build(): the sort key of each sorted position
   std::vector<ClusterNode> nodes_;
-  std::vector<std::uint32_t> group_root_;
   std::vector<Part> parts_;
 };
 

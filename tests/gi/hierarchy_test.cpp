@@ -304,7 +304,7 @@ TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row su
   CHECK(differs_with_bounce == packets);
 }
 
-TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that hold, one subtree per group and part") {
+TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that hold, one subtree per part, a group's parts side by side") {
   std::vector<Sample> samples = cornell_samples(2000);
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i].group = (i * 7 / samples.size()) % 3;
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i].moves = i % 2;
@@ -338,16 +338,10 @@ TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that ho
       }
     }
     CHECK(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
-    for (std::uint32_t g = 0; g < 3; ++g) {
-      const ClusterNode& root = t.nodes()[t.group_root()[g]];
-      std::size_t in_group = 0;
-      for (const Sample& s : samples) in_group += s.group == g;
-      CHECK(root.count == in_group);
-      for (std::uint32_t k = root.first; k < root.first + root.count; ++k) CHECK(samples[t.order()[k]].group == g);
-    }
     // Every group has static and moving samples here: two parts each, static first, each the
-    // subtree of exactly its samples
+    // subtree of exactly its samples, a group's two side by side (so the group is one run)
     REQUIRE(t.parts().size() == 6);
+    for (std::size_t q = 1; q < 6; ++q) CHECK(t.parts()[q].first == t.parts()[q - 1].first + t.parts()[q - 1].count);
     for (std::size_t q = 0; q < 6; ++q) {
       const ClusterTree::Part& part = t.parts()[q];
       const ClusterNode& root = t.nodes()[part.root];

@@ -34,7 +34,10 @@ class GatherScaling {
  public:
   // bound_row_sums: SolveOptions::bound_row_sums (false: the net form-factor scaling only).
   GatherScaling(std::size_t receivers, bool bound_row_sums)
-      : bound_row_sums_(bound_row_sums), scale_(receivers, 1.0f), bounce_(receivers, 1.0f), slot_(receivers, kUnbounded) {}
+      : bound_row_sums_(bound_row_sums),
+        scale_(receivers, 1.0f),
+        bounce_(receivers, 1.0f),
+        direct_offset_(bound_row_sums ? receivers : 0) {}
 
   // Receiver i's row sums from its gather of row_sum_radiance(); one writer per i.
   void measure(std::size_t i, const SampleIrradiance& row_sums) {
@@ -45,52 +48,47 @@ class GatherScaling {
     bounce_[i] = bounded ? kRowSumBound / sums.y : scale_[i];
   }
 
-  // After every measure(): lists the receivers whose bounce the bound scales, in increasing
-  // order. Each needs set_direct() before apply().
+  // After measure(i): whether the bound scales receiver i's bounce. Each such receiver needs
+  // set_direct() before apply().
+  bool bounded(std::size_t i) const { return bounce_[i] != scale_[i]; }
+  // After every measure(): the bounded receivers in increasing order.
   const std::vector<std::size_t>& collect_bounded() {
     bounded_.clear();
     for (std::size_t i = 0; i < scale_.size(); ++i)
-      if (bounce_[i] != scale_[i]) {
-        slot_[i] = static_cast<std::uint32_t>(bounded_.size());
-        bounded_.push_back(i);
-      }
-    direct_offset_.assign(bounded_.size(), SampleIrradiance{});
+      if (bounded(i)) bounded_.push_back(i);
     return bounded_;
   }
+  std::size_t bounded_count() const {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < scale_.size(); ++i) count += bounded(i);
+    return count;
+  }
 
-  std::size_t bounded_count() const { return bounded_.size(); }
-  // Receiver i's k in collect_bounded(), or kUnbounded
-  std::uint32_t bounded_slot(std::size_t i) const { return slot_[i]; }
-
-  // The direct light of receiver collect_bounded()[k]: its gather with B+ = E, B- = 0. One writer per k.
-  void set_direct(std::size_t k, const SampleIrradiance& direct) {
-    const std::size_t i = bounded_[k];
+  // The direct light of bounded receiver i: its gather with B+ = E, B- = 0. One writer per i.
+  void set_direct(std::size_t i, const SampleIrradiance& direct) {
     const float keep = scale_[i] - bounce_[i];
-    for (int d = 0; d < 3; ++d) direct_offset_[k].ir[d] = keep * direct.ir[d];
+    for (int d = 0; d < 3; ++d) direct_offset_[i].ir[d] = keep * direct.ir[d];
   }
 
   // Receiver i's gather G as it enters the iteration: scale_i G where the bound does not apply
   // (the bits of the solve before the bound existed), else with D its direct light
   //     scale_i D + bounce_i (G - D) = bounce_i G + (scale_i - bounce_i) D.
   void apply(std::size_t i, SampleIrradiance& gathered) const {
-    if (slot_[i] == kUnbounded) {
+    if (!bounded(i)) {
       if (scale_[i] != 1.0f)
         for (int d = 0; d < 3; ++d) gathered.ir[d] *= scale_[i];
       return;
     }
-    const SampleIrradiance& offset = direct_offset_[slot_[i]];
+    const SampleIrradiance& offset = direct_offset_[i];
     for (int d = 0; d < 3; ++d) gathered.ir[d] = bounce_[i] * gathered.ir[d] + offset.ir[d];
   }
-
- static constexpr std::uint32_t kUnbounded = ~std::uint32_t{0};
 
  private:
   bool bound_row_sums_;
   std::vector<float> scale_;   // 1 / max(1, N_i): the whole gather
   std::vector<float> bounce_;  // what multiplies the bounce: scale_i, or kRowSumBound / A_i
-  std::vector<std::uint32_t> slot_;  // index into bounded_, or kUnbounded
+  std::vector<SampleIrradiance> direct_offset_;  // (scale_i - bounce_i) D_i, set for bounded receivers
   std::vector<std::size_t> bounded_;
-  std::vector<SampleIrradiance> direct_offset_;  // (scale_i - bounce_i) D_i per bounded receiver
 };
 
 }  // namespace pbgi::gi

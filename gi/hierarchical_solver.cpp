@@ -123,45 +123,28 @@ bool same_cut_geometry(const Sample& a, const Sample& b) {
 }
 
 // Net form-factor sums and absolute row sums per receiver, and the direct light of the receivers
-// whose bounce the bound scales (gi/gather_scaling.h), through the tree: with the packets' cuts
-// `use(p)` (PacketCutUse; after it, `cuts` holds every packet's cut if not null).
-// Leaves the emitters' radiance undefined.
-template <class Index, class Use>
+// whose bounce the bound scales (gi/gather_scaling.h), through the tree, each packet finding its
+// cut for each of the two gathers: for gathers without kept cuts (a solve with kept cuts measures
+// its scaling in its first iteration instead, HierarchicalSolver::solve). The bounded receivers'
+// direct light is gathered in packets of their own. Leaves the emitters' row-sum and direct
+// radiance set.
+template <class Index>
 GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const std::vector<PacketRange>& packets,
-                                     Index index, HierarchicalEmitters& emitters,
-                                     bool bound_row_sums, ThreadPool& pool, Use use,
-                                     const std::vector<PacketCut>* cuts) {
+                                     Index index, HierarchicalEmitters& emitters, bool bound_row_sums,
+                                     ThreadPool& pool) {
   GatherScaling scaling(receivers.size(), bound_row_sums);
   emitters.set_unit_radiance();
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance sums[kPacketSize];
     std::size_t packet_index[kPacketSize];
-    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index, use(p), PacketSumsOf::row_sums);
+    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index, {}, PacketSumsOf::row_sums);
     for (std::size_t l = 0; l < packets[p].count; ++l) scaling.measure(packet_index[l], sums[l]);
   });
   // Direct light: the gather of B+ = E, B- = 0, which R = 0 gives. A lane's result does not
-  // depend on the other lanes of its packet. With the packets' cuts, those that hold a bounded
-  // receiver sum their cut's emitting entries (the same bits as all of them); without, the
-  // bounded receivers make their own packets.
+  // depend on the other lanes of its packet.
   const std::vector<std::size_t>& bounded = scaling.collect_bounded();
   if (bounded.empty()) return scaling;
   emitters.set_direct_radiance();
-  if (const std::vector<PacketCut>* found = cuts) {
-    pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
-      bool any_bounded = false;
-      for (std::uint32_t l = 0; l < packets[p].count; ++l)
-        any_bounded = any_bounded || scaling.bounded_slot(index(packets[p].first + l)) != GatherScaling::kUnbounded;
-      if (!any_bounded) return;
-      SampleIrradiance direct[kPacketSize];
-      std::size_t packet_index[kPacketSize];
-      gather_packet_at(packets[p], receivers, index, emitters, direct, packet_index, PacketCutUse::keep(&(*found)[p]),
-                       PacketSumsOf::emitters);
-      for (std::size_t l = 0; l < packets[p].count; ++l)
-        if (const std::uint32_t k = scaling.bounded_slot(packet_index[l]); k != GatherScaling::kUnbounded)
-          scaling.set_direct(k, direct[l]);
-    });
-    return scaling;
-  }
   const std::vector<PacketRange> direct_packets = fixed_packets(bounded.size(), emitters.packet_size());
   auto bounded_index = [&](std::size_t k) { return bounded[k]; };
   pool.parallel_for(direct_packets.size(), [&](std::size_t p, unsigned) {
@@ -169,7 +152,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
     std::size_t packet_index[kPacketSize];
     gather_packet_at(direct_packets[p], receivers, bounded_index, emitters, direct, packet_index, {},
                      PacketSumsOf::emitters);
-    for (std::size_t l = 0; l < direct_packets[p].count; ++l) scaling.set_direct(direct_packets[p].first + l, direct[l]);
+    for (std::size_t l = 0; l < direct_packets[p].count; ++l) scaling.set_direct(packet_index[l], direct[l]);
   });
   return scaling;
 }
@@ -291,55 +274,86 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   const std::vector<std::uint32_t>& order = tree_.order();
   auto tree_index = [&](std::size_t k) { return static_cast<std::size_t>(order[k]); };
   const std::vector<PacketRange> packets = leaf_packets(tree_, emitters.packet_size());
-  // The cuts: kept from the last solve, or brought up to date by the first gather below (the
-  // row scaling's)
+  // The cuts: kept from the last solve, or brought up to date by the first iteration's pass
   const CutUse cut_use = prepare_cuts(samples, options, packets.size(), emitters.packet_size(), packets);
-  // The row scaling depends on the samples (all of their fields) and the cuts: kept with them
+  std::vector<PacketCut>* cuts = cut_use.cuts;
+  // The row scaling depends on the samples (all of their fields) and the cuts: kept with them.
+  // Otherwise, with kept cuts, each packet measures its receivers' in the first iteration, just
+  // before it gathers: it brings its cut up to date, sums its row sums (keeping those of the
+  // parts that did not change: PartSums), its direct light if a receiver is bounded, then the
+  // iteration's gather, all on the cut while it is in the cache, in one pass over the packets
+  // (the same bits as three). Without kept cuts, a pass of its own measures it.
   static_assert(sizeof(Sample) == 22 * sizeof(float), "Sample has no padding: memcmp compares its fields");
   const bool keep_scaling = cut_use.all_kept && cut_use.same_dependencies && scaling_ &&
                             scaling_bound_ == options.bound_row_sums &&
                             std::memcmp(cut_samples_.data(), samples.data(), n * sizeof(Sample)) == 0;
+  const bool measure_in_first_iteration = !keep_scaling && cuts;
+  const std::size_t parts = cut_use.parts;
   if (keep_scaling) {
     ++scaling_reuses_;
+  } else if (!cuts) {
+    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, options.bound_row_sums, pool);
   } else {
     // Each packet's row sums of a part are kept while its cut of the part and the part's
     // samples (every field) stay
-    const std::size_t parts = cut_use.parts;
-    const bool sums_comparable = cut_use.cuts && part_sums_.size() == packets.size() * parts && part_sums_valid_;
-    part_sums_.resize(cut_use.cuts ? packets.size() * parts : 0);
+    const bool sums_comparable = part_sums_.size() == packets.size() * parts && part_sums_valid_;
+    part_sums_.resize(packets.size() * parts);
     keep_part_sums_.assign(part_sums_.size(), 0);
     if (sums_comparable)
       for (std::size_t p = 0; p < packets.size(); ++p)
         for (std::size_t q = 0; q < parts; ++q)
           keep_part_sums_[p * parts + q] = cut_use.refresh[p] != Refresh::find_all && !cut_use.changed[p * parts + q] &&
                                            !part_samples_changed_[q];
-    auto use = [&](std::size_t p) -> PacketCutUse {
-      if (!cut_use.cuts) return {};
-      PacketCutUse u;
-      switch (cut_use.refresh[p]) {
-        case Refresh::keep: u = PacketCutUse::keep(&(*cut_use.cuts)[p]); break;
-        case Refresh::find_changed_parts:
-          u = PacketCutUse::find_into(&(*cut_use.cuts)[p], cut_use.changed.subspan(p * parts, parts));
-          break;
-        case Refresh::find_all: u = PacketCutUse::find_into(&(*cut_use.cuts)[p]); break;
-      }
-      u.part_sums = std::span<PartSums>(part_sums_).subspan(p * parts, parts);
-      u.keep_part_sums = std::span<const std::uint8_t>(keep_part_sums_).subspan(p * parts, parts);
-      return u;
-    };
-    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, options.bound_row_sums, pool, use,
-                                      cut_use.cuts);
-    part_sums_valid_ = cut_use.cuts != nullptr;
-    scaling_bound_ = options.bound_row_sums;
+    scaling_.emplace(n, options.bound_row_sums);
+    emitters.set_unit_radiance();
+    if (options.bound_row_sums) emitters.set_direct_radiance();
   }
-  if (cut_use.cuts) cut_samples_.assign(samples.begin(), samples.end());
-  const GatherScaling& scaling = *scaling_;
-  const std::vector<PacketCut>* cuts = cut_use.cuts;
+  part_sums_valid_ = measure_in_first_iteration || (keep_scaling && part_sums_valid_);
+  scaling_bound_ = options.bound_row_sums;
+  if (cuts) cut_samples_.assign(samples.begin(), samples.end());
+  GatherScaling& scaling = *scaling_;
+  // How packet p's first gather gets its cut (PacketCutUse) and its row sums' part sums
+  auto refresh_use = [&](std::size_t p) -> PacketCutUse {
+    PacketCutUse u;
+    switch (cut_use.refresh[p]) {
+      case Refresh::keep: u = PacketCutUse::keep(&(*cuts)[p]); break;
+      case Refresh::find_changed_parts:
+        u = PacketCutUse::find_into(&(*cuts)[p], cut_use.changed.subspan(p * parts, parts));
+        break;
+      case Refresh::find_all: u = PacketCutUse::find_into(&(*cuts)[p]); break;
+    }
+    u.part_sums = std::span<PartSums>(part_sums_).subspan(p * parts, parts);
+    u.keep_part_sums = std::span<const std::uint8_t>(keep_part_sums_).subspan(p * parts, parts);
+    return u;
+  };
+  // Packet p's row scaling (gi/gather_scaling.h), its cut brought up to date on the way
+  auto measure_packet = [&](std::size_t p) {
+    SampleIrradiance sums[kPacketSize];
+    std::size_t packet_index[kPacketSize];
+    gather_packet_at(packets[p], samples, tree_index, emitters, sums, packet_index, refresh_use(p),
+                     PacketSumsOf::row_sums);
+    bool any_bounded = false;
+    for (std::size_t l = 0; l < packets[p].count; ++l) {
+      scaling.measure(packet_index[l], sums[l]);
+      any_bounded = any_bounded || scaling.bounded(packet_index[l]);
+    }
+    if (!any_bounded) return;
+    // The direct light (B+ = E, B- = 0) of the cut's emitting entries: the same bits as all of them
+    gather_packet_at(packets[p], samples, tree_index, emitters, sums, packet_index, PacketCutUse::keep(&(*cuts)[p]),
+                     PacketSumsOf::emitters);
+    for (std::size_t l = 0; l < packets[p].count; ++l)
+      if (scaling.bounded(packet_index[l])) scaling.set_direct(packet_index[l], sums[l]);
+  };
 
+  int iteration = 0;
   SolveResult result = jacobi_solve(
       n, packets.size(), options, pool, on_iteration, initial,
-      [&](std::span<const SampleIrradiance> current) { emitters.set_radiance(current); },
+      [&](std::span<const SampleIrradiance> current) {
+        ++iteration;
+        emitters.set_radiance(current);
+      },
       [&](std::size_t p, auto&& store) {
+        if (iteration == 1 && measure_in_first_iteration) measure_packet(p);
         SampleIrradiance gathered[kPacketSize];
         std::size_t packet_index[kPacketSize];
         gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index,
@@ -366,8 +380,7 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   auto identity = [](std::size_t k) { return k; };
   const std::vector<PacketRange> packets = fixed_packets(n, emitters.packet_size());
   const GatherScaling scaling =
-      measure_gather_scaling(receivers, packets, identity, emitters, options.bound_row_sums, pool,
-                             [](std::size_t) { return PacketCutUse{}; }, nullptr);
+      measure_gather_scaling(receivers, packets, identity, emitters, options.bound_row_sums, pool);
   emitters.set_radiance(solved);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance gathered[kPacketSize];

@@ -23,7 +23,10 @@
 //    cut again. A kept cut and a fresh one are the same bits, so keeping changes no result.
 //  - Row scaling. Measured by one gather of the row sums per solve (gi/gather_scaling.h), kept
 //    whole while nothing changed at all, and otherwise summed again only for the parts whose cut
-//    or samples (any field) changed: each packet keeps its row sums per part (PartSums).
+//    or samples (any field) changed: each packet keeps its row sums per part (PartSums). With
+//    cached cuts, each packet measures it in the first iteration, just before its gather: the
+//    cut brought up to date, the row sums, the direct light and the gather in one pass over the
+//    packets (one wait for the threads instead of three, and the cut still in the cache).
 //  - Results are bit-identical for any thread count and on every ISA.
 #pragma once
 

@@ -39,7 +39,6 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
     m.nz = plus_zero(s.normal.z);
     m.a = plus_zero(s.area / kPiF);
   }
-  node_radiance_.resize(tree.nodes().size());
 
   // The traversal's compact copy of the node geometry (as the tree's refit left it)
   const float emitter_error = options.error * options.emitter_error_scale;
@@ -83,66 +82,75 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
 }
 
 void HierarchicalEmitters::set_unit_radiance() {
+  std::vector<MemberRadiance>& radiance = member_radiance_[static_cast<int>(Radiance::row_sums)];
+  radiance.resize(members_.size());
   for (std::size_t k = 0; k < members_.size(); ++k) {
-    Member& m = members_[k];
+    const float a = members_[k].a;
     const RowSumRadiance unit = row_sum_radiance(samples_[tree_.order()[k]]);
     for (int c = 0; c < 3; ++c) {
-      m.front[c] = plus_zero(unit.front[c] * m.a);
-      m.back[c] = plus_zero(unit.back[c] * m.a);
+      radiance[k].front[c] = plus_zero(unit.front[c] * a);
+      radiance[k].back[c] = plus_zero(unit.back[c] * a);
     }
   }
-  refit_radiance();
+  refit_radiance(Radiance::row_sums);
 }
 
 void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> current) {
   PBGI_ASSERT(current.size() == members_.size());
+  std::vector<MemberRadiance>& radiance = member_radiance_[static_cast<int>(Radiance::solve)];
+  radiance.resize(members_.size());
   for (std::size_t k = 0; k < members_.size(); ++k) {
-    Member& m = members_[k];
+    const float a = members_[k].a;
     const Sample& s = samples_[tree_.order()[k]];
     const vec3 r = received_along_normal(current[tree_.order()[k]]);
     const vec3 bp = s.emission + s.reflectance * r;
     const vec3 bm = -s.shadow * r;
     for (int c = 0; c < 3; ++c) {
-      m.front[c] = plus_zero(m.a * bp[c]);
-      m.back[c] = plus_zero(m.a * bm[c]);
+      radiance[k].front[c] = plus_zero(a * bp[c]);
+      radiance[k].back[c] = plus_zero(a * bm[c]);
     }
   }
-  refit_radiance();
+  refit_radiance(Radiance::solve);
 }
 
 void HierarchicalEmitters::set_direct_radiance() {
   // (What set_radiance computes for R = 0: E + rho * 0 = E and -s * 0 = -0 become plus_zero's +0.)
+  std::vector<MemberRadiance>& radiance = member_radiance_[static_cast<int>(Radiance::direct)];
+  radiance.resize(members_.size());
   for (std::size_t k = 0; k < members_.size(); ++k) {
-    Member& m = members_[k];
+    const float a = members_[k].a;
     const Sample& s = samples_[tree_.order()[k]];
     const vec3 bp = s.emission + s.reflectance * vec3(0.0f);
     for (int c = 0; c < 3; ++c) {
-      m.front[c] = plus_zero(m.a * bp[c]);
-      m.back[c] = plus_zero(m.a * (-s.shadow * 0.0f));
+      radiance[k].front[c] = plus_zero(a * bp[c]);
+      radiance[k].back[c] = plus_zero(a * (-s.shadow * 0.0f));
     }
   }
-  refit_radiance();
+  refit_radiance(Radiance::direct);
 }
 
 // -F_c and K_c bottom-up: leaves sum their members in order, inner nodes add their two children.
-void HierarchicalEmitters::refit_radiance() {
+void HierarchicalEmitters::refit_radiance(Radiance set) {
   const std::vector<ClusterNode>& nodes = tree_.nodes();
+  const std::vector<MemberRadiance>& members = member_radiance_[static_cast<int>(set)];
+  std::vector<NodeRadiance>& sums = node_radiance_[static_cast<int>(set)];
+  sums.resize(nodes.size());
   for (std::size_t i = nodes.size(); i-- > 0;) {
     const ClusterNode& node = nodes[i];
-    NodeRadiance& r = node_radiance_[i];
+    NodeRadiance& r = sums[i];
     if (node.leaf()) {
       for (int c = 0; c < 3; ++c) r.neg_front[c] = r.back[c] = vec3(0.0f);
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
         const Member& m = members_[k];
         const vec3 n(m.nx, m.ny, m.nz);
         for (int c = 0; c < 3; ++c) {
-          r.neg_front[c] += -m.front[c] * n;
-          r.back[c] += m.back[c] * n;
+          r.neg_front[c] += -members[k].front[c] * n;
+          r.back[c] += members[k].back[c] * n;
         }
       }
     } else {
-      const NodeRadiance& r0 = node_radiance_[node.child[0]];
-      const NodeRadiance& r1 = node_radiance_[node.child[1]];
+      const NodeRadiance& r0 = sums[node.child[0]];
+      const NodeRadiance& r1 = sums[node.child[1]];
       for (int c = 0; c < 3; ++c) {
         r.neg_front[c] = r0.neg_front[c] + r1.neg_front[c];
         r.back[c] = r0.back[c] + r1.back[c];
@@ -152,8 +160,11 @@ void HierarchicalEmitters::refit_radiance() {
 }
 
 std::size_t HierarchicalEmitters::memory_bytes() const {
-  return members_.capacity() * sizeof(Member) + node_radiance_.capacity() * sizeof(NodeRadiance) +
-         visit_.capacity() * sizeof(NodeVisit) + shape_.capacity() * sizeof(NodeShape);
+  std::size_t bytes = members_.capacity() * sizeof(Member) + visit_.capacity() * sizeof(NodeVisit) +
+                      shape_.capacity() * sizeof(NodeShape);
+  for (int set = 0; set < kRadianceSets; ++set)
+    bytes += member_radiance_[set].capacity() * sizeof(MemberRadiance) + node_radiance_[set].capacity() * sizeof(NodeRadiance);
+  return bytes;
 }
 
 }  // namespace pbgi::gi

@@ -127,15 +127,22 @@ class HierarchicalEmitters {
   HierarchicalEmitters(const ClusterTree& tree, std::span<const Sample> samples, const HierarchyOptions& options,
                        const GroupDependencies& dependencies, int vector_width = 0);
 
-  // gi/gather_scaling.h's row_sum_radiance for every sample: a gather then gives net form-factor
-  // sums and absolute row sums (gi/solver.h). A cluster's absolute sum is its usual far-field
-  // term with these positive radiances: F from its members' fronts, K from their backs, used
-  // apart (in front of the cluster F, behind it K), which is the sum of the members' |terms|
-  // wherever they all show the receiver one side, as the cut requires (t_emitter).
+  // The radiance the gathers sum, in three sets that coexist (so that one pass over a packet's
+  // cut can measure its row sums, its direct light and its first iteration, gi/hierarchical_solver.h):
+  enum class Radiance { solve, row_sums, direct };
+  //  - row_sums: gi/gather_scaling.h's row_sum_radiance for every sample, which
+  //    gather_cut_row_sums sums:
+  //    net form-factor sums and absolute row sums (gi/solver.h). A cluster's absolute sum is its
+  //    usual far-field term with these positive radiances: F from its members' fronts, K from
+  //    their backs, used apart (in front of the cluster F, behind it K), which is the sum of the
+  //    members' |terms| wherever they all show the receiver one side, as the cut requires
+  //    (t_emitter);
   void set_unit_radiance();
-  // B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples).
+  //  - solve: B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples),
+  //    which gather_packet sums, and gather_cut by default;
   void set_radiance(std::span<const SampleIrradiance> current);
-  // set_radiance of R = 0 (the same bits): B+ = E, B- = 0, the direct light.
+  //  - direct: set_radiance of R = 0 (the same bits): B+ = E, B- = 0, the direct light, which
+  //    gather_cut_emitting sums by default.
   void set_direct_radiance();
 
   // Receivers per packet: 16 when the AVX-512 build runs, else 8. A receiver's result does not
@@ -151,13 +158,15 @@ class HierarchicalEmitters {
   // found when the kept parts' samples and the receivers' dependencies on them were what they
   // are now. The same bits as find_cut.
   void refind_cut(std::span<const Sample> receivers, std::span<const std::uint8_t> changed, PacketCut& cut) const;
-  void gather_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
+  void gather_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
+                  Radiance radiance = Radiance::solve) const;
   // gather_cut over the cut's entries whose members include an emitter (Sample::emission != 0)
-  // only: the same bits as gather_cut while only emitters radiate (set_radiance of R = 0: the
-  // direct light), since every other entry then adds exact zeros.
-  void gather_cut_emitting(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out) const;
-  // gather_cut in the first two channels only, the third 0: what set_unit_radiance's row sums
-  // (gi/gather_scaling.h) use, with the same bits there. With `parts` (one per part of the
+  // only: the same bits as over all of them for the direct light, since every other entry then
+  // adds exact zeros.
+  void gather_cut_emitting(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
+                           Radiance radiance = Radiance::direct) const;
+  // gather_cut of the row-sum radiance in the first two channels only, the third 0: the row sums
+  // (gi/gather_scaling.h), with the same bits there as all three. With `parts` (one per part of the
   // tree), a part p with keep[p] = 1 adds its stored sums instead of its entries' (the same bits
   // if neither its entries nor its samples changed since they were stored), and every other
   // part stores its sums there.
@@ -175,7 +184,8 @@ class HierarchicalEmitters {
   std::size_t memory_bytes() const;
 
  private:
-  void refit_radiance();
+  static constexpr int kRadianceSets = 3;  // (Radiance)
+  void refit_radiance(Radiance set);
   // The traversal's build (gi/hierarchy_packet.cpp), by SolveOptions::vector_width and the CPU:
   // 0 the best the CPU has, 16 AVX-512 (16 lanes), 8 AVX2, 4 or 1 the generic one (both 8 lanes);
   // one the CPU lacks falls back to the next below.
@@ -185,7 +195,7 @@ class HierarchicalEmitters {
   // Appends part p's cut for these receivers to `cut`
   void find_part_cut(std::span<const Sample> receivers, std::size_t p, PacketCut& cut, std::size_t* counters) const;
   template <bool kEmittingOnly, int kChannels>
-  void evaluate_cut(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
+  void evaluate_cut(Radiance set, std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
                     PartSums* part_sums = nullptr, const std::uint8_t* keep = nullptr) const;
 
   const ClusterTree& tree_;
@@ -193,12 +203,16 @@ class HierarchicalEmitters {
   float error_;
   Build build_;
   const GroupDependencies& dependencies_;
-  // Members in tree order: position, normal, a = A / pi, a B+ and a B- per channel
+  // Members in tree order: position, normal, a = A / pi; and per radiance set, a B+ and a B-
+  // per channel
   struct Member {
     float px, py, pz, nx, ny, nz, a;
+  };
+  struct MemberRadiance {
     float front[3], back[3];
   };
   std::vector<Member> members_;
+  std::vector<MemberRadiance> member_radiance_[kRadianceSets];
   // Per node, what the traversal reads, compact (the tree's ClusterNode has 88 bytes with
   // build-only fields): the half line every visit reads (centre, r_full^2, links) and the line
   // that only the cluster's weight and sums read.
@@ -220,7 +234,7 @@ class HierarchicalEmitters {
   struct NodeRadiance {
     vec3 neg_front[3], back[3];
   };
-  std::vector<NodeRadiance> node_radiance_;
+  std::vector<NodeRadiance> node_radiance_[kRadianceSets];
   bool counting_ = false;
   mutable Counters counters_;
 };

@@ -55,11 +55,12 @@ typedef int M8 __attribute__((vector_size(32)));
 }  // namespace
 
 // The tables the traversal reads (gi/hierarchy.h's private per-node and per-member records).
-template <class Visit, class Shape, class Member, class Radiance>
+template <class Visit, class Shape, class Member, class MemberRadiance, class Radiance>
 struct TraversalTables {
   const Visit* visit;
   const Shape* shape;
   const Member* members;
+  const MemberRadiance* member_radiance;  // of the radiance set summed (null for a find)
   const Radiance* radiance;
 };
 
@@ -174,8 +175,8 @@ void HierarchicalEmitters::find_part_cut(std::span<const Sample> receivers, std:
   float root_weight[kPacketSize];
   for (std::size_t l = 0; l < kPacketSize; ++l)
     root_weight[l] = l < receivers.size() && dependencies_(receivers[l].group, part.group) > 0.0f ? 1.0f : 0.0f;
-  const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
-                                                                           members_.data(), node_radiance_.data()};
+  const TraversalTables<NodeVisit, NodeShape, Member, MemberRadiance, NodeRadiance> tables{
+      visit_.data(), shape_.data(), members_.data(), nullptr, nullptr};
   const bool use_clusters = error_ > 0.0f;
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
@@ -250,7 +251,7 @@ void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, std::sp
 }
 
 template <bool kEmittingOnly, int kChannels>
-void HierarchicalEmitters::evaluate_cut(std::span<const Sample> receivers, const PacketCut& cut,
+void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> receivers, const PacketCut& cut,
                                         SampleIrradiance* out, PartSums* part_sums, const std::uint8_t* keep) const {
   PBGI_ASSERT(receivers.size() <= packet_size() && cut.lanes == packet_size());
   PBGI_ASSERT(!part_sums || kChannels <= 2);  // (PartSums holds two channels)
@@ -262,8 +263,11 @@ void HierarchicalEmitters::evaluate_cut(std::span<const Sample> receivers, const
     for (std::size_t l = 0; l < receivers.size(); ++l)
       part_weight[p * kPacketSize + l] = dependencies_(receivers[l].group, tree_.parts()[p].group);
   PacketSums sums;
-  const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
-                                                                           members_.data(), node_radiance_.data()};
+  const std::vector<MemberRadiance>& member_radiance = member_radiance_[static_cast<int>(set)];
+  const std::vector<NodeRadiance>& node_radiance = node_radiance_[static_cast<int>(set)];
+  PBGI_ASSERT(member_radiance.size() == members_.size() && node_radiance.size() == visit_.size());  // (set before)
+  const TraversalTables<NodeVisit, NodeShape, Member, MemberRadiance, NodeRadiance> tables{
+      visit_.data(), shape_.data(), members_.data(), member_radiance.data(), node_radiance.data()};
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
     evaluate_cut_avx512<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight.data(), part_sums, keep, sums);
@@ -276,13 +280,13 @@ void HierarchicalEmitters::evaluate_cut(std::span<const Sample> receivers, const
 }
 
 void HierarchicalEmitters::gather_cut(std::span<const Sample> receivers, const PacketCut& cut,
-                                      SampleIrradiance* out) const {
-  evaluate_cut<false, 3>(receivers, cut, out);
+                                      SampleIrradiance* out, Radiance radiance) const {
+  evaluate_cut<false, 3>(radiance, receivers, cut, out);
 }
 
 void HierarchicalEmitters::gather_cut_emitting(std::span<const Sample> receivers, const PacketCut& cut,
-                                               SampleIrradiance* out) const {
-  evaluate_cut<true, 3>(receivers, cut, out);
+                                               SampleIrradiance* out, Radiance radiance) const {
+  evaluate_cut<true, 3>(radiance, receivers, cut, out);
 }
 
 void HierarchicalEmitters::gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut,
@@ -290,7 +294,7 @@ void HierarchicalEmitters::gather_cut_row_sums(std::span<const Sample> receivers
                                                std::span<const std::uint8_t> keep) const {
   PBGI_ASSERT(parts.empty() || parts.size() == cut.part_ends.size());
   PBGI_ASSERT(keep.empty() || keep.size() == parts.size());
-  evaluate_cut<false, 2>(receivers, cut, out, parts.empty() ? nullptr : parts.data(), keep.empty() ? nullptr : keep.data());
+  evaluate_cut<false, 2>(Radiance::row_sums, receivers, cut, out, parts.empty() ? nullptr : parts.data(), keep.empty() ? nullptr : keep.data());
 }
 
 void HierarchicalEmitters::to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out) {

@@ -380,7 +380,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, std::spa
   pool.parallel_for((bounded.size() + kReceiverBlock - 1) / kReceiverBlock, [&](std::size_t block, unsigned) {
     const std::size_t end = std::min(bounded.size(), (block + 1) * kReceiverBlock);
     for (std::size_t k = block * kReceiverBlock; k < end; ++k)
-      scaling.set_direct(k, gather(receivers[bounded[k]], emitters, light, kernel));
+      scaling.set_direct(bounded[k], gather(receivers[bounded[k]], emitters, light, kernel));
   });
   return scaling;
 }

@@ -278,6 +278,7 @@ TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row su
     emitters.find_cut(receivers, cut);
     std::vector<SampleIrradiance> whole(receivers.size()), emitting(receivers.size());
     emitters.set_radiance(std::vector<SampleIrradiance>(samples.size()));  // R = 0: only emitters radiate
+    emitters.set_direct_radiance();                                         // (the same radiance)
     emitters.gather_cut(receivers, cut, whole.data());
     emitters.gather_cut_emitting(receivers, cut, emitting.data());
     CHECK(same_bits(whole, emitting));
@@ -285,12 +286,12 @@ TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row su
     // With bounce light the other entries count: the emitting ones alone are not the gather
     emitters.set_radiance(bounce);
     emitters.gather_cut(receivers, cut, whole.data());
-    emitters.gather_cut_emitting(receivers, cut, emitting.data());
+    emitters.gather_cut_emitting(receivers, cut, emitting.data(), HierarchicalEmitters::Radiance::solve);
     differs_with_bounce += same_bits(whole, emitting) ? 0 : 1;
     // The row sums: channels 0 and 1 of the whole gather (channel 2 of their radiance is 0)
     emitters.set_unit_radiance();
     std::vector<SampleIrradiance> rows(receivers.size());
-    emitters.gather_cut(receivers, cut, whole.data());
+    emitters.gather_cut(receivers, cut, whole.data(), HierarchicalEmitters::Radiance::row_sums);
     emitters.gather_cut_row_sums(receivers, cut, rows.data());
     for (std::size_t l = 0; l < receivers.size(); ++l)
       for (int k = 0; k < 3; ++k) {

@@ -185,7 +185,7 @@ TEST_CASE("Gather scaling: the net scale, the bound, and the direct light kept")
   REQUIRE(bounded == std::vector<std::size_t>{2});
   SampleIrradiance direct;
   for (int k = 0; k < 3; ++k) direct.ir[k] = vec3(1.0f, 2.0f, 3.0f);
-  scaling.set_direct(0, direct);
+  scaling.set_direct(2, direct);
 
   SampleIrradiance g;
   for (int k = 0; k < 3; ++k) g.ir[k] = vec3(5.0f, -1.0f, 0.25f);

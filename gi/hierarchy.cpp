@@ -27,10 +27,11 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
       dependencies_(dependencies) {
   PBGI_ASSERT(tree.sample_count() == samples.size());
   PBGI_ASSERT(options.error >= 0.0f && options.emitter_error_scale > 0.0f);
-  members_.resize(samples.size());
+  std::vector<Member>& members = members_[static_cast<int>(Radiance::solve)];
+  members.resize(samples.size());
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const Sample& s = samples[tree.order()[k]];
-    Member& m = members_[k];
+    Member& m = members[k];
     m.px = plus_zero(s.position.x);
     m.py = plus_zero(s.position.y);
     m.pz = plus_zero(s.position.z);
@@ -57,7 +58,7 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
     const ClusterNode& node = nodes[i];
     if (node.leaf()) {
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-        sum_a2[i] += members_[k].a * members_[k].a;
+        sum_a2[i] += members[k].a * members[k].a;
         const vec3& e = samples[tree.order()[k]].emission;
         emits[i] |= (e.x != 0.0f || e.y != 0.0f || e.z != 0.0f) ? 1u : 0u;
       }
@@ -81,33 +82,37 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
   }
 }
 
+std::vector<HierarchicalEmitters::Member>& HierarchicalEmitters::members_of(Radiance set) {
+  std::vector<Member>& members = members_[static_cast<int>(set)];
+  if (set != Radiance::solve) members = geometry();  // (a copy, whose radiance the caller sets)
+  return members;
+}
+
 void HierarchicalEmitters::set_unit_radiance() {
-  std::vector<MemberRadiance>& radiance = member_radiance_[static_cast<int>(Radiance::row_sums)];
-  radiance.resize(members_.size());
-  for (std::size_t k = 0; k < members_.size(); ++k) {
-    const float a = members_[k].a;
+  std::vector<Member>& members = members_of(Radiance::row_sums);
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    Member& m = members[k];
     const RowSumRadiance unit = row_sum_radiance(samples_[tree_.order()[k]]);
     for (int c = 0; c < 3; ++c) {
-      radiance[k].front[c] = plus_zero(unit.front[c] * a);
-      radiance[k].back[c] = plus_zero(unit.back[c] * a);
+      m.front[c] = plus_zero(unit.front[c] * m.a);
+      m.back[c] = plus_zero(unit.back[c] * m.a);
     }
   }
   refit_radiance(Radiance::row_sums);
 }
 
 void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> current) {
-  PBGI_ASSERT(current.size() == members_.size());
-  std::vector<MemberRadiance>& radiance = member_radiance_[static_cast<int>(Radiance::solve)];
-  radiance.resize(members_.size());
-  for (std::size_t k = 0; k < members_.size(); ++k) {
-    const float a = members_[k].a;
+  std::vector<Member>& members = members_of(Radiance::solve);
+  PBGI_ASSERT(current.size() == members.size());
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    Member& m = members[k];
     const Sample& s = samples_[tree_.order()[k]];
     const vec3 r = received_along_normal(current[tree_.order()[k]]);
     const vec3 bp = s.emission + s.reflectance * r;
     const vec3 bm = -s.shadow * r;
     for (int c = 0; c < 3; ++c) {
-      radiance[k].front[c] = plus_zero(a * bp[c]);
-      radiance[k].back[c] = plus_zero(a * bm[c]);
+      m.front[c] = plus_zero(m.a * bp[c]);
+      m.back[c] = plus_zero(m.a * bm[c]);
     }
   }
   refit_radiance(Radiance::solve);
@@ -115,15 +120,14 @@ void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> curren
 
 void HierarchicalEmitters::set_direct_radiance() {
   // (What set_radiance computes for R = 0: E + rho * 0 = E and -s * 0 = -0 become plus_zero's +0.)
-  std::vector<MemberRadiance>& radiance = member_radiance_[static_cast<int>(Radiance::direct)];
-  radiance.resize(members_.size());
-  for (std::size_t k = 0; k < members_.size(); ++k) {
-    const float a = members_[k].a;
+  std::vector<Member>& members = members_of(Radiance::direct);
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    Member& m = members[k];
     const Sample& s = samples_[tree_.order()[k]];
     const vec3 bp = s.emission + s.reflectance * vec3(0.0f);
     for (int c = 0; c < 3; ++c) {
-      radiance[k].front[c] = plus_zero(a * bp[c]);
-      radiance[k].back[c] = plus_zero(a * (-s.shadow * 0.0f));
+      m.front[c] = plus_zero(m.a * bp[c]);
+      m.back[c] = plus_zero(m.a * (-s.shadow * 0.0f));
     }
   }
   refit_radiance(Radiance::direct);
@@ -132,7 +136,7 @@ void HierarchicalEmitters::set_direct_radiance() {
 // -F_c and K_c bottom-up: leaves sum their members in order, inner nodes add their two children.
 void HierarchicalEmitters::refit_radiance(Radiance set) {
   const std::vector<ClusterNode>& nodes = tree_.nodes();
-  const std::vector<MemberRadiance>& members = member_radiance_[static_cast<int>(set)];
+  const std::vector<Member>& members = members_[static_cast<int>(set)];
   std::vector<NodeRadiance>& sums = node_radiance_[static_cast<int>(set)];
   sums.resize(nodes.size());
   for (std::size_t i = nodes.size(); i-- > 0;) {
@@ -141,11 +145,11 @@ void HierarchicalEmitters::refit_radiance(Radiance set) {
     if (node.leaf()) {
       for (int c = 0; c < 3; ++c) r.neg_front[c] = r.back[c] = vec3(0.0f);
       for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-        const Member& m = members_[k];
+        const Member& m = members[k];
         const vec3 n(m.nx, m.ny, m.nz);
         for (int c = 0; c < 3; ++c) {
-          r.neg_front[c] += -members[k].front[c] * n;
-          r.back[c] += members[k].back[c] * n;
+          r.neg_front[c] += -m.front[c] * n;
+          r.back[c] += m.back[c] * n;
         }
       }
     } else {
@@ -160,10 +164,9 @@ void HierarchicalEmitters::refit_radiance(Radiance set) {
 }
 
 std::size_t HierarchicalEmitters::memory_bytes() const {
-  std::size_t bytes = members_.capacity() * sizeof(Member) + visit_.capacity() * sizeof(NodeVisit) +
-                      shape_.capacity() * sizeof(NodeShape);
+  std::size_t bytes = visit_.capacity() * sizeof(NodeVisit) + shape_.capacity() * sizeof(NodeShape);
   for (int set = 0; set < kRadianceSets; ++set)
-    bytes += member_radiance_[set].capacity() * sizeof(MemberRadiance) + node_radiance_[set].capacity() * sizeof(NodeRadiance);
+    bytes += members_[set].capacity() * sizeof(Member) + node_radiance_[set].capacity() * sizeof(NodeRadiance);
   return bytes;
 }
 

@@ -203,16 +203,17 @@ class HierarchicalEmitters {
   float error_;
   Build build_;
   const GroupDependencies& dependencies_;
-  // Members in tree order: position, normal, a = A / pi; and per radiance set, a B+ and a B-
-  // per channel
+  // Members in tree order: position, normal, a = A / pi, a B+ and a B- per channel; one table
+  // per radiance set (the geometry in each, so that a gather reads one record per member)
   struct Member {
     float px, py, pz, nx, ny, nz, a;
-  };
-  struct MemberRadiance {
     float front[3], back[3];
   };
-  std::vector<Member> members_;
-  std::vector<MemberRadiance> member_radiance_[kRadianceSets];
+  std::vector<Member> members_[kRadianceSets];
+  // The members' geometry (the solve set's table, filled by the constructor)
+  const std::vector<Member>& geometry() const { return members_[static_cast<int>(Radiance::solve)]; }
+  // Set `set`'s table: the geometry, with radiance to follow
+  std::vector<Member>& members_of(Radiance set);
   // Per node, what the traversal reads, compact (the tree's ClusterNode has 88 bytes with
   // build-only fields): the half line every visit reads (centre, r_full^2, links) and the line
   // that only the cluster's weight and sums read.

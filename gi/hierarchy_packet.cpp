@@ -55,13 +55,12 @@ typedef int M8 __attribute__((vector_size(32)));
 }  // namespace
 
 // The tables the traversal reads (gi/hierarchy.h's private per-node and per-member records).
-template <class Visit, class Shape, class Member, class MemberRadiance, class Radiance>
+template <class Visit, class Shape, class Member, class Radiance>
 struct TraversalTables {
   const Visit* visit;
   const Shape* shape;
-  const Member* members;
-  const MemberRadiance* member_radiance;  // of the radiance set summed (null for a find)
-  const Radiance* radiance;
+  const Member* members;    // with the radiance set summed (any for a find)
+  const Radiance* radiance;  // of that set (null for a find)
 };
 
 // N-lane vectors (GCC does not take a vector size that depends on a template parameter)
@@ -175,8 +174,8 @@ void HierarchicalEmitters::find_part_cut(std::span<const Sample> receivers, std:
   float root_weight[kPacketSize];
   for (std::size_t l = 0; l < kPacketSize; ++l)
     root_weight[l] = l < receivers.size() && dependencies_(receivers[l].group, part.group) > 0.0f ? 1.0f : 0.0f;
-  const TraversalTables<NodeVisit, NodeShape, Member, MemberRadiance, NodeRadiance> tables{
-      visit_.data(), shape_.data(), members_.data(), nullptr, nullptr};
+  const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
+                                                                           geometry().data(), nullptr};
   const bool use_clusters = error_ > 0.0f;
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
@@ -263,11 +262,11 @@ void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> re
     for (std::size_t l = 0; l < receivers.size(); ++l)
       part_weight[p * kPacketSize + l] = dependencies_(receivers[l].group, tree_.parts()[p].group);
   PacketSums sums;
-  const std::vector<MemberRadiance>& member_radiance = member_radiance_[static_cast<int>(set)];
+  const std::vector<Member>& members = members_[static_cast<int>(set)];
   const std::vector<NodeRadiance>& node_radiance = node_radiance_[static_cast<int>(set)];
-  PBGI_ASSERT(member_radiance.size() == members_.size() && node_radiance.size() == visit_.size());  // (set before)
-  const TraversalTables<NodeVisit, NodeShape, Member, MemberRadiance, NodeRadiance> tables{
-      visit_.data(), shape_.data(), members_.data(), member_radiance.data(), node_radiance.data()};
+  PBGI_ASSERT(members.size() == samples_.size() && node_radiance.size() == visit_.size());  // (set before)
+  const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
+                                                                           members.data(), node_radiance.data()};
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
     evaluate_cut_avx512<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight.data(), part_sums, keep, sums);

@@ -111,7 +111,6 @@ struct PBGI_PACKET_TRAVERSAL {
     const auto& node = tables.visit[index];
     for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
       const auto& m = tables.members[k];
-      const auto& mr = tables.member_radiance[k];
       const V mx = splat(m.px) - lanes.px, my = splat(m.py) - lanes.py, mz = splat(m.pz) - lanes.pz;
       const V mr2 = (mx * mx + my * my) + mz * mz;
       const V mci = (lanes.nx * mx + lanes.ny * my) + lanes.nz * mz;
@@ -121,7 +120,7 @@ struct PBGI_PACKET_TRAVERSAL {
       const V f_all = cos_j / (mr2 * (mr2 + splat(m.a)));
       const V f = (V)((mci > zero) & (M)(f_all * w_open));
       for (int c = 0; c < kChannels; ++c) {
-        const V x = select(faces_receiver, splat(mr.front[c]), splat(mr.back[c])) * f;
+        const V x = select(faces_receiver, splat(m.front[c]), splat(m.back[c])) * f;
         sums.hx[c] += x * mx;
         sums.hy[c] += x * my;
         sums.hz[c] += x * mz;
@@ -212,11 +211,11 @@ struct PBGI_PACKET_TRAVERSAL {
   // Level by level (the frontier: nodes and the weights they are entered with), each level in
   // the order of its parents; a node's decisions are written without branches, and the nodes of
   // a level do not depend on one another, so they overlap.
-  template <class Visit, class Shape, class Member, class MemberRadiance, class Radiance>
-  [[gnu::always_inline]] static void find_cut_packet(
-      const TraversalTables<Visit, Shape, Member, MemberRadiance, Radiance>& tables, bool use_clusters,
-      std::uint32_t root, const float* root_weight, std::span<const Sample> receivers, PacketCut& cut,
-      std::size_t* counters) {
+  template <class Visit, class Shape, class Member, class Radiance>
+  [[gnu::always_inline]] static void find_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
+                                                     bool use_clusters, std::uint32_t root, const float* root_weight,
+                                                     std::span<const Sample> receivers, PacketCut& cut,
+                                                     std::size_t* counters) {
     const Lanes lanes = load_lanes(receivers);
     const V zero = {};
     V unit = zero;
@@ -298,12 +297,11 @@ struct PBGI_PACKET_TRAVERSAL {
   // light). With `part_sums` (PartSums, one per part), a part p with keep[p] = 1 takes its
   // stored sums instead of summing its entries again, and every other part stores what it
   // summed (before the weights).
-  template <bool kEmittingOnly, int kChannels, class Visit, class Shape, class Member, class MemberRadiance,
-            class Radiance>
-  [[gnu::always_inline]] static void evaluate_cut_packet(
-      const TraversalTables<Visit, Shape, Member, MemberRadiance, Radiance>& tables,
-      std::span<const Sample> receivers, const PacketCut& cut, const float* part_weight, PartSums* part_sums,
-      const std::uint8_t* keep, PacketSums& out) {
+  template <bool kEmittingOnly, int kChannels, class Visit, class Shape, class Member, class Radiance>
+  [[gnu::always_inline]] static void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
+                                                         std::span<const Sample> receivers, const PacketCut& cut,
+                                                         const float* part_weight, PartSums* part_sums,
+                                                         const std::uint8_t* keep, PacketSums& out) {
     const Lanes lanes = load_lanes(receivers);
     V unit = {};
     for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;

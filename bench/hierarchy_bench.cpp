@@ -14,17 +14,21 @@
 //    output says which; at 10 000 both are printed so the estimate can be checked).
 //
 // Usage: hierarchy_bench [--quick] [--max-samples N]
-//                        [--profile | --profile-find | --profile-moving | --profile-block N [SAMPLES]]
+//                        [--threads T] [--profile | --profile-find | --profile-moving | --profile-block |
+//                                       --profile-static N [SAMPLES]]
 //   --quick: accuracy at the default setting only, and speed up to 10 000 samples;
-//   --max-samples N: speed up to N samples (default 1 000 000).
+//   --max-samples N: speed up to N samples (default 1 000 000);
+//   --threads T: the profile modes on T threads (default 1).
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/allocator.h"
@@ -328,31 +332,37 @@ void speed(const pbgi::scenes::Scene& scene, std::size_t max_samples) {
 // --profile-find N [SAMPLES]: N times, on one thread, every packet's gather finding its cut (as
 // in a frame whose samples moved), every cut found alone, and every cut summed
 // --profile-moving N [SAMPLES]: N frames in which every sample moved; --profile-block N
-// [SAMPLES]: N frames in which the tall block moved alone
-int profile(pbgi::scenes::Scene scene, int iterations, std::size_t target, bool find, bool moving, bool block) {
-  if (block) scene.primitives.at(6).animated = true;
+// [SAMPLES]: N frames in which the tall block moved alone; --profile-static N [SAMPLES]: N frames
+// in which nothing moved
+enum class Profile { iterations, find, moving, block, still };
+int profile(pbgi::scenes::Scene scene, Profile mode, int iterations, std::size_t target, unsigned threads) {
+  const bool frames = mode == Profile::moving || mode == Profile::block || mode == Profile::still;
+  if (mode == Profile::block) scene.primitives.at(6).animated = true;
   const pbgi::gi::SampledScene sampled = sample_scene(scene, target);
   pbgi::gi::SolveOptions options;
-  options.fixed_iterations = find || moving ? 1 : iterations;
-  pbgi::ThreadPool pool(1);
+  options.fixed_iterations = mode == Profile::find || frames ? 1 : iterations;
+  pbgi::ThreadPool pool(threads);
   pbgi::gi::HierarchicalSolver solver;
   const auto result = solver.solve(sampled.samples, options, pool);
-  if (moving) {
-    // As the speed table's "every sample moved" frames: the box shifted by 1e-4 and back
+  if (frames) {
+    // As the speed table's frames: the box (or the block) shifted by 1e-4 and back, or still
     std::vector<Sample> shifted = sampled.samples;
-    for (Sample& s : shifted) s.position.x += !block || s.moves ? 1e-4f : 0.0f;
+    for (Sample& s : shifted)
+      s.position.x += mode == Profile::moving || (mode == Profile::block && s.moves) ? 1e-4f : 0.0f;
     pbgi::gi::SolveOptions one;
     one.fixed_iterations = 1;
     const double start = now_seconds();
     for (int i = 0; i < iterations; ++i)
       solver.solve(i % 2 ? sampled.samples : shifted, one, pool, {}, result.irradiance);
-    std::printf("%zu samples, %d frames in which %s moved: %.2f ms each on one thread (cuts then %.0f B per sample)\n",
-                sampled.samples.size(), iterations, block ? "the tall block" : "every sample",
-                1e3 * (now_seconds() - start) / iterations,
+    const char* what = mode == Profile::moving ? "every sample moved" : mode == Profile::block ? "the tall block moved"
+                                                                                                : "nothing moved";
+    std::printf("%zu samples, %d frames in which %s: %.2f ms each on %u thread%s (cuts then %.0f B per sample)\n",
+                sampled.samples.size(), iterations, what, 1e3 * (now_seconds() - start) / iterations, threads,
+                threads == 1 ? "" : "s",
                 static_cast<double>(solver.cut_memory_bytes()) / static_cast<double>(sampled.samples.size()));
     return 0;
   }
-  if (find) {
+  if (mode == Profile::find) {
     pbgi::gi::HierarchicalEmitters emitters(solver.tree(), sampled.samples, options.hierarchy, options.dependencies);
     const auto packets = solver_packets(solver.tree(), sampled.samples, emitters.packet_size());
     emitters.set_radiance(result.irradiance);
@@ -386,12 +396,22 @@ int main(int argc, char** argv) {
   pbgi::keep_freed_memory();  // as the program does (core/allocator.h)
   bool quick = false;
   std::size_t max_samples = 1000000;
+  unsigned threads = 1;
+  const std::pair<const char*, Profile> modes[] = {{"--profile", Profile::iterations},
+                                                   {"--profile-find", Profile::find},
+                                                   {"--profile-moving", Profile::moving},
+                                                   {"--profile-block", Profile::block},
+                                                   {"--profile-static", Profile::still}};
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--threads") == 0) threads = static_cast<unsigned>(std::max(1, std::atoi(argv[i + 1])));
   for (int i = 1; i < argc; ++i) {
-    const bool find = std::strcmp(argv[i], "--profile-find") == 0, block = std::strcmp(argv[i], "--profile-block") == 0;
-    const bool moving = block || std::strcmp(argv[i], "--profile-moving") == 0;
-    if ((std::strcmp(argv[i], "--profile") == 0 || find || moving) && i + 1 < argc)
-      return profile(pbgi::scenes::load_default_scene([](const std::string&) {}), std::atoi(argv[i + 1]),
-                     i + 2 < argc ? std::strtoul(argv[i + 2], nullptr, 10) : 10000, find, moving, block);
+    for (const auto& [flag, mode] : modes)
+      if (std::strcmp(argv[i], flag) == 0 && i + 1 < argc)
+        return profile(pbgi::scenes::load_default_scene([](const std::string&) {}), mode, std::atoi(argv[i + 1]),
+                       i + 2 < argc && std::isdigit(static_cast<unsigned char>(argv[i + 2][0]))
+                           ? std::strtoul(argv[i + 2], nullptr, 10)
+                           : 10000,
+                       threads);
     if (std::strcmp(argv[i], "--quick") == 0) quick = true, max_samples = 10000;
     else if (std::strcmp(argv[i], "--max-samples") == 0 && i + 1 < argc) max_samples = std::strtoul(argv[++i], nullptr, 10);
   }

@@ -57,6 +57,7 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   order_.clear();
   nodes_.clear();
   parts_.clear();
+  above_parts_.clear();
   if (n == 0) return;
 
   // Sort keys: (group, moves, emissive, normal bin, Morton code of the position in the bounding box)
@@ -89,6 +90,17 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   nodes_.reserve(n / 2 + 16);
   build_range(0, static_cast<std::uint32_t>(n), false);
   sorted_key_ = {};
+  // Each part's subtree ends after its last node, the leaf at the end of its right spine; the
+  // nodes outside every subtree are above the parts
+  std::vector<std::uint8_t> in_part(nodes_.size(), 0);
+  for (Part& part : parts_) {
+    std::uint32_t last = part.root;
+    while (!nodes_[last].leaf()) last = nodes_[last].child[1];
+    part.node_end = last + 1;
+    std::fill(in_part.begin() + part.root, in_part.begin() + part.node_end, 1);
+  }
+  for (std::uint32_t i = 0; i < nodes_.size(); ++i)
+    if (!in_part[i]) above_parts_.push_back(i);
 
   refit(samples);
 }
@@ -99,7 +111,7 @@ std::uint32_t ClusterTree::build_range(std::uint32_t first, std::uint32_t last, 
   const std::uint64_t first_key = sorted_key_[first], last_key = sorted_key_[last - 1];
   // The highest node within one part is its root (pre-order: parts come in key order)
   const bool one_part = part_of_key(first_key) == part_of_key(last_key);
-  if (one_part && !in_part) parts_.push_back({index, group_of_key(first_key), first, last - first});
+  if (one_part && !in_part) parts_.push_back({index, group_of_key(first_key), first, last - first, 0});  // (node_end: build())
   {
     ClusterNode& node = nodes_[index];
     node.first = first;
@@ -149,90 +161,96 @@ std::uint32_t ClusterTree::build_range(std::uint32_t first, std::uint32_t last, 
   return index;
 }
 
-void ClusterTree::refit(std::span<const Sample> samples) {
+void ClusterTree::refit(std::span<const Sample> samples, std::span<const std::uint8_t> changed_parts) {
   PBGI_ASSERT(samples.size() == order_.size());
-  std::vector<vec3> normal_sum(nodes_.size());
-  for (std::size_t i = nodes_.size(); i-- > 0;) {
-    ClusterNode& node = nodes_[i];
-    vec3 weighted{0.0f}, sum_n{0.0f};
-    float a = 0.0f;
-    if (node.leaf()) {
-      vec3 plain{0.0f};
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-        const Sample& s = samples[order_[k]];
-        const float aj = s.area / 3.14159265358979323846f;
-        a += aj;
-        weighted += aj * s.position;
-        plain += s.position;
-        sum_n += aj * s.normal;
-      }
-      node.centre = a > 0.0f ? weighted / a : plain / static_cast<float>(node.count);
-    } else {
-      const ClusterNode& c0 = nodes_[node.child[0]];
-      const ClusterNode& c1 = nodes_[node.child[1]];
-      a = c0.a + c1.a;
-      sum_n = normal_sum[node.child[0]] + normal_sum[node.child[1]];
-      if (a > 0.0f) {
-        node.centre = (c0.a * c0.centre + c1.a * c1.centre) / a;
-      } else {
-        node.centre = (static_cast<float>(c0.count) * c0.centre + static_cast<float>(c1.count) * c1.centre) /
-                      static_cast<float>(node.count);
-      }
-    }
-    node.a = a;
-    normal_sum[i] = sum_n;
-    const float length = std::sqrt(glm::dot(sum_n, sum_n));
-    // Normals that (nearly) cancel give no usable direction: the cone is "90 degrees or more"
-    const bool has_direction = length > 1e-6f * std::max(a, 1e-30f);
-    node.normal = has_direction ? sum_n / length : vec3(0, 0, 1);
+  PBGI_ASSERT(changed_parts.empty() || (changed_parts.size() == parts_.size() && normal_sum_.size() == nodes_.size()));
+  normal_sum_.resize(nodes_.size());
+  for_each_node_bottom_up(changed_parts, [&](std::size_t i) { refit_node(samples, i); });
+}
 
-    float radius = 0.0f, cone_sin = has_direction ? 0.0f : 1.0f, thickness = 0.0f;
-    if (node.leaf()) {
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-        const Sample& s = samples[order_[k]];
-        const vec3 d = s.position - node.centre;
-        radius = std::max(radius, std::sqrt(glm::dot(d, d)) + std::sqrt(s.area / 3.14159265358979323846f));
-        thickness = std::max(thickness, std::fabs(glm::dot(d, node.normal)));
-        const float c = glm::dot(s.normal, node.normal);
-        cone_sin = std::max(cone_sin, c <= 0.0f ? 1.0f : std::sqrt(std::max(0.0f, 1.0f - c * c)));
-      }
-    } else {
-      for (std::uint32_t child : node.child) {
-        const ClusterNode& c = nodes_[child];
-        const vec3 d = c.centre - node.centre;
-        radius = std::max(radius, std::sqrt(glm::dot(d, d)) + c.radius);
-        const float cos_d = glm::dot(c.normal, node.normal);
-        const float sin_d = std::sqrt(std::max(0.0f, 1.0f - cos_d * cos_d));
-        cone_sin = std::max(cone_sin, add_cone_angles(cos_d, sin_d, c.cone_sin));
-        // The child's slab, tilted by the angle between the normals, seen along this normal
-        thickness = std::max(thickness, std::fabs(glm::dot(d, node.normal)) + c.thickness * std::fabs(cos_d) +
-                                            c.radius * sin_d);
-      }
+// Node i's geometry from its members (a leaf) or its children (already refit)
+void ClusterTree::refit_node(std::span<const Sample> samples, std::size_t i) {
+  std::vector<vec3>& normal_sum = normal_sum_;
+  ClusterNode& node = nodes_[i];
+  vec3 weighted{0.0f}, sum_n{0.0f};
+  float a = 0.0f;
+  if (node.leaf()) {
+    vec3 plain{0.0f};
+    for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+      const Sample& s = samples[order_[k]];
+      const float aj = s.area / 3.14159265358979323846f;
+      a += aj;
+      weighted += aj * s.position;
+      plain += s.position;
+      sum_n += aj * s.normal;
     }
-    vec3 box_lo, box_hi;
-    if (node.leaf()) {
-      box_lo = box_hi = samples[order_[node.first]].position;
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-        box_lo = glm::min(box_lo, samples[order_[k]].position);
-        box_hi = glm::max(box_hi, samples[order_[k]].position);
-      }
+    node.centre = a > 0.0f ? weighted / a : plain / static_cast<float>(node.count);
+  } else {
+    const ClusterNode& c0 = nodes_[node.child[0]];
+    const ClusterNode& c1 = nodes_[node.child[1]];
+    a = c0.a + c1.a;
+    sum_n = normal_sum[node.child[0]] + normal_sum[node.child[1]];
+    if (a > 0.0f) {
+      node.centre = (c0.a * c0.centre + c1.a * c1.centre) / a;
     } else {
-      const ClusterNode& c0 = nodes_[node.child[0]];
-      const ClusterNode& c1 = nodes_[node.child[1]];
-      box_lo = glm::min(c0.box_centre - c0.box_half, c1.box_centre - c1.box_half);
-      box_hi = glm::max(c0.box_centre + c0.box_half, c1.box_centre + c1.box_half);
+      node.centre = (static_cast<float>(c0.count) * c0.centre + static_cast<float>(c1.count) * c1.centre) /
+                    static_cast<float>(node.count);
     }
-    node.box_centre = (box_lo + box_hi) * 0.5f;
-    node.box_half = glm::max(box_hi - node.box_centre, node.box_centre - box_lo);
-    node.radius = radius;
-    node.thickness = std::min(thickness, radius);
-    node.cone_sin = std::min(cone_sin, 1.0f);
   }
+  node.a = a;
+  normal_sum[i] = sum_n;
+  const float length = std::sqrt(glm::dot(sum_n, sum_n));
+  // Normals that (nearly) cancel give no usable direction: the cone is "90 degrees or more"
+  const bool has_direction = length > 1e-6f * std::max(a, 1e-30f);
+  node.normal = has_direction ? sum_n / length : vec3(0, 0, 1);
+
+  float radius = 0.0f, cone_sin = has_direction ? 0.0f : 1.0f, thickness = 0.0f;
+  if (node.leaf()) {
+    for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+      const Sample& s = samples[order_[k]];
+      const vec3 d = s.position - node.centre;
+      radius = std::max(radius, std::sqrt(glm::dot(d, d)) + std::sqrt(s.area / 3.14159265358979323846f));
+      thickness = std::max(thickness, std::fabs(glm::dot(d, node.normal)));
+      const float c = glm::dot(s.normal, node.normal);
+      cone_sin = std::max(cone_sin, c <= 0.0f ? 1.0f : std::sqrt(std::max(0.0f, 1.0f - c * c)));
+    }
+  } else {
+    for (std::uint32_t child : node.child) {
+      const ClusterNode& c = nodes_[child];
+      const vec3 d = c.centre - node.centre;
+      radius = std::max(radius, std::sqrt(glm::dot(d, d)) + c.radius);
+      const float cos_d = glm::dot(c.normal, node.normal);
+      const float sin_d = std::sqrt(std::max(0.0f, 1.0f - cos_d * cos_d));
+      cone_sin = std::max(cone_sin, add_cone_angles(cos_d, sin_d, c.cone_sin));
+      // The child's slab, tilted by the angle between the normals, seen along this normal
+      thickness = std::max(thickness, std::fabs(glm::dot(d, node.normal)) + c.thickness * std::fabs(cos_d) +
+                                          c.radius * sin_d);
+    }
+  }
+  vec3 box_lo, box_hi;
+  if (node.leaf()) {
+    box_lo = box_hi = samples[order_[node.first]].position;
+    for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+      box_lo = glm::min(box_lo, samples[order_[k]].position);
+      box_hi = glm::max(box_hi, samples[order_[k]].position);
+    }
+  } else {
+    const ClusterNode& c0 = nodes_[node.child[0]];
+    const ClusterNode& c1 = nodes_[node.child[1]];
+    box_lo = glm::min(c0.box_centre - c0.box_half, c1.box_centre - c1.box_half);
+    box_hi = glm::max(c0.box_centre + c0.box_half, c1.box_centre + c1.box_half);
+  }
+  node.box_centre = (box_lo + box_hi) * 0.5f;
+  node.box_half = glm::max(box_hi - node.box_centre, node.box_centre - box_lo);
+  node.radius = radius;
+  node.thickness = std::min(thickness, radius);
+  node.cone_sin = std::min(cone_sin, 1.0f);
 }
 
 std::size_t ClusterTree::memory_bytes() const {
-  return order_.capacity() * sizeof(std::uint32_t) + nodes_.capacity() * sizeof(ClusterNode) +
-         parts_.capacity() * sizeof(Part);
+  return (order_.capacity() + above_parts_.capacity()) * sizeof(std::uint32_t) +
+         nodes_.capacity() * sizeof(ClusterNode) + parts_.capacity() * sizeof(Part) +
+         normal_sum_.capacity() * sizeof(vec3);
 }
 
 }  // namespace pbgi::gi

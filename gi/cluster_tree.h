@@ -72,17 +72,47 @@ class ClusterTree {
   // Sorts the samples and builds the topology, then refits. `groups`: one past the highest
   // Sample::group.
   void build(std::span<const Sample> samples, std::size_t groups);
-  // Recomputes node geometry from the samples (same count and order as at build()).
-  void refit(std::span<const Sample> samples);
+  // Recomputes node geometry from the samples (same count and order as at build()). With
+  // `changed_parts` (one per part), only the nodes of the parts p with changed_parts[p] = 1 and
+  // the nodes above the parts: the same bits as a whole refit if every other part's samples are
+  // those of the last refit, bit for bit.
+  void refit(std::span<const Sample> samples, std::span<const std::uint8_t> changed_parts = {});
+  // Calls visit(i) for every node a refit with `changed_parts` recomputes (every node when it is
+  // empty), children before parents.
+  template <class Visit>
+  void for_each_node_bottom_up(std::span<const std::uint8_t> changed_parts, Visit&& visit) const {
+    if (changed_parts.empty()) {
+      for (std::size_t i = nodes_.size(); i-- > 0;) visit(i);
+      return;
+    }
+    for (std::size_t p = 0; p < parts_.size(); ++p)
+      if (changed_parts[p])
+        for (std::size_t i = parts_[p].node_end; i-- > parts_[p].root;) visit(i);
+    for (std::size_t k = above_parts_.size(); k-- > 0;) visit(above_parts_[k]);
+  }
+
+  // Calls visit(k) for every sorted position k of the parts p with changed_parts[p] = 1 (every
+  // position when it is empty).
+  template <class Visit>
+  void for_each_member(std::span<const std::uint8_t> changed_parts, Visit&& visit) const {
+    if (changed_parts.empty()) {
+      for (std::size_t k = 0; k < order_.size(); ++k) visit(k);
+      return;
+    }
+    for (std::size_t p = 0; p < parts_.size(); ++p)
+      if (changed_parts[p])
+        for (std::size_t k = parts_[p].first; k < parts_[p].first + parts_[p].count; ++k) visit(k);
+  }
 
   std::size_t sample_count() const { return order_.size(); }
   // order()[k] is the index of the k-th sample of the sorted order.
   const std::vector<std::uint32_t>& order() const { return order_; }
   const std::vector<ClusterNode>& nodes() const { return nodes_; }
   // The parts (a group's static or moving samples, by Sample::moves), in the order of their
-  // groups, static first: the subtree of each and the run of sorted positions it holds.
+  // groups, static first: the subtree of each (nodes root .. node_end - 1, pre-order) and the run
+  // of sorted positions it holds.
   struct Part {
-    std::uint32_t root, group, first, count;
+    std::uint32_t root, group, first, count, node_end;
   };
   const std::vector<Part>& parts() const { return parts_; }
   // Bytes held by the tree (order and nodes).
@@ -91,11 +121,14 @@ class ClusterTree {
  private:
   // in_part: the parent's samples all lie in one part
   std::uint32_t build_range(std::uint32_t first, std::uint32_t last, bool in_part);
+  void refit_node(std::span<const Sample> samples, std::size_t i);
 
   std::vector<std::uint32_t> order_;
   std::vector<std::uint64_t> sorted_key_;  // during build(): the sort key of each sorted position
   std::vector<ClusterNode> nodes_;
   std::vector<Part> parts_;
+  std::vector<std::uint32_t> above_parts_;  // the nodes above the parts' roots, pre-order
+  std::vector<vec3> normal_sum_;            // per node, the a-weighted sum of member normals
 };
 
 }  // namespace pbgi::gi

@@ -181,7 +181,8 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
                           cut_dependencies_.groups == options.dependencies.groups;
   refresh_.assign(packets, Refresh::find_all);
   changed_parts_.assign(packets * parts.size(), 1);
-  part_samples_changed_.assign(parts.size(), 1);
+  PBGI_ASSERT(!comparable || part_samples_changed_.size() == parts.size());
+  if (!comparable) part_samples_changed_.assign(parts.size(), 1);  // (else as solve() found)
   if (comparable) {
     // What changed: samples (by sorted position), parts, and dependencies (receiver group,
     // emitter group), each bit for bit
@@ -192,12 +193,6 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
     for (std::size_t q = 0; q < parts.size(); ++q)
       part_moved[q] = std::any_of(moved.begin() + parts[q].first, moved.begin() + parts[q].first + parts[q].count,
                                   [](std::uint8_t m) { return m != 0; });
-    // (Any field: the row sums read reflectance and shadow too)
-    for (std::size_t q = 0; q < parts.size(); ++q)
-      part_samples_changed_[q] = std::any_of(order.begin() + parts[q].first, order.begin() + parts[q].first + parts[q].count,
-                                             [&](std::uint32_t i) {
-                                               return std::memcmp(&samples[i], &cut_samples_[i], sizeof(Sample)) != 0;
-                                             });
     const std::size_t groups = groups_;
     auto weight = [](const GroupDependencies& d, std::uint32_t r, std::uint32_t e) {
       return d.all_ones() || r >= d.groups || e >= d.groups ? 1.0f : d(r, e);
@@ -250,12 +245,15 @@ std::size_t HierarchicalSolver::cut_memory_bytes() const {
 
 void HierarchicalSolver::fit(std::span<const Sample> samples, const SolveOptions& options) {
   prepare_tree(samples, group_count(samples, options.dependencies));
+  fitted_ = false;
 }
 
-void HierarchicalSolver::prepare_tree(std::span<const Sample> samples, std::size_t groups) {
+void HierarchicalSolver::prepare_tree(std::span<const Sample> samples, std::size_t groups,
+                                      std::span<const std::uint8_t> changed_parts) {
   if (built_ && tree_.sample_count() == samples.size() && groups_ == groups) {
-    tree_.refit(samples);
+    tree_.refit(samples, changed_parts);
     ++refits_;
+    part_refits_ += !changed_parts.empty();
     return;
   }
   tree_.build(samples, groups);
@@ -269,8 +267,31 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
                                       std::span<const SampleIrradiance> initial) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n = samples.size();
-  prepare_tree(samples, group_count(samples, options.dependencies));
-  HierarchicalEmitters emitters(tree_, samples, options.hierarchy, options.dependencies, options.vector_width);
+  const std::size_t groups = group_count(samples, options.dependencies);
+  // The parts whose samples changed since the last solve, any field, bit for bit (where it had
+  // the same topology and kept its samples); the tree and the emitter tables are fit again for
+  // those only while both were fit to the last solve's samples (slide 22: "no need to compute
+  // all sample attributes each frame")
+  if (built_ && tree_.sample_count() == n && groups_ == groups && cut_samples_.size() == n) {
+    const std::vector<ClusterTree::Part>& parts = tree_.parts();
+    part_samples_changed_.resize(parts.size());
+    for (std::size_t q = 0; q < parts.size(); ++q)
+      part_samples_changed_[q] = std::any_of(
+          tree_.order().begin() + parts[q].first, tree_.order().begin() + parts[q].first + parts[q].count,
+          [&](std::uint32_t i) { return std::memcmp(&samples[i], &cut_samples_[i], sizeof(Sample)) != 0; });
+  } else {
+    part_samples_changed_.clear();
+  }
+  const std::span<const std::uint8_t> changed =
+      fitted_ ? std::span<const std::uint8_t>(part_samples_changed_) : std::span<const std::uint8_t>{};
+  prepare_tree(samples, groups, changed);
+  if (!emitters_ || emitters_builds_ != builds_ || !emitters_->fits(options.hierarchy, options.vector_width)) {
+    emitters_.emplace(tree_, samples, options.hierarchy, options.dependencies, options.vector_width);
+    emitters_builds_ = builds_;
+  } else {
+    emitters_->update(samples, options.dependencies, changed);
+  }
+  HierarchicalEmitters& emitters = *emitters_;
   const std::vector<std::uint32_t>& order = tree_.order();
   auto tree_index = [&](std::size_t k) { return static_cast<std::size_t>(order[k]); };
   const std::vector<PacketRange> packets = leaf_packets(tree_, emitters.packet_size());
@@ -305,12 +326,13 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
           keep_part_sums_[p * parts + q] = cut_use.refresh[p] != Refresh::find_all && !cut_use.changed[p * parts + q] &&
                                            !part_samples_changed_[q];
     scaling_.emplace(n, options.bound_row_sums);
-    emitters.set_unit_radiance();
-    if (options.bound_row_sums) emitters.set_direct_radiance();
+    emitters.set_unit_radiance(changed);
+    emitters.set_direct_radiance(changed);
   }
   part_sums_valid_ = measure_in_first_iteration || (keep_scaling && part_sums_valid_);
   scaling_bound_ = options.bound_row_sums;
   if (cuts) cut_samples_.assign(samples.begin(), samples.end());
+  fitted_ = cuts != nullptr;  // (the tree and the tables fit to cut_samples_)
   GatherScaling& scaling = *scaling_;
   // How packet p's first gather gets its cut (PacketCutUse) and its row sums' part sums
   auto refresh_use = [&](std::size_t p) -> PacketCutUse {

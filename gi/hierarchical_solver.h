@@ -8,7 +8,10 @@
 //  - State across frames. The cluster tree is built on the first solve and refit on later ones
 //    while the sample count and group count stay the same (an animated scene keeps its samples,
 //    so this is every frame after the first): clusters follow the samples instead of regrouping.
-//    rebuild() forces a fresh build. Warm starts pass last frame's result as `initial`.
+//    rebuild() forces a fresh build. Warm starts pass last frame's result as `initial`. The
+//    emitter tables (HierarchicalEmitters) are kept across solves too, and a refit recomputes
+//    only the tree's parts (ClusterTree::parts) whose samples changed, bit for bit, since the
+//    last solve, in the tree and in the tables (the same bits as recomputing all).
 //  - Receivers are solved in tree order, a packet (gi/hierarchy.h) at a time (neighbouring samples share a
 //    packet and so most of their cut); each packet writes only its own receivers.
 //  - Cuts. Which clusters a packet uses (PacketCut) depends on the geometry only, so a solve
@@ -52,6 +55,11 @@ struct PacketRange {
 
 class HierarchicalSolver {
  public:
+  HierarchicalSolver() = default;
+  // (Its emitter tables refer to its tree)
+  HierarchicalSolver(const HierarchicalSolver&) = delete;
+  HierarchicalSolver& operator=(const HierarchicalSolver&) = delete;
+
   SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, ThreadPool& pool,
                     const IterationCallback& on_iteration = {}, std::span<const SampleIrradiance> initial = {});
 
@@ -64,8 +72,13 @@ class HierarchicalSolver {
                                           ThreadPool& pool) const;
 
   void rebuild() { built_ = false; }
-  // The next solve finds every packet's cut afresh (for tests and benchmarks: the same bits).
-  void forget_cuts() { cuts_.clear(); }
+  // The next solve finds every packet's cut afresh, refits the whole tree and makes every
+  // emitter table again (for tests and benchmarks: the same bits).
+  void forget_cuts() {
+    cuts_.clear();
+    fitted_ = false;
+    emitters_.reset();
+  }
 
   // Packet cuts (PacketCut, gi/hierarchy.h) are found once per solve and kept for the next solve
   // while the geometry stays: solves so far that found them, and that reused them.
@@ -85,9 +98,13 @@ class HierarchicalSolver {
   // Tree builds and refits so far (for tests and statistics).
   int builds() const { return builds_; }
   int refits() const { return refits_; }
+  // Refits that refit only the parts whose samples changed (and the tables with them)
+  int part_refits() const { return part_refits_; }
 
  private:
-  void prepare_tree(std::span<const Sample> samples, std::size_t groups);
+  // Builds the tree, or refits it (only the parts p with changed_parts[p] = 1 if not empty)
+  void prepare_tree(std::span<const Sample> samples, std::size_t groups,
+                    std::span<const std::uint8_t> changed_parts = {});
   // The cuts of the solve's packets (cuts_, one per packet), brought up to date by the solve's
   // first gather: a packet whose receivers and whose parts (ClusterTree::parts) did not change
   // keeps its cut; one whose receivers did not change finds again only the parts that did
@@ -108,7 +125,12 @@ class HierarchicalSolver {
   ClusterTree tree_;
   bool built_ = false;
   std::size_t groups_ = 0;
-  int builds_ = 0, refits_ = 0;
+  int builds_ = 0, refits_ = 0, part_refits_ = 0;
+  // The emitter tables, kept across solves on the same tree and updated for the parts that
+  // changed (HierarchicalEmitters::update)
+  std::optional<HierarchicalEmitters> emitters_;
+  int emitters_builds_ = -1;  // builds_ when they were made
+  bool fitted_ = false;       // the tree and emitters_ were last fit to cut_samples_ (fit() refits the tree)
   std::vector<PacketCut> cuts_;
   std::vector<Sample> cut_samples_;  // the last solve's samples (with cuts), and the cuts' options
                                      // and dependencies
@@ -117,7 +139,8 @@ class HierarchicalSolver {
   int cut_builds_ = -1;  // builds_ when the cuts were found
   std::vector<Refresh> refresh_;
   std::vector<std::uint8_t> changed_parts_;
-  std::vector<std::uint8_t> part_samples_changed_;  // per part: a sample's field changed (bitwise)
+  std::vector<std::uint8_t> part_samples_changed_;  // per part: a sample's field changed (bitwise) since
+                                                    // the last solve (empty: not known)
   // The row sums' part sums (PartSums) of the last measured row scaling, per packet and part,
   // and which of them this solve keeps
   std::vector<PartSums> part_sums_;

@@ -20,17 +20,28 @@ float plus_zero(float x) { return x + 0.0f; }
 HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<const Sample> samples,
                                            const HierarchyOptions& options, const GroupDependencies& dependencies,
                                            int vector_width)
-    : tree_(tree),
-      samples_(samples),
-      error_(options.error),
-      build_(pick_build(vector_width)),
-      dependencies_(dependencies) {
-  PBGI_ASSERT(tree.sample_count() == samples.size());
+    : tree_(tree), options_(options), vector_width_(vector_width), build_(pick_build(vector_width)) {
   PBGI_ASSERT(options.error >= 0.0f && options.emitter_error_scale > 0.0f);
+  update(samples, dependencies);
+}
+
+bool HierarchicalEmitters::fits(const HierarchyOptions& options, int vector_width) const {
+  return options.error == options_.error && options.emitter_error_scale == options_.emitter_error_scale &&
+         vector_width == vector_width_;
+}
+
+void HierarchicalEmitters::update(std::span<const Sample> samples, const GroupDependencies& dependencies,
+                                  std::span<const std::uint8_t> changed_parts) {
+  PBGI_ASSERT(tree_.sample_count() == samples.size());
+  const std::vector<ClusterNode>& nodes = tree_.nodes();
+  const bool whole = changed_parts.empty() || visit_.size() != nodes.size();
+  if (whole) changed_parts = {};
+  samples_ = samples;
+  dependencies_ = &dependencies;
   std::vector<Member>& members = members_[static_cast<int>(Radiance::solve)];
   members.resize(samples.size());
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const Sample& s = samples[tree.order()[k]];
+  tree_.for_each_member(changed_parts, [&](std::size_t k) {
+    const Sample& s = samples[tree_.order()[k]];
     Member& m = members[k];
     m.px = plus_zero(s.position.x);
     m.py = plus_zero(s.position.y);
@@ -39,70 +50,79 @@ HierarchicalEmitters::HierarchicalEmitters(const ClusterTree& tree, std::span<co
     m.ny = plus_zero(s.normal.y);
     m.nz = plus_zero(s.normal.z);
     m.a = plus_zero(s.area / kPiF);
-  }
+  });
 
-  // The traversal's compact copy of the node geometry (as the tree's refit left it)
-  const float emitter_error = options.error * options.emitter_error_scale;
-  const float inv_error2 = options.error > 0.0f ? 1.0f / (options.error * options.error) : 0.0f;
-  const float inv_emitter_error2 = options.error > 0.0f ? 1.0f / (emitter_error * emitter_error) : 0.0f;
-  const std::vector<ClusterNode>& nodes = tree.nodes();
+  // The traversal's compact copy of the node geometry (as the tree's refit left it), bottom-up:
+  // per node also the sum of its members' a^2, since a_C's far field uses the members' own disk
+  // term a_member = sum a_j^2 / sum a_j (see the file comment), and whether a member emits (from
+  // the samples themselves: the tree's `emissive` is "emission > 0", and a refit tree keeps the
+  // flags of its build)
+  const float emitter_error = options_.error * options_.emitter_error_scale;
+  const float inv_error2 = options_.error > 0.0f ? 1.0f / (options_.error * options_.error) : 0.0f;
+  const float inv_emitter_error2 = options_.error > 0.0f ? 1.0f / (emitter_error * emitter_error) : 0.0f;
   visit_.resize(nodes.size());
   shape_.resize(nodes.size());
-  // Per node, the sum of its members' a^2, bottom-up: a_C's far field uses the members' own
-  // disk term a_member = sum a_j^2 / sum a_j (see the file comment)
-  // Likewise whether a member emits (from the samples themselves: the tree's `emissive` is
-  // "emission > 0", and a refit tree keeps the flags of its build)
-  std::vector<float> sum_a2(nodes.size());
-  std::vector<std::uint32_t> emits(nodes.size(), 0);
-  for (std::size_t i = nodes.size(); i-- > 0;) {
-    const ClusterNode& node = nodes[i];
-    if (node.leaf()) {
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-        sum_a2[i] += members[k].a * members[k].a;
-        const vec3& e = samples[tree.order()[k]].emission;
-        emits[i] |= (e.x != 0.0f || e.y != 0.0f || e.z != 0.0f) ? 1u : 0u;
-      }
-    } else {
-      sum_a2[i] = sum_a2[node.child[0]] + sum_a2[node.child[1]];
-      emits[i] = emits[node.child[0]] | emits[node.child[1]];
-    }
-  }
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
+  sum_a2_.resize(nodes.size());
+  tree_.for_each_node_bottom_up(changed_parts, [&](std::size_t i) {
     const ClusterNode& node = nodes[i];
     PBGI_ASSERT(node.leaf() || node.child[0] == i + 1);
-    const float member_a = node.a > 0.0f ? sum_a2[i] / node.a : 0.0f;
+    float sum_a2 = 0.0f;
+    std::uint32_t emits = 0;
+    if (node.leaf()) {
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+        sum_a2 += members[k].a * members[k].a;
+        const vec3& e = samples[tree_.order()[k]].emission;
+        emits |= (e.x != 0.0f || e.y != 0.0f || e.z != 0.0f) ? 1u : 0u;
+      }
+    } else {
+      sum_a2 = sum_a2_[node.child[0]] + sum_a2_[node.child[1]];
+      emits = visit_[node.child[0]].emits | visit_[node.child[1]].emits;
+    }
+    sum_a2_[i] = sum_a2;
+    const float member_a = node.a > 0.0f ? sum_a2 / node.a : 0.0f;
     const float full2 = node.radius * node.radius * (node.emissive ? inv_emitter_error2 : inv_error2);
     visit_[i] = {plus_zero(node.centre.x), plus_zero(node.centre.y), plus_zero(node.centre.z), plus_zero(full2),
-                 node.leaf() ? kNoChild : node.child[1], node.first, node.count, emits[i]};
+                 node.leaf() ? kNoChild : node.child[1], node.first, node.count, emits};
     shape_[i] = {plus_zero(node.normal.x), plus_zero(node.normal.y), plus_zero(node.normal.z),
                  plus_zero(node.cone_sin), plus_zero(node.box_centre.x), plus_zero(node.box_centre.y),
                  plus_zero(node.box_centre.z), plus_zero(node.thickness), plus_zero(node.box_half.x),
                  plus_zero(node.box_half.y), plus_zero(node.box_half.z), plus_zero(node.radius),
-                 plus_zero(member_a), plus_zero(node.emissive ? emitter_error : options.error), {0, 0}};
-  }
+                 plus_zero(member_a), plus_zero(node.emissive ? emitter_error : options_.error), {0, 0}};
+  });
+  // The row-sum and direct radiance follow with their set_...(), over the same parts
+  if (whole)
+    for (Radiance set : {Radiance::row_sums, Radiance::direct}) set_valid_[static_cast<int>(set)] = false;
 }
 
-std::vector<HierarchicalEmitters::Member>& HierarchicalEmitters::members_of(Radiance set) {
+std::span<const std::uint8_t> HierarchicalEmitters::parts_to_set(Radiance set,
+                                                                 std::span<const std::uint8_t> changed_parts) {
   std::vector<Member>& members = members_[static_cast<int>(set)];
-  if (set != Radiance::solve) members = geometry();  // (a copy, whose radiance the caller sets)
-  return members;
+  if (!set_valid_[static_cast<int>(set)]) changed_parts = {};
+  set_valid_[static_cast<int>(set)] = true;
+  // The geometry, copied, whose radiance the caller sets
+  if (set != Radiance::solve) {
+    members.resize(geometry().size());
+    tree_.for_each_member(changed_parts, [&](std::size_t k) { members[k] = geometry()[k]; });
+  }
+  return changed_parts;
 }
 
-void HierarchicalEmitters::set_unit_radiance() {
-  std::vector<Member>& members = members_of(Radiance::row_sums);
-  for (std::size_t k = 0; k < members.size(); ++k) {
+void HierarchicalEmitters::set_unit_radiance(std::span<const std::uint8_t> changed_parts) {
+  changed_parts = parts_to_set(Radiance::row_sums, changed_parts);
+  std::vector<Member>& members = members_[static_cast<int>(Radiance::row_sums)];
+  tree_.for_each_member(changed_parts, [&](std::size_t k) {
     Member& m = members[k];
     const RowSumRadiance unit = row_sum_radiance(samples_[tree_.order()[k]]);
     for (int c = 0; c < 3; ++c) {
       m.front[c] = plus_zero(unit.front[c] * m.a);
       m.back[c] = plus_zero(unit.back[c] * m.a);
     }
-  }
-  refit_radiance(Radiance::row_sums);
+  });
+  refit_radiance(Radiance::row_sums, changed_parts);
 }
 
 void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> current) {
-  std::vector<Member>& members = members_of(Radiance::solve);
+  std::vector<Member>& members = members_[static_cast<int>(Radiance::solve)];
   PBGI_ASSERT(current.size() == members.size());
   for (std::size_t k = 0; k < members.size(); ++k) {
     Member& m = members[k];
@@ -118,10 +138,11 @@ void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> curren
   refit_radiance(Radiance::solve);
 }
 
-void HierarchicalEmitters::set_direct_radiance() {
+void HierarchicalEmitters::set_direct_radiance(std::span<const std::uint8_t> changed_parts) {
   // (What set_radiance computes for R = 0: E + rho * 0 = E and -s * 0 = -0 become plus_zero's +0.)
-  std::vector<Member>& members = members_of(Radiance::direct);
-  for (std::size_t k = 0; k < members.size(); ++k) {
+  changed_parts = parts_to_set(Radiance::direct, changed_parts);
+  std::vector<Member>& members = members_[static_cast<int>(Radiance::direct)];
+  tree_.for_each_member(changed_parts, [&](std::size_t k) {
     Member& m = members[k];
     const Sample& s = samples_[tree_.order()[k]];
     const vec3 bp = s.emission + s.reflectance * vec3(0.0f);
@@ -129,17 +150,17 @@ void HierarchicalEmitters::set_direct_radiance() {
       m.front[c] = plus_zero(m.a * bp[c]);
       m.back[c] = plus_zero(m.a * (-s.shadow * 0.0f));
     }
-  }
-  refit_radiance(Radiance::direct);
+  });
+  refit_radiance(Radiance::direct, changed_parts);
 }
 
 // -F_c and K_c bottom-up: leaves sum their members in order, inner nodes add their two children.
-void HierarchicalEmitters::refit_radiance(Radiance set) {
+void HierarchicalEmitters::refit_radiance(Radiance set, std::span<const std::uint8_t> changed_parts) {
   const std::vector<ClusterNode>& nodes = tree_.nodes();
   const std::vector<Member>& members = members_[static_cast<int>(set)];
   std::vector<NodeRadiance>& sums = node_radiance_[static_cast<int>(set)];
   sums.resize(nodes.size());
-  for (std::size_t i = nodes.size(); i-- > 0;) {
+  tree_.for_each_node_bottom_up(changed_parts, [&](std::size_t i) {
     const ClusterNode& node = nodes[i];
     NodeRadiance& r = sums[i];
     if (node.leaf()) {
@@ -160,13 +181,14 @@ void HierarchicalEmitters::refit_radiance(Radiance set) {
         r.back[c] = r0.back[c] + r1.back[c];
       }
     }
-  }
+  });
 }
 
 std::size_t HierarchicalEmitters::memory_bytes() const {
   std::size_t bytes = visit_.capacity() * sizeof(NodeVisit) + shape_.capacity() * sizeof(NodeShape);
   for (int set = 0; set < kRadianceSets; ++set)
     bytes += members_[set].capacity() * sizeof(Member) + node_radiance_[set].capacity() * sizeof(NodeRadiance);
+  bytes += sum_a2_.capacity() * sizeof(float);
   return bytes;
 }
 

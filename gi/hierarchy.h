@@ -126,6 +126,15 @@ class HierarchicalEmitters {
   // results are the same bits).
   HierarchicalEmitters(const ClusterTree& tree, std::span<const Sample> samples, const HierarchyOptions& options,
                        const GroupDependencies& dependencies, int vector_width = 0);
+  // Made with these options and vector width
+  bool fits(const HierarchyOptions& options, int vector_width) const;
+  // The tables again for `samples` after the tree's refit, and the gathers' dependencies: with
+  // `changed_parts` (one per part of the tree) only the parts p with changed_parts[p] = 1 (and
+  // the nodes above the parts), the same bits as all if every other part's samples are those of
+  // the last update, bit for bit (the tree's topology unchanged). The dependencies and samples
+  // must outlive the gathers.
+  void update(std::span<const Sample> samples, const GroupDependencies& dependencies,
+              std::span<const std::uint8_t> changed_parts = {});
 
   // The radiance the gathers sum, in three sets that coexist (so that one pass over a packet's
   // cut can measure its row sums, its direct light and its first iteration, gi/hierarchical_solver.h):
@@ -137,13 +146,16 @@ class HierarchicalEmitters {
   //    their backs, used apart (in front of the cluster F, behind it K), which is the sum of the
   //    members' |terms| wherever they all show the receiver one side, as the cut requires
   //    (t_emitter);
-  void set_unit_radiance();
+  void set_unit_radiance(std::span<const std::uint8_t> changed_parts = {});
   //  - solve: B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples),
   //    which gather_packet sums, and gather_cut by default;
   void set_radiance(std::span<const SampleIrradiance> current);
   //  - direct: set_radiance of R = 0 (the same bits): B+ = E, B- = 0, the direct light, which
   //    gather_cut_emitting sums by default.
-  void set_direct_radiance();
+  // The row-sum and direct sets, which depend on the samples only, are set again for the parts
+  // p with changed_parts[p] = 1 only (every part if it is empty, or after an update of all):
+  // the same bits if the other parts' samples are those of the set's last setting.
+  void set_direct_radiance(std::span<const std::uint8_t> changed_parts = {});
 
   // Receivers per packet: 16 when the AVX-512 build runs, else 8. A receiver's result does not
   // depend on it (nor on which receivers share its packet).
@@ -185,7 +197,9 @@ class HierarchicalEmitters {
 
  private:
   static constexpr int kRadianceSets = 3;  // (Radiance)
-  void refit_radiance(Radiance set);
+  void refit_radiance(Radiance set, std::span<const std::uint8_t> changed_parts = {});
+  // The parts set_... sets (all if the set is not valid), with their members' geometry copied
+  std::span<const std::uint8_t> parts_to_set(Radiance set, std::span<const std::uint8_t> changed_parts);
   // The traversal's build (gi/hierarchy_packet.cpp), by SolveOptions::vector_width and the CPU:
   // 0 the best the CPU has, 16 AVX-512 (16 lanes), 8 AVX2, 4 or 1 the generic one (both 8 lanes);
   // one the CPU lacks falls back to the next below.
@@ -199,10 +213,11 @@ class HierarchicalEmitters {
                     PartSums* part_sums = nullptr, const std::uint8_t* keep = nullptr) const;
 
   const ClusterTree& tree_;
-  std::span<const Sample> samples_;
-  float error_;
+  HierarchyOptions options_;
+  int vector_width_;
   Build build_;
-  const GroupDependencies& dependencies_;
+  std::span<const Sample> samples_;
+  const GroupDependencies* dependencies_ = nullptr;
   // Members in tree order: position, normal, a = A / pi, a B+ and a B- per channel; one table
   // per radiance set (the geometry in each, so that a gather reads one record per member)
   struct Member {
@@ -212,8 +227,7 @@ class HierarchicalEmitters {
   std::vector<Member> members_[kRadianceSets];
   // The members' geometry (the solve set's table, filled by the constructor)
   const std::vector<Member>& geometry() const { return members_[static_cast<int>(Radiance::solve)]; }
-  // Set `set`'s table: the geometry, with radiance to follow
-  std::vector<Member>& members_of(Radiance set);
+  bool set_valid_[kRadianceSets] = {true, false, false};  // the row-sum and direct sets were set
   // Per node, what the traversal reads, compact (the tree's ClusterNode has 88 bytes with
   // build-only fields): the half line every visit reads (centre, r_full^2, links) and the line
   // that only the cluster's weight and sums read.
@@ -231,6 +245,7 @@ class HierarchicalEmitters {
   };
   std::vector<NodeVisit> visit_;
   std::vector<NodeShape> shape_;
+  std::vector<float> sum_a2_;  // per node, the sum of its members' a^2
   // Per node: -F_c and K_c (see above), 3 channels each
   struct NodeRadiance {
     vec3 neg_front[3], back[3];

@@ -173,10 +173,10 @@ void HierarchicalEmitters::find_part_cut(std::span<const Sample> receivers, std:
   const ClusterTree::Part& part = tree_.parts()[p];
   float root_weight[kPacketSize];
   for (std::size_t l = 0; l < kPacketSize; ++l)
-    root_weight[l] = l < receivers.size() && dependencies_(receivers[l].group, part.group) > 0.0f ? 1.0f : 0.0f;
+    root_weight[l] = l < receivers.size() && (*dependencies_)(receivers[l].group, part.group) > 0.0f ? 1.0f : 0.0f;
   const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
                                                                            geometry().data(), nullptr};
-  const bool use_clusters = error_ > 0.0f;
+  const bool use_clusters = options_.error > 0.0f;
 #if defined(__x86_64__) || defined(__i386__)
   if (build_ == Build::avx512)
     find_cut_avx512(tables, use_clusters, part.root, root_weight, receivers, cut, counters);
@@ -260,7 +260,7 @@ void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> re
   part_weight.assign(tree_.parts().size() * kPacketSize, 0.0f);
   for (std::size_t p = 0; p < tree_.parts().size(); ++p)
     for (std::size_t l = 0; l < receivers.size(); ++l)
-      part_weight[p * kPacketSize + l] = dependencies_(receivers[l].group, tree_.parts()[p].group);
+      part_weight[p * kPacketSize + l] = (*dependencies_)(receivers[l].group, tree_.parts()[p].group);
   PacketSums sums;
   const std::vector<Member>& members = members_[static_cast<int>(set)];
   const std::vector<NodeRadiance>& node_radiance = node_radiance_[static_cast<int>(set)];

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -227,7 +228,10 @@ TEST_CASE("Hierarchy: when one part moves, the cuts into the others are kept, wi
   // block's own receivers all of theirs
   for (Sample& s : samples)
     if (s.moves) s.position.x += 2e-3f;
+  const int part_refits = solver.part_refits();
   const HierarchicalSolver::CutCounts slid = solve_both("the block moved");
+  CHECK(solver.part_refits() == part_refits + 1);  // the tree and the tables of the block only
+  CHECK(fresh.part_refits() == 0);
   CHECK(slid.partly_found > 0);
   CHECK(slid.found > 0);
   CHECK(slid.found < slid.partly_found);
@@ -364,6 +368,45 @@ TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that ho
   tree.refit(samples);
   CHECK(tree.order() == order);
   check_tree(tree);
+}
+
+TEST_CASE("Cluster tree: a refit of the parts that moved has the bits of a whole refit") {
+  std::vector<Sample> samples = cornell_samples(2000);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].moves = (i * 5 / samples.size()) == 2;
+  ClusterTree partial, whole;
+  partial.build(samples, 1);
+  whole.build(samples, 1);
+  REQUIRE(partial.parts().size() == 2);
+  const std::uint8_t changed[2] = {0, 1};  // the moving part
+  for (int frame = 1; frame <= 3; ++frame) {
+    for (Sample& s : samples)
+      if (s.moves) s.position += vec3(0.01f * frame, -0.02f, 0.005f), s.area *= 1.1f;
+    partial.refit(samples, changed);
+    whole.refit(samples);
+    REQUIRE(partial.nodes().size() == whole.nodes().size());
+    auto bits = [](const ClusterNode& n) {
+      std::vector<std::uint32_t> b;
+      for (float x : {n.centre.x, n.centre.y, n.centre.z, n.radius, n.normal.x, n.normal.y, n.normal.z, n.cone_sin,
+                      n.box_centre.x, n.box_centre.y, n.box_centre.z, n.box_half.x, n.box_half.y, n.box_half.z,
+                      n.thickness, n.a})
+        b.push_back(std::bit_cast<std::uint32_t>(x));
+      return b;
+    };
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < whole.nodes().size(); ++i) differ += bits(partial.nodes()[i]) != bits(whole.nodes()[i]);
+    CHECK(differ == 0);
+  }
+  // What it skips: the static part's nodes (kept as they were)
+  const ClusterTree::Part& still = partial.parts()[0];
+  const ClusterTree::Part& moved = partial.parts()[1];
+  std::size_t visited = 0, visited_still = 0;
+  partial.for_each_node_bottom_up(changed, [&](std::size_t i) {
+    ++visited;
+    visited_still += i >= still.root && i < still.node_end;
+  });
+  CHECK(visited_still == 0);
+  CHECK(visited > moved.node_end - moved.root);  // and the root above the parts
+  CHECK(visited + (still.node_end - still.root) == whole.nodes().size());
 }
 
 TEST_CASE("Hierarchy: no popping - the approximation error changes smoothly as a light moves") {

@@ -10,10 +10,14 @@
 namespace pbgi::gi {
 namespace {
 
-std::size_t group_count(std::span<const Sample> samples, const GroupDependencies& dependencies) {
-  std::size_t groups = std::max<std::size_t>(1, dependencies.groups);
+// One past the highest Sample::group
+std::size_t sample_groups(std::span<const Sample> samples) {
+  std::size_t groups = 0;
   for (const Sample& s : samples) groups = std::max<std::size_t>(groups, std::size_t{s.group} + 1);
   return groups;
+}
+std::size_t group_count(std::size_t sample_groups, const GroupDependencies& dependencies) {
+  return std::max<std::size_t>({1, dependencies.groups, sample_groups});
 }
 
 // Receiver packets (PacketRange): receiver k is samples[index(k)].
@@ -186,9 +190,11 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
   if (comparable) {
     // What changed: samples (by sorted position), parts, and dependencies (receiver group,
     // emitter group), each bit for bit
-    std::vector<std::uint8_t> moved(samples.size());
-    for (std::size_t k = 0; k < samples.size(); ++k)
-      moved[k] = !same_cut_geometry(samples[order[k]], cut_samples_[order[k]]);
+    std::vector<std::uint8_t> moved(samples.size(), 0);
+    for (std::size_t q = 0; q < parts.size(); ++q)
+      if (part_samples_changed_[q])  // (else none of its samples changed at all)
+        for (std::size_t k = parts[q].first; k < parts[q].first + parts[q].count; ++k)
+          moved[k] = !same_cut_geometry(samples[order[k]], cut_samples_[order[k]]);
     std::vector<std::uint8_t> part_moved(parts.size());
     for (std::size_t q = 0; q < parts.size(); ++q)
       part_moved[q] = std::any_of(moved.begin() + parts[q].first, moved.begin() + parts[q].first + parts[q].count,
@@ -244,7 +250,7 @@ std::size_t HierarchicalSolver::cut_memory_bytes() const {
 }
 
 void HierarchicalSolver::fit(std::span<const Sample> samples, const SolveOptions& options) {
-  prepare_tree(samples, group_count(samples, options.dependencies));
+  prepare_tree(samples, group_count(sample_groups(samples), options.dependencies));
   fitted_ = false;
 }
 
@@ -267,12 +273,12 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
                                       std::span<const SampleIrradiance> initial) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n = samples.size();
-  const std::size_t groups = group_count(samples, options.dependencies);
-  // The parts whose samples changed since the last solve, any field, bit for bit (where it had
-  // the same topology and kept its samples); the tree and the emitter tables are fit again for
+  // The parts whose samples changed since the last solve, any field, bit for bit (where the
+  // tree holds as many samples as it kept); the tree and the emitter tables are fit again for
   // those only while both were fit to the last solve's samples (slide 22: "no need to compute
   // all sample attributes each frame")
-  if (built_ && tree_.sample_count() == n && groups_ == groups && cut_samples_.size() == n) {
+  const bool compared = built_ && tree_.sample_count() == n && cut_samples_.size() == n;
+  if (compared) {
     const std::vector<ClusterTree::Part>& parts = tree_.parts();
     part_samples_changed_.resize(parts.size());
     for (std::size_t q = 0; q < parts.size(); ++q)
@@ -282,6 +288,11 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   } else {
     part_samples_changed_.clear();
   }
+  const bool unchanged = compared && std::none_of(part_samples_changed_.begin(), part_samples_changed_.end(),
+                                                  [](std::uint8_t c) { return c != 0; });
+  if (!unchanged) sample_groups_ = sample_groups(samples);
+  const std::size_t groups = group_count(sample_groups_, options.dependencies);
+  const int builds_before = builds_;
   const std::span<const std::uint8_t> changed =
       fitted_ ? std::span<const std::uint8_t>(part_samples_changed_) : std::span<const std::uint8_t>{};
   prepare_tree(samples, groups, changed);
@@ -306,8 +317,7 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   // (the same bits as three). Without kept cuts, a pass of its own measures it.
   static_assert(sizeof(Sample) == 22 * sizeof(float), "Sample has no padding: memcmp compares its fields");
   const bool keep_scaling = cut_use.all_kept && cut_use.same_dependencies && scaling_ &&
-                            scaling_bound_ == options.bound_row_sums &&
-                            std::memcmp(cut_samples_.data(), samples.data(), n * sizeof(Sample)) == 0;
+                            scaling_bound_ == options.bound_row_sums && unchanged;
   const bool measure_in_first_iteration = !keep_scaling && cuts;
   const std::size_t parts = cut_use.parts;
   if (keep_scaling) {
@@ -331,7 +341,17 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   }
   part_sums_valid_ = measure_in_first_iteration || (keep_scaling && part_sums_valid_);
   scaling_bound_ = options.bound_row_sums;
-  if (cuts) cut_samples_.assign(samples.begin(), samples.end());
+  // The samples kept for the next solve's comparison: only the changed parts' copied, where
+  // the others are the same bits already
+  if (cuts && compared && builds_ == builds_before) {
+    const std::vector<ClusterTree::Part>& parts = tree_.parts();
+    for (std::size_t q = 0; q < parts.size(); ++q)
+      if (part_samples_changed_[q])
+        for (std::size_t k = parts[q].first; k < parts[q].first + parts[q].count; ++k)
+          cut_samples_[order[k]] = samples[order[k]];
+  } else if (cuts) {
+    cut_samples_.assign(samples.begin(), samples.end());
+  }
   fitted_ = cuts != nullptr;  // (the tree and the tables fit to cut_samples_)
   GatherScaling& scaling = *scaling_;
   // How packet p's first gather gets its cut (PacketCutUse) and its row sums' part sums

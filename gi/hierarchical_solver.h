@@ -125,6 +125,7 @@ class HierarchicalSolver {
   ClusterTree tree_;
   bool built_ = false;
   std::size_t groups_ = 0;
+  std::size_t sample_groups_ = 0;  // one past the highest Sample::group of the last solve's samples
   int builds_ = 0, refits_ = 0, part_refits_ = 0;
   // The emitter tables, kept across solves on the same tree and updated for the parts that
   // changed (HierarchicalEmitters::update)

@@ -43,8 +43,9 @@ std::vector<PacketRange> leaf_packets(const ClusterTree& tree, std::size_t size)
 }
 
 // Which sums a packet's gather takes (HierarchicalEmitters): gather_cut's, gather_cut_row_sums'
-// (the row-sum pass, gi/gather_scaling.h) or gather_cut_emitting's (the direct light)
-enum class PacketSumsOf { radiance, row_sums, emitters };
+// (the row-sum pass, gi/gather_scaling.h), gather_cut_emitting's (the direct light), or
+// gather_cut_with_row_sums' (the row sums, and gather_cut's into `radiance_sums`)
+enum class PacketSumsOf { radiance, row_sums, emitters, row_sums_and_radiance };
 
 // How a packet's gather gets its cut: summed as it is (`kept`); found, summed and kept in
 // `update` (with `changed_parts`, only those parts found again in place, the others kept from
@@ -85,7 +86,7 @@ template <class Index>
 void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
                       const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],
                       std::size_t (&receiver_index)[kPacketSize], PacketCutUse use = {},
-                      PacketSumsOf of = PacketSumsOf::radiance) {
+                      PacketSumsOf of = PacketSumsOf::radiance, SampleIrradiance* radiance_sums = nullptr) {
   PBGI_ASSERT(!(use.kept && use.update));
   Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {
@@ -110,6 +111,9 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
       emitters.gather_cut_row_sums(lanes, *cut, sums, use.part_sums, use.keep_part_sums);
       break;
     case PacketSumsOf::emitters: emitters.gather_cut_emitting(lanes, *cut, sums); break;
+    case PacketSumsOf::row_sums_and_radiance:
+      emitters.gather_cut_with_row_sums(lanes, *cut, sums, radiance_sums, use.part_sums, use.keep_part_sums);
+      break;
   }
   if (use.update && !in_place) keep_cut(scratch, *use.update);
 }
@@ -368,12 +372,13 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
     u.keep_part_sums = std::span<const std::uint8_t>(keep_part_sums_).subspan(p * parts, parts);
     return u;
   };
-  // Packet p's row scaling (gi/gather_scaling.h), its cut brought up to date on the way
-  auto measure_packet = [&](std::size_t p) {
+  // Packet p's row scaling (gi/gather_scaling.h) and its first iteration's gather (unscaled,
+  // into `gathered`), its cut brought up to date on the way
+  auto measure_and_gather = [&](std::size_t p, SampleIrradiance (&gathered)[kPacketSize],
+                                std::size_t (&packet_index)[kPacketSize]) {
     SampleIrradiance sums[kPacketSize];
-    std::size_t packet_index[kPacketSize];
     gather_packet_at(packets[p], samples, tree_index, emitters, sums, packet_index, refresh_use(p),
-                     PacketSumsOf::row_sums);
+                     PacketSumsOf::row_sums_and_radiance, gathered);
     bool any_bounded = false;
     for (std::size_t l = 0; l < packets[p].count; ++l) {
       scaling.measure(packet_index[l], sums[l]);
@@ -395,11 +400,13 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
         emitters.set_radiance(current);
       },
       [&](std::size_t p, auto&& store) {
-        if (iteration == 1 && measure_in_first_iteration) measure_packet(p);
         SampleIrradiance gathered[kPacketSize];
         std::size_t packet_index[kPacketSize];
-        gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index,
-                         PacketCutUse::keep(cuts ? &(*cuts)[p] : nullptr));
+        if (iteration == 1 && measure_in_first_iteration)
+          measure_and_gather(p, gathered, packet_index);
+        else
+          gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index,
+                           PacketCutUse::keep(cuts ? &(*cuts)[p] : nullptr));
         for (std::size_t l = 0; l < packets[p].count; ++l) {
           scaling.apply(packet_index[l], gathered[l]);
           store(packet_index[l], gathered[l]);

@@ -184,6 +184,11 @@ class HierarchicalEmitters {
   // part stores its sums there.
   void gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
                            std::span<PartSums> parts = {}, std::span<const std::uint8_t> keep = {}) const;
+  // gather_cut_row_sums (into row_sums, with its `parts` and `keep`) and gather_cut (into out) in
+  // one pass over the cut, each entry's geometry computed once: the bits of the two.
+  void gather_cut_with_row_sums(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* row_sums,
+                                SampleIrradiance* out, std::span<PartSums> parts = {},
+                                std::span<const std::uint8_t> keep = {}) const;
 
   // Interactions evaluated by the last gathers, summed over calls (not thread-safe: for
   // benchmarks, with one thread). Counted only when counting is on.
@@ -209,8 +214,10 @@ class HierarchicalEmitters {
   // Appends part p's cut for these receivers to `cut`
   void find_part_cut(std::span<const Sample> receivers, std::size_t p, PacketCut& cut, std::size_t* counters) const;
   template <bool kEmittingOnly, int kChannels>
+  // (With row_sums, also the row sums in the same pass: gather_cut_with_row_sums)
   void evaluate_cut(Radiance set, std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
-                    PartSums* part_sums = nullptr, const std::uint8_t* keep = nullptr) const;
+                    PartSums* part_sums = nullptr, const std::uint8_t* keep = nullptr,
+                    SampleIrradiance* row_sums = nullptr) const;
 
   const ClusterTree& tree_;
   HierarchyOptions options_;

@@ -8,6 +8,7 @@
 // and clusters are broadcast to all lanes.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -112,11 +113,12 @@ void find_cut_generic(const Tables& tables, bool use_clusters, std::uint32_t roo
                       std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters) {
   PacketTraversal<8>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
-template <bool kEmittingOnly, int kChannels, class Tables>
+template <bool kEmittingOnly, int kChannels, bool kRows, class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
-                          const float* part_weight, PartSums* part_sums, const std::uint8_t* keep, PacketSums& out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight, part_sums,
-                                                                    keep, out);
+                          const float* part_weight, PartSums* part_sums, const std::uint8_t* keep, PacketSums& out,
+                          const Tables* rows, PacketSums* row_out) {
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight,
+                                                                           part_sums, keep, out, rows, row_out);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -126,12 +128,13 @@ template <class Tables>
                                            PacketCut& cut, std::size_t* counters) {
   PacketTraversal<8>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
-template <bool kEmittingOnly, int kChannels, class Tables>
+template <bool kEmittingOnly, int kChannels, bool kRows, class Tables>
 [[gnu::target("avx2")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
                                                const PacketCut& cut, const float* part_weight, PartSums* part_sums,
-                                               const std::uint8_t* keep, PacketSums& out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight, part_sums,
-                                                                    keep, out);
+                                               const std::uint8_t* keep, PacketSums& out, const Tables* rows,
+                                               PacketSums* row_out) {
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight,
+                                                                           part_sums, keep, out, rows, row_out);
 }
 template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
@@ -140,13 +143,13 @@ template <class Tables>
                                                          std::size_t* counters) {
   PacketTraversal512<16>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
-template <bool kEmittingOnly, int kChannels, class Tables>
+template <bool kEmittingOnly, int kChannels, bool kRows, class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
                                                              const PacketCut& cut, const float* part_weight,
                                                              PartSums* part_sums, const std::uint8_t* keep,
-                                                             PacketSums& out) {
-  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight,
-                                                                         part_sums, keep, out);
+                                                             PacketSums& out, const Tables* rows, PacketSums* row_out) {
+  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight,
+                                                                                part_sums, keep, out, rows, row_out);
 }
 #endif
 
@@ -251,9 +254,10 @@ void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, std::sp
 
 template <bool kEmittingOnly, int kChannels>
 void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> receivers, const PacketCut& cut,
-                                        SampleIrradiance* out, PartSums* part_sums, const std::uint8_t* keep) const {
+                                        SampleIrradiance* out, PartSums* part_sums, const std::uint8_t* keep,
+                                        SampleIrradiance* row_sums) const {
   PBGI_ASSERT(receivers.size() <= packet_size() && cut.lanes == packet_size());
-  PBGI_ASSERT(!part_sums || kChannels <= 2);  // (PartSums holds two channels)
+  PBGI_ASSERT(!part_sums || kChannels <= 2 || row_sums);  // (PartSums holds two channels: the row sums')
   PBGI_ASSERT(cut.part_ends.size() == tree_.parts().size());
   // Each part's lane weights: the receivers' dependencies on its group (0 in empty lanes)
   thread_local std::vector<float> part_weight;
@@ -261,20 +265,43 @@ void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> re
   for (std::size_t p = 0; p < tree_.parts().size(); ++p)
     for (std::size_t l = 0; l < receivers.size(); ++l)
       part_weight[p * kPacketSize + l] = (*dependencies_)(receivers[l].group, tree_.parts()[p].group);
-  PacketSums sums;
-  const std::vector<Member>& members = members_[static_cast<int>(set)];
-  const std::vector<NodeRadiance>& node_radiance = node_radiance_[static_cast<int>(set)];
-  PBGI_ASSERT(members.size() == samples_.size() && node_radiance.size() == visit_.size());  // (set before)
-  const TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance> tables{visit_.data(), shape_.data(),
-                                                                           members.data(), node_radiance.data()};
+  using Tables = TraversalTables<NodeVisit, NodeShape, Member, NodeRadiance>;
+  auto tables_of = [&](Radiance radiance) {
+    const std::vector<Member>& members = members_[static_cast<int>(radiance)];
+    const std::vector<NodeRadiance>& node_radiance = node_radiance_[static_cast<int>(radiance)];
+    PBGI_ASSERT(members.size() == samples_.size() && node_radiance.size() == visit_.size());  // (set before)
+    return Tables{visit_.data(), shape_.data(), members.data(), node_radiance.data()};
+  };
+  const Tables tables = tables_of(set);
+  PacketSums sums, rows;
+  if (row_sums) {
+    const Tables row_tables = tables_of(Radiance::row_sums);
 #if defined(__x86_64__) || defined(__i386__)
-  if (build_ == Build::avx512)
-    evaluate_cut_avx512<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight.data(), part_sums, keep, sums);
-  else if (build_ == Build::avx2)
-    evaluate_cut_avx2<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight.data(), part_sums, keep, sums);
-  else
+    if (build_ == Build::avx512)
+      evaluate_cut_avx512<kEmittingOnly, kChannels, true>(tables, receivers, cut, part_weight.data(), part_sums, keep,
+                                                          sums, &row_tables, &rows);
+    else if (build_ == Build::avx2)
+      evaluate_cut_avx2<kEmittingOnly, kChannels, true>(tables, receivers, cut, part_weight.data(), part_sums, keep,
+                                                        sums, &row_tables, &rows);
+    else
 #endif
-    evaluate_cut_generic<kEmittingOnly, kChannels>(tables, receivers, cut, part_weight.data(), part_sums, keep, sums);
+      evaluate_cut_generic<kEmittingOnly, kChannels, true>(tables, receivers, cut, part_weight.data(), part_sums, keep,
+                                                           sums, &row_tables, &rows);
+    to_basis(rows, receivers.size(), row_sums);
+  } else {
+    const Tables* none = nullptr;
+#if defined(__x86_64__) || defined(__i386__)
+    if (build_ == Build::avx512)
+      evaluate_cut_avx512<kEmittingOnly, kChannels, false>(tables, receivers, cut, part_weight.data(), part_sums, keep,
+                                                           sums, none, nullptr);
+    else if (build_ == Build::avx2)
+      evaluate_cut_avx2<kEmittingOnly, kChannels, false>(tables, receivers, cut, part_weight.data(), part_sums, keep,
+                                                         sums, none, nullptr);
+    else
+#endif
+      evaluate_cut_generic<kEmittingOnly, kChannels, false>(tables, receivers, cut, part_weight.data(), part_sums,
+                                                            keep, sums, none, nullptr);
+  }
   to_basis(sums, receivers.size(), out);
 }
 
@@ -294,6 +321,16 @@ void HierarchicalEmitters::gather_cut_row_sums(std::span<const Sample> receivers
   PBGI_ASSERT(parts.empty() || parts.size() == cut.part_ends.size());
   PBGI_ASSERT(keep.empty() || keep.size() == parts.size());
   evaluate_cut<false, 2>(Radiance::row_sums, receivers, cut, out, parts.empty() ? nullptr : parts.data(), keep.empty() ? nullptr : keep.data());
+}
+
+void HierarchicalEmitters::gather_cut_with_row_sums(std::span<const Sample> receivers, const PacketCut& cut,
+                                                    SampleIrradiance* row_sums, SampleIrradiance* out,
+                                                    std::span<PartSums> parts,
+                                                    std::span<const std::uint8_t> keep) const {
+  PBGI_ASSERT(parts.empty() || parts.size() == cut.part_ends.size());
+  PBGI_ASSERT(keep.empty() || keep.size() == parts.size());
+  evaluate_cut<false, 3>(Radiance::solve, receivers, cut, out, parts.empty() ? nullptr : parts.data(),
+                         keep.empty() ? nullptr : keep.data(), row_sums);
 }
 
 void HierarchicalEmitters::to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out) {

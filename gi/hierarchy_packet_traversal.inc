@@ -75,14 +75,16 @@ struct PBGI_PACKET_TRAVERSAL {
   struct Sums {
     V gx[3] = {}, gy[3] = {}, gz[3] = {}, hx[3] = {}, hy[3] = {}, hz[3] = {};
   };
-  // A cluster's far field with lane weights w, in the first kChannels colour channels
-  template <int kChannels, class Tables>
+  // A cluster's far field with lane weights w, in the first kChannels colour channels of
+  // `tables`' radiance, and with `rows` (the row-sum radiance's tables) in the first two of
+  // theirs too, into `row_sums`: the geometry once, each set's terms the bits they have alone
+  template <int kChannels, bool kRows = false, class Tables>
   [[gnu::always_inline]] static void add_cluster_terms(const Tables& tables, const Lanes& lanes, std::uint32_t index,
-                                                       V w, Sums& sums) {
+                                                       V w, Sums& sums, const Tables* rows = nullptr,
+                                                       Sums* row_sums = nullptr) {
     const V zero = {};
     const auto& node = tables.visit[index];
     const auto& shape = tables.shape[index];
-    const auto& rad = tables.radiance[index];
     const V vx = splat(node.cx) - lanes.px, vy = splat(node.cy) - lanes.py, vz = splat(node.cz) - lanes.pz;
     const V r2 = (vx * vx + vy * vy) + vz * vz;
     const V ci = (lanes.nx * vx + lanes.ny * vy) + lanes.nz * vz;
@@ -90,23 +92,29 @@ struct PBGI_PACKET_TRAVERSAL {
     const M in_front = cj < zero;
     const V f = w / (r2 * (r2 + splat(shape.a)));
     const V fm = (V)((ci > zero) & (M)f);
-    for (int c = 0; c < kChannels; ++c) {
-      // In front of the cluster it sends -F . v, behind it K . v
-      const vec3& fr = rad.neg_front[c];
-      const vec3& bk = rad.back[c];
-      const V ax = select(in_front, splat(fr.x), splat(bk.x));
-      const V ay = select(in_front, splat(fr.y), splat(bk.y));
-      const V az = select(in_front, splat(fr.z), splat(bk.z));
-      const V x = ((ax * vx + ay * vy) + az * vz) * fm;
-      sums.gx[c] += x * vx;
-      sums.gy[c] += x * vy;
-      sums.gz[c] += x * vz;
-    }
+    auto add = [&](const auto& rad, int channels, Sums& to) {
+      for (int c = 0; c < channels; ++c) {
+        // In front of the cluster it sends -F . v, behind it K . v
+        const vec3& fr = rad.neg_front[c];
+        const vec3& bk = rad.back[c];
+        const V ax = select(in_front, splat(fr.x), splat(bk.x));
+        const V ay = select(in_front, splat(fr.y), splat(bk.y));
+        const V az = select(in_front, splat(fr.z), splat(bk.z));
+        const V x = ((ax * vx + ay * vy) + az * vz) * fm;
+        to.gx[c] += x * vx;
+        to.gy[c] += x * vy;
+        to.gz[c] += x * vz;
+      }
+    };
+    add(tables.radiance[index], kChannels, sums);
+    if constexpr (kRows) add(rows->radiance[index], 2, *row_sums);
   }
   // An open leaf: its members exactly, as the brute-force kernel does, times the open weight
-  template <int kChannels, class Tables>
+  // (`rows` as above)
+  template <int kChannels, bool kRows = false, class Tables>
   [[gnu::always_inline]] static void add_leaf_terms(const Tables& tables, const Lanes& lanes, std::uint32_t index,
-                                                    V w_open, Sums& sums) {
+                                                    V w_open, Sums& sums, const Tables* rows = nullptr,
+                                                    Sums* row_sums = nullptr) {
     const V zero = {};
     const auto& node = tables.visit[index];
     for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
@@ -119,12 +127,16 @@ struct PBGI_PACKET_TRAVERSAL {
       const V cos_j = (V)((M)mcj & 0x7fffffff);
       const V f_all = cos_j / (mr2 * (mr2 + splat(m.a)));
       const V f = (V)((mci > zero) & (M)(f_all * w_open));
-      for (int c = 0; c < kChannels; ++c) {
-        const V x = select(faces_receiver, splat(m.front[c]), splat(m.back[c])) * f;
-        sums.hx[c] += x * mx;
-        sums.hy[c] += x * my;
-        sums.hz[c] += x * mz;
-      }
+      auto add = [&](const auto& member, int channels, Sums& to) {
+        for (int c = 0; c < channels; ++c) {
+          const V x = select(faces_receiver, splat(member.front[c]), splat(member.back[c])) * f;
+          to.hx[c] += x * mx;
+          to.hy[c] += x * my;
+          to.hz[c] += x * mz;
+        }
+      };
+      add(m, kChannels, sums);
+      if constexpr (kRows) add(rows->members[k], 2, *row_sums);
     }
   }
   // The packet's S0, St, Sb from its vector sums G: the dot products with the frames (0 in the
@@ -297,11 +309,17 @@ struct PBGI_PACKET_TRAVERSAL {
   // light). With `part_sums` (PartSums, one per part), a part p with keep[p] = 1 takes its
   // stored sums instead of summing its entries again, and every other part stores what it
   // summed (before the weights).
-  template <bool kEmittingOnly, int kChannels, class Visit, class Shape, class Member, class Radiance>
+  // With kRows, also the row sums of `rows` (the row-sum radiance's tables, two channels) into
+  // `row_out`, in the same pass (each entry's geometry once, the bits of two passes); the part
+  // sums are then the row sums', and `tables`' sums are summed for every part.
+  template <bool kEmittingOnly, int kChannels, bool kRows = false, class Visit, class Shape, class Member,
+            class Radiance>
   [[gnu::always_inline]] static void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                          std::span<const Sample> receivers, const PacketCut& cut,
                                                          const float* part_weight, PartSums* part_sums,
-                                                         const std::uint8_t* keep, PacketSums& out) {
+                                                         const std::uint8_t* keep, PacketSums& out,
+                                                         const TraversalTables<Visit, Shape, Member, Radiance>* rows = nullptr,
+                                                         PacketSums* row_out = nullptr) {
     const Lanes lanes = load_lanes(receivers);
     V unit = {};
     for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;
@@ -316,50 +334,80 @@ struct PBGI_PACKET_TRAVERSAL {
       return w;
     };
     auto skipped = [&](std::uint32_t node) { return kEmittingOnly && !tables.visit[node].emits; };
-    V gx[3] = {}, gy[3] = {}, gz[3] = {};
-    PacketCut::Ends begin{0, 0, 0, 0};
-    for (std::size_t p = 0; p < cut.part_ends.size(); ++p) {
-      const PacketCut::Ends& end = cut.part_ends[p];
-      V px[3] = {}, py[3] = {}, pz[3] = {};
-      if (part_sums && keep && keep[p]) {
-        for (int c = 0; c < kChannels; ++c)
-          for (int l = 0; l < N; ++l)
-            px[c][l] = part_sums[p].v[c][0][l], py[c][l] = part_sums[p].v[c][1][l], pz[c][l] = part_sums[p].v[c][2][l];
-      } else {
-        Sums sums;
-        const std::uint16_t* weights = cut.cluster_weights.data() + begin.cluster_weights;
-        for (std::uint32_t k = begin.clusters; k < end.clusters; ++k) {
-          const std::uint32_t entry = cut.clusters[k];
-          const V w = next_weights(entry, weights);
-          const std::uint32_t node = entry & ~PacketCut::kWeighted;
-          if (!skipped(node)) add_cluster_terms<kChannels>(tables, lanes, node, w, sums);
-        }
-        weights = cut.leaf_weights.data() + begin.leaf_weights;
-        for (std::uint32_t k = begin.leaves; k < end.leaves; ++k) {
-          const std::uint32_t entry = cut.leaves[k];
-          const V w = next_weights(entry, weights);
-          const std::uint32_t node = entry & ~PacketCut::kWeighted;
-          if (!skipped(node)) add_leaf_terms<kChannels>(tables, lanes, node, w, sums);
-        }
-        for (int c = 0; c < kChannels; ++c) {
-          px[c] = sums.gx[c] + sums.hx[c], py[c] = sums.gy[c] + sums.hy[c], pz[c] = sums.gz[c] + sums.hz[c];
-          if (part_sums)
-            for (int l = 0; l < N; ++l)
-              part_sums[p].v[c][0][l] = px[c][l], part_sums[p].v[c][1][l] = py[c][l], part_sums[p].v[c][2][l] = pz[c][l];
-        }
+    // One part's entries into `sums` (and with kWithRows, the row sums into `row_sums`)
+    auto sum_part = [&](auto with_rows, const PacketCut::Ends& begin, const PacketCut::Ends& end, Sums& sums,
+                        Sums* row_sums) {
+      constexpr bool kWithRows = decltype(with_rows)::value;
+      const std::uint16_t* weights = cut.cluster_weights.data() + begin.cluster_weights;
+      for (std::uint32_t k = begin.clusters; k < end.clusters; ++k) {
+        const std::uint32_t entry = cut.clusters[k];
+        const V w = next_weights(entry, weights);
+        const std::uint32_t node = entry & ~PacketCut::kWeighted;
+        if (!skipped(node)) add_cluster_terms<kChannels, kWithRows>(tables, lanes, node, w, sums, rows, row_sums);
       }
+      weights = cut.leaf_weights.data() + begin.leaf_weights;
+      for (std::uint32_t k = begin.leaves; k < end.leaves; ++k) {
+        const std::uint32_t entry = cut.leaves[k];
+        const V w = next_weights(entry, weights);
+        const std::uint32_t node = entry & ~PacketCut::kWeighted;
+        if (!skipped(node)) add_leaf_terms<kChannels, kWithRows>(tables, lanes, node, w, sums, rows, row_sums);
+      }
+    };
+    // A part's vector sums G from its Sums, stored as its PartSums, or taken from them
+    auto part_vectors = [&](const Sums& sums, int channels, V (&px)[3], V (&py)[3], V (&pz)[3], PartSums* store) {
+      for (int c = 0; c < channels; ++c) {
+        px[c] = sums.gx[c] + sums.hx[c], py[c] = sums.gy[c] + sums.hy[c], pz[c] = sums.gz[c] + sums.hz[c];
+        if (store && c < 2)  // (PartSums holds the row sums' two channels)
+          for (int l = 0; l < N; ++l)
+            store->v[c][0][l] = px[c][l], store->v[c][1][l] = py[c][l], store->v[c][2][l] = pz[c][l];
+      }
+    };
+    auto stored_vectors = [&](const PartSums& stored, int channels, V (&px)[3], V (&py)[3], V (&pz)[3]) {
+      for (int c = 0; c < channels && c < 2; ++c)
+        for (int l = 0; l < N; ++l)
+          px[c][l] = stored.v[c][0][l], py[c][l] = stored.v[c][1][l], pz[c][l] = stored.v[c][2][l];
+    };
+    // The parts' vector sums times their weights, added in part order
+    auto add_part = [&](std::size_t p, int channels, const V (&px)[3], const V (&py)[3], const V (&pz)[3], V (&gx)[3],
+                        V (&gy)[3], V (&gz)[3]) {
       V weight;
       for (int l = 0; l < N; ++l) weight[l] = part_weight[p * kPacketSize + l];
-      for (int c = 0; c < kChannels; ++c) {
+      for (int c = 0; c < channels; ++c) {
         gx[c] = p == 0 ? px[c] * weight : gx[c] + px[c] * weight;
         gy[c] = p == 0 ? py[c] * weight : gy[c] + py[c] * weight;
         gz[c] = p == 0 ? pz[c] * weight : gz[c] + pz[c] * weight;
       }
+    };
+    V gx[3] = {}, gy[3] = {}, gz[3] = {}, rx[3] = {}, ry[3] = {}, rz[3] = {};
+    PacketCut::Ends begin{0, 0, 0, 0};
+    for (std::size_t p = 0; p < cut.part_ends.size(); ++p) {
+      const PacketCut::Ends& end = cut.part_ends[p];
+      const bool kept = part_sums && keep && keep[p];
+      PartSums* store = part_sums ? &part_sums[p] : nullptr;
+      V px[3] = {}, py[3] = {}, pz[3] = {};
+      if constexpr (kRows) {
+        V qx[3] = {}, qy[3] = {}, qz[3] = {};
+        Sums sums, row_sums;
+        if (kept) {
+          sum_part(std::false_type{}, begin, end, sums, nullptr);
+          stored_vectors(*store, 2, qx, qy, qz);
+        } else {
+          sum_part(std::true_type{}, begin, end, sums, &row_sums);
+          part_vectors(row_sums, 2, qx, qy, qz, store);
+        }
+        part_vectors(sums, kChannels, px, py, pz, nullptr);
+        add_part(p, 2, qx, qy, qz, rx, ry, rz);
+      } else if (kept) {
+        stored_vectors(*store, kChannels, px, py, pz);
+      } else {
+        Sums sums;
+        sum_part(std::false_type{}, begin, end, sums, nullptr);
+        part_vectors(sums, kChannels, px, py, pz, store);
+      }
+      add_part(p, kChannels, px, py, pz, gx, gy, gz);
       begin = end;
     }
     finish<kChannels>(lanes, gx, gy, gz, out);
+    if constexpr (kRows) finish<2>(lanes, rx, ry, rz, *row_out);
   }
-
-
 };
-

@@ -213,8 +213,8 @@ class HierarchicalEmitters {
   static void to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out);
   // Appends part p's cut for these receivers to `cut`
   void find_part_cut(std::span<const Sample> receivers, std::size_t p, PacketCut& cut, std::size_t* counters) const;
-  template <bool kEmittingOnly, int kChannels>
   // (With row_sums, also the row sums in the same pass: gather_cut_with_row_sums)
+  template <bool kEmittingOnly, int kChannels>
   void evaluate_cut(Radiance set, std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
                     PartSums* part_sums = nullptr, const std::uint8_t* keep = nullptr,
                     SampleIrradiance* row_sums = nullptr) const;

@@ -274,33 +274,26 @@ void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> re
   };
   const Tables tables = tables_of(set);
   PacketSums sums, rows;
+  // The build's traversal, with or without the row sums' tables
+  auto evaluate = [&](auto with_rows, const Tables* row_tables) {
+    constexpr bool kRows = decltype(with_rows)::value;
+#if defined(__x86_64__) || defined(__i386__)
+    if (build_ == Build::avx512)
+      return evaluate_cut_avx512<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight.data(), part_sums,
+                                                                   keep, sums, row_tables, &rows);
+    if (build_ == Build::avx2)
+      return evaluate_cut_avx2<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight.data(), part_sums,
+                                                                keep, sums, row_tables, &rows);
+#endif
+    evaluate_cut_generic<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight.data(), part_sums, keep,
+                                                          sums, row_tables, &rows);
+  };
   if (row_sums) {
     const Tables row_tables = tables_of(Radiance::row_sums);
-#if defined(__x86_64__) || defined(__i386__)
-    if (build_ == Build::avx512)
-      evaluate_cut_avx512<kEmittingOnly, kChannels, true>(tables, receivers, cut, part_weight.data(), part_sums, keep,
-                                                          sums, &row_tables, &rows);
-    else if (build_ == Build::avx2)
-      evaluate_cut_avx2<kEmittingOnly, kChannels, true>(tables, receivers, cut, part_weight.data(), part_sums, keep,
-                                                        sums, &row_tables, &rows);
-    else
-#endif
-      evaluate_cut_generic<kEmittingOnly, kChannels, true>(tables, receivers, cut, part_weight.data(), part_sums, keep,
-                                                           sums, &row_tables, &rows);
+    evaluate(std::true_type{}, &row_tables);
     to_basis(rows, receivers.size(), row_sums);
   } else {
-    const Tables* none = nullptr;
-#if defined(__x86_64__) || defined(__i386__)
-    if (build_ == Build::avx512)
-      evaluate_cut_avx512<kEmittingOnly, kChannels, false>(tables, receivers, cut, part_weight.data(), part_sums, keep,
-                                                           sums, none, nullptr);
-    else if (build_ == Build::avx2)
-      evaluate_cut_avx2<kEmittingOnly, kChannels, false>(tables, receivers, cut, part_weight.data(), part_sums, keep,
-                                                         sums, none, nullptr);
-    else
-#endif
-      evaluate_cut_generic<kEmittingOnly, kChannels, false>(tables, receivers, cut, part_weight.data(), part_sums,
-                                                            keep, sums, none, nullptr);
+    evaluate(std::false_type{}, nullptr);
   }
   to_basis(sums, receivers.size(), out);
 }

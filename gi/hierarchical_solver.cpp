@@ -340,8 +340,8 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
           keep_part_sums_[p * parts + q] = cut_use.refresh[p] != Refresh::find_all && !cut_use.changed[p * parts + q] &&
                                            !part_samples_changed_[q];
     scaling_.emplace(n, options.bound_row_sums);
-    emitters.set_unit_radiance(changed);
-    emitters.set_direct_radiance(changed);
+    emitters.set_unit_radiance();
+    emitters.set_direct_radiance();
   }
   part_sums_valid_ = measure_in_first_iteration || (keep_scaling && part_sums_valid_);
   scaling_bound_ = options.bound_row_sums;

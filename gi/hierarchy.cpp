@@ -89,26 +89,31 @@ void HierarchicalEmitters::update(std::span<const Sample> samples, const GroupDe
                  plus_zero(node.box_half.y), plus_zero(node.box_half.z), plus_zero(node.radius),
                  plus_zero(member_a), plus_zero(node.emissive ? emitter_error : options_.error), {0, 0}};
   });
-  // The row-sum and direct radiance follow with their set_...(), over the same parts
-  if (whole)
-    for (Radiance set : {Radiance::row_sums, Radiance::direct}) set_valid_[static_cast<int>(set)] = false;
-}
-
-std::span<const std::uint8_t> HierarchicalEmitters::parts_to_set(Radiance set,
-                                                                 std::span<const std::uint8_t> changed_parts) {
-  std::vector<Member>& members = members_[static_cast<int>(set)];
-  if (!set_valid_[static_cast<int>(set)]) changed_parts = {};
-  set_valid_[static_cast<int>(set)] = true;
-  // The geometry, copied, whose radiance the caller sets
-  if (set != Radiance::solve) {
-    members.resize(geometry().size());
-    tree_.for_each_member(changed_parts, [&](std::size_t k) { members[k] = geometry()[k]; });
+  // The row-sum and direct radiance follow with their set_...(), over the parts changed since
+  for (Radiance set : {Radiance::row_sums, Radiance::direct}) {
+    Stale& stale = stale_[static_cast<int>(set)];
+    if (whole) stale.all = true;
+    if (stale.all) continue;
+    stale.parts.resize(changed_parts.size(), 0);
+    for (std::size_t p = 0; p < changed_parts.size(); ++p) stale.parts[p] |= changed_parts[p];
   }
-  return changed_parts;
 }
 
-void HierarchicalEmitters::set_unit_radiance(std::span<const std::uint8_t> changed_parts) {
-  changed_parts = parts_to_set(Radiance::row_sums, changed_parts);
+std::vector<std::uint8_t> HierarchicalEmitters::take_stale_parts(Radiance set) {
+  PBGI_ASSERT(set != Radiance::solve);
+  Stale& stale = stale_[static_cast<int>(set)];
+  std::vector<std::uint8_t> parts = stale.all ? std::vector<std::uint8_t>{} : stale.parts;
+  stale.all = false;
+  stale.parts.assign(tree_.parts().size(), 0);
+  // The geometry, copied, whose radiance the caller sets
+  std::vector<Member>& members = members_[static_cast<int>(set)];
+  members.resize(geometry().size());
+  tree_.for_each_member(parts, [&](std::size_t k) { members[k] = geometry()[k]; });
+  return parts;
+}
+
+void HierarchicalEmitters::set_unit_radiance() {
+  const std::vector<std::uint8_t> changed_parts = take_stale_parts(Radiance::row_sums);
   std::vector<Member>& members = members_[static_cast<int>(Radiance::row_sums)];
   tree_.for_each_member(changed_parts, [&](std::size_t k) {
     Member& m = members[k];
@@ -138,9 +143,9 @@ void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> curren
   refit_radiance(Radiance::solve);
 }
 
-void HierarchicalEmitters::set_direct_radiance(std::span<const std::uint8_t> changed_parts) {
+void HierarchicalEmitters::set_direct_radiance() {
   // (What set_radiance computes for R = 0: E + rho * 0 = E and -s * 0 = -0 become plus_zero's +0.)
-  changed_parts = parts_to_set(Radiance::direct, changed_parts);
+  const std::vector<std::uint8_t> changed_parts = take_stale_parts(Radiance::direct);
   std::vector<Member>& members = members_[static_cast<int>(Radiance::direct)];
   tree_.for_each_member(changed_parts, [&](std::size_t k) {
     Member& m = members[k];

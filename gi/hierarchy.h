@@ -146,16 +146,16 @@ class HierarchicalEmitters {
   //    their backs, used apart (in front of the cluster F, behind it K), which is the sum of the
   //    members' |terms| wherever they all show the receiver one side, as the cut requires
   //    (t_emitter);
-  void set_unit_radiance(std::span<const std::uint8_t> changed_parts = {});
+  void set_unit_radiance();
   //  - solve: B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples),
   //    which gather_packet sums, and gather_cut by default;
   void set_radiance(std::span<const SampleIrradiance> current);
   //  - direct: set_radiance of R = 0 (the same bits): B+ = E, B- = 0, the direct light, which
   //    gather_cut_emitting sums by default.
-  // The row-sum and direct sets, which depend on the samples only, are set again for the parts
-  // p with changed_parts[p] = 1 only (every part if it is empty, or after an update of all):
-  // the same bits if the other parts' samples are those of the set's last setting.
-  void set_direct_radiance(std::span<const std::uint8_t> changed_parts = {});
+  // The row-sum and direct sets depend on the samples only: each set_...() recomputes the parts
+  // that an update() changed since that set's last setting (every part the first time, or after
+  // an update of all), the same bits as recomputing all.
+  void set_direct_radiance();
 
   // Receivers per packet: 16 when the AVX-512 build runs, else 8. A receiver's result does not
   // depend on it (nor on which receivers share its packet).
@@ -203,8 +203,9 @@ class HierarchicalEmitters {
  private:
   static constexpr int kRadianceSets = 3;  // (Radiance)
   void refit_radiance(Radiance set, std::span<const std::uint8_t> changed_parts = {});
-  // The parts set_... sets (all if the set is not valid), with their members' geometry copied
-  std::span<const std::uint8_t> parts_to_set(Radiance set, std::span<const std::uint8_t> changed_parts);
+  // The parts that set `set` must recompute (empty: all), their members' geometry copied into
+  // its table; then none are stale
+  std::vector<std::uint8_t> take_stale_parts(Radiance set);
   // The traversal's build (gi/hierarchy_packet.cpp), by SolveOptions::vector_width and the CPU:
   // 0 the best the CPU has, 16 AVX-512 (16 lanes), 8 AVX2, 4 or 1 the generic one (both 8 lanes);
   // one the CPU lacks falls back to the next below.
@@ -234,7 +235,13 @@ class HierarchicalEmitters {
   std::vector<Member> members_[kRadianceSets];
   // The members' geometry (the solve set's table, filled by the constructor)
   const std::vector<Member>& geometry() const { return members_[static_cast<int>(Radiance::solve)]; }
-  bool set_valid_[kRadianceSets] = {true, false, false};  // the row-sum and direct sets were set
+  // Per radiance set that depends on the samples only (row_sums, direct): every part stale, or
+  // the parts whose samples an update() changed since the set was last set
+  struct Stale {
+    bool all = true;
+    std::vector<std::uint8_t> parts;
+  };
+  Stale stale_[kRadianceSets];
   // Per node, what the traversal reads, compact (the tree's ClusterNode has 88 bytes with
   // build-only fields): the half line every visit reads (centre, r_full^2, links) and the line
   // that only the cluster's weight and sums read.

@@ -10,6 +10,9 @@
 //    4 r from the scene's centre (r the bounding radius), exitance B = E_v (D^2 + R^2) / R^2 so
 //    the irradiance at the centre is E_v (coaxial disk form factor R^2 / (D^2 + R^2)). Its rays
 //    spread up to 20 degrees: a soft directional light.
+// The scene's extent is scenes::Scene::light_bounds(): for an animated glTF scene its bounds at
+// time 0, so that the lights stay put while it animates (and a still and the same frame of a
+// sequence see the same lights).
 // Light samples reflect nothing and cast no negative light (shadow 0); they are not drawn.
 // `range` is not applied yet (lights reach the whole scene).
 //

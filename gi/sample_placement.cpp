@@ -286,10 +286,12 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
 
   // Punctual lights become emissive samples after the surfaces' samples.
   out.light_sample_begin = out.samples.size();
-  const scenes::Bounds bounds = scene.bounds();
+  const scenes::Bounds bounds = scene.light_bounds();
   // (A light's samples are sized, and a directional one's placed, by the scene's bounds, which
-  // any animated primitive may change)
-  const bool bounds_move = std::any_of(scene.primitives.begin(), scene.primitives.end(),
+  // any animated primitive may change, unless the scene gives bounds that stay:
+  // Scene::reference_bounds)
+  const bool bounds_move = !scene.reference_bounds &&
+                           std::any_of(scene.primitives.begin(), scene.primitives.end(),
                                        [](const scenes::Primitive& p) { return p.animated; });
   for (const auto& light : lights) {
     std::vector<Sample> emitters = light_samples(light, bounds);

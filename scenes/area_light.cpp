@@ -5,7 +5,7 @@
 namespace pbgi::scenes {
 
 void add_area_light(Scene& scene, const Camera& camera) {
-  const Bounds bounds = scene.bounds();
+  const Bounds bounds = scene.light_bounds();
   if (bounds.empty) return;
   constexpr float kPi = 3.14159265358979323846f;
   const vec3 centre = (bounds.lo + bounds.hi) * 0.5f;

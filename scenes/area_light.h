@@ -8,7 +8,8 @@
 // bounding radius it sits at distance D = 2.5 r from c and has side s = 1.2 r; its radiance
 // L = (D^2 + R^2) / R^2 with R^2 = s^2 / pi (the coaxial disk of the same area) gives an
 // irradiance of about pi at c, so a white surface facing it shows radiance about 1, like the
-// default light (gi/light_samples.h). It is single-sided: from the camera's side one sees its back,
+// default light (gi/light_samples.h). The bounds are Scene::light_bounds() (an animated scene's
+// at time 0, so that the light stays put). It is single-sided: from the camera's side one sees its back,
 // which is culled. A scene with empty bounds is left unchanged.
 #pragma once
 

@@ -102,6 +102,15 @@ class Instancer {
     for (const auto& c : cameras_) camera_names.push_back(c.name);
     if (!cameras_.empty()) scene.camera = cameras_[select(selection_.camera, camera_names, 0, "camera", a_.source)];
     else if (!selection_.camera.empty()) throw InputError(a_.source + ": the scene has no camera to choose from");
+    // The lights sized by the scene's extent measure it at time 0 while the animation moves
+    // anything (Scene::reference_bounds)
+    const bool moves = std::any_of(scene.primitives.begin(), scene.primitives.end(), [](const Primitive& p) { return p.animated; }) ||
+                       std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.animated; });
+    if (moves) {
+      SceneSelection at_zero = selection_;
+      at_zero.time = 0.0f;
+      scene.reference_bounds = selection_.time == 0.0f ? scene.bounds() : Instancer(a_, at_zero).run().bounds();
+    }
     return scene;
   }
 

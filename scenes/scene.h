@@ -163,8 +163,16 @@ struct Scene {
   // when every weight is 1.
   std::vector<std::string> group_names;
   std::vector<float> group_weights;
+  // What the lights that are sized and placed by the scene's extent (gi/light_samples.h's
+  // point, spot and directional lights, scenes/area_light.h) measure instead of bounds(): set by
+  // instantiate for a scene its animation moves, to the bounds of the same scene at time 0, so
+  // that those lights stay where they are while the scene animates (and a still and the same
+  // frame of a sequence see the same lights). Unset: bounds().
+  std::optional<Bounds> reference_bounds;
 
   Bounds bounds() const;
+  // reference_bounds if set, else bounds()
+  Bounds light_bounds() const { return reference_bounds ? *reference_bounds : bounds(); }
   std::size_t triangle_count() const;
 };
 

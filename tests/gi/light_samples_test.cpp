@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "gi/form_factor.h"
 #include "gi/sample_placement.h"
@@ -129,4 +130,27 @@ TEST_CASE("Light samples: move with the scene's bounds, so they are marked movin
   CHECK(moves(false, true) == point_samples);  // the point light alone; the default light stays
   const std::size_t all = moves(true, false);
   CHECK(all > point_samples);  // both lights
+}
+
+TEST_CASE("Light samples: stay put, and are not marked moving, while the scene's reference bounds stay") {
+  // (scenes::Scene::reference_bounds, set for animated glTF scenes: the bounds at time 0)
+  scenes::Scene scene = one_triangle_scene();
+  scene.primitives[0].animated = true;
+  scene.reference_bounds = scene.bounds();
+  scenes::Light point;
+  point.position = vec3(0.3f, 0.3f, 2.0f);
+  const gi::SampledScene before = gi::place_samples(scene, 64, {point, gi::default_light()});
+  for (vec3& p : scene.primitives[0].positions) p = p * 2.0f + vec3(1.0f, 0.0f, 0.0f);  // the scene grows and moves
+  const gi::SampledScene after = gi::place_samples(scene, 64, {point, gi::default_light()});
+  REQUIRE(before.light_sample_begin == after.light_sample_begin);
+  REQUIRE(before.samples.size() == after.samples.size());
+  REQUIRE(before.light_sample_begin < before.samples.size());
+  for (std::size_t i = before.light_sample_begin; i < before.samples.size(); ++i) {
+    CHECK(std::memcmp(&before.samples[i], &after.samples[i], sizeof(gi::Sample)) == 0);
+    CHECK(after.samples[i].moves == 0);
+  }
+  // Without them, the same change moves the lights
+  scene.reference_bounds.reset();
+  const gi::SampledScene unreferenced = gi::place_samples(scene, 64, {point, gi::default_light()});
+  CHECK(std::memcmp(&unreferenced.samples.back(), &before.samples.back(), sizeof(gi::Sample)) != 0);
 }

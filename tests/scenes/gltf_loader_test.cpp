@@ -257,3 +257,26 @@ TEST_CASE("glTF: a primitive is animated when the animation moves its node, an a
   CHECK(animated("CesiumMan/glTF-Binary/CesiumMan.glb", "") == std::vector<bool>{true});
   CHECK(animated("CesiumMan/glTF-Binary/CesiumMan.glb", "none") == std::vector<bool>{false});
 }
+
+TEST_CASE("glTF: a scene its animation moves measures its lights by its bounds at time 0, at every time") {
+  // (Scene::reference_bounds: the lights sized by the scene's extent stay put while it animates)
+  auto at = [](const std::string& animation, float time) {
+    pbgi::scenes::SceneSelection selection;
+    selection.animation = animation;
+    selection.time = time;
+    return pbgi::scenes::load_gltf_file(kAssets + "/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb",
+                                        [](const std::string&) {}, selection);
+  };
+  const pbgi::scenes::Scene zero = at("", 0.0f), later = at("", 1.5f);
+  REQUIRE(zero.reference_bounds);
+  REQUIRE(later.reference_bounds);
+  auto same = [](const pbgi::scenes::Bounds& a, const pbgi::scenes::Bounds& b) {
+    return a.lo == b.lo && a.hi == b.hi && a.empty == b.empty;
+  };
+  CHECK(same(*zero.reference_bounds, zero.bounds()));
+  CHECK(!same(later.bounds(), zero.bounds()));  // the inner box has moved out of the first bounds
+  CHECK(same(*later.reference_bounds, zero.bounds()));
+  CHECK(same(later.light_bounds(), zero.bounds()));
+  // Nothing moves in the rest pose: the bounds themselves
+  CHECK(!at("none", 1.5f).reference_bounds);
+}

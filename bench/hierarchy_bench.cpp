@@ -141,17 +141,16 @@ Timing brute_from_subset(const std::vector<Sample>& samples, const std::vector<S
   return {t.wall_ms * scale, t.cpu_ms * scale};
 }
 
-// The solver's packets: the tree's leaves, consecutive ones merged while they fit in a packet
-// (8 or 16 receivers, by the build), receivers in tree order
+// The solver's packets: runs of 8 or 16 receivers (by the build) in tree order within each of
+// the tree's parts (HierarchicalSolver)
 std::vector<std::vector<Sample>> solver_packets(const pbgi::gi::ClusterTree& tree, const std::vector<Sample>& samples,
                                                 std::size_t packet_size) {
   std::vector<std::vector<Sample>> packets;
-  for (const pbgi::gi::ClusterNode& node : tree.nodes()) {
-    if (!node.leaf()) continue;
-    if (packets.empty() || packets.back().size() + node.count > packet_size) packets.emplace_back();
-    for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
+  for (const pbgi::gi::ClusterTree::Part& part : tree.parts())
+    for (std::uint32_t k = part.first; k < part.first + part.count; ++k) {
+      if (k == part.first || packets.back().size() == packet_size) packets.emplace_back();
       packets.back().push_back(samples[tree.order()[k]]);
-  }
+    }
   return packets;
 }
 

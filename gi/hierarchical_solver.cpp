@@ -28,17 +28,17 @@ std::vector<PacketRange> fixed_packets(std::size_t n, std::size_t size) {
   return packets;
 }
 
-// The tree's leaves (compact runs of at most kLeafSize samples in tree order), consecutive ones
-// merged while they fit in `size`, so a packet's receivers are neighbours and share most of
-// their cut. A function of the topology only.
-std::vector<PacketRange> leaf_packets(const ClusterTree& tree, std::size_t size) {
-  PBGI_ASSERT(kLeafSize <= size && size <= kPacketSize);
+// Runs of `size` consecutive sorted positions within each part of the tree (the last of a part
+// shorter), so a packet's receivers are neighbours in the tree's order and share most of their
+// cut, and nearly every lane holds a receiver: packets of whole leaves (at most 8 samples,
+// merged while they fit) left a tenth of the lanes empty, and every lane costs the same
+// (a receiver's result does not depend on its packet). A function of the topology only.
+std::vector<PacketRange> part_packets(const ClusterTree& tree, std::size_t size) {
+  PBGI_ASSERT(size <= kPacketSize);
   std::vector<PacketRange> packets;
-  for (const ClusterNode& node : tree.nodes()) {
-    if (!node.leaf()) continue;
-    if (!packets.empty() && packets.back().count + node.count <= size) packets.back().count += node.count;
-    else packets.push_back({node.first, node.count});
-  }
+  for (const ClusterTree::Part& part : tree.parts())
+    for (std::uint32_t k = part.first; k < part.first + part.count; k += static_cast<std::uint32_t>(size))
+      packets.push_back({k, static_cast<std::uint32_t>(std::min<std::size_t>(size, part.first + part.count - k))});
   return packets;
 }
 
@@ -309,7 +309,7 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   HierarchicalEmitters& emitters = *emitters_;
   const std::vector<std::uint32_t>& order = tree_.order();
   auto tree_index = [&](std::size_t k) { return static_cast<std::size_t>(order[k]); };
-  const std::vector<PacketRange> packets = leaf_packets(tree_, emitters.packet_size());
+  const std::vector<PacketRange> packets = part_packets(tree_, emitters.packet_size());
   // The cuts: kept from the last solve, or brought up to date by the first iteration's pass
   const CutUse cut_use = prepare_cuts(samples, options, packets.size(), emitters.packet_size(), packets);
   std::vector<PacketCut>* cuts = cut_use.cuts;

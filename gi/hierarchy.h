@@ -207,7 +207,7 @@ class HierarchicalEmitters {
   // its table; then none are stale
   std::vector<std::uint8_t> take_stale_parts(Radiance set);
   // The traversal's build (gi/hierarchy_packet.cpp), by SolveOptions::vector_width and the CPU:
-  // 0 the best the CPU has, 16 AVX-512 (16 lanes), 8 AVX2, 4 or 1 the generic one (both 8 lanes);
+  // 0 the best the CPU has, 16 AVX-512 (16 lanes), 8 AVX2 and FMA, 4 or 1 the generic one (both 8 lanes);
   // one the CPU lacks falls back to the next below.
   enum class Build { generic, avx2, avx512 };
   static Build pick_build(int vector_width);

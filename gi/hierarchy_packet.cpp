@@ -1,8 +1,9 @@
 // The packet traversal of gi/hierarchy.h: a packet's cut (find_cut), then its sums (gather_cut).
 //
 // Vectorisation: one receiver per lane of an N-float GCC vector: N = 16 compiled for AVX-512
-// when the CPU has it, else N = 8 compiled for AVX2 when it has that, else 8 as SSE halves.
-// Only element-wise IEEE + - * / sqrt and compares, so every lane's arithmetic is the same on
+// when the CPU has it, else N = 8 compiled for AVX2 and FMA when it has those, else 8 as SSE
+// halves. Only element-wise IEEE + - * / sqrt, fused multiply-add (in every build:
+// gi/hierarchy_packet_traversal.inc) and compares, so every lane's arithmetic is the same on
 // every ISA; and a lane's weights depend on its own receiver only, the other lanes of its packet
 // adding exact zeros to its sums, so its result is the same in a packet of 8 or of 16. Members
 // and clusters are broadcast to all lanes.
@@ -81,12 +82,29 @@ struct VectorTypes<16> {
 };
 
 #define PBGI_PACKET_TRAVERSAL PacketTraversal
-#define PBGI_PACKET_AVX512 0
+#define PBGI_PACKET_ISA 0
 #include "gi/hierarchy_packet_traversal.inc"
 #undef PBGI_PACKET_TRAVERSAL
-#undef PBGI_PACKET_AVX512
+#undef PBGI_PACKET_ISA
 #if defined(__x86_64__) || defined(__i386__)
-// Every function of the second copy compiled for AVX-512 (Clang ignores GCC's pragma and has its own)
+// Every function of the second copy compiled for AVX2 and FMA, of the third for AVX-512 (Clang
+// ignores GCC's pragma and has its own)
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
+#else
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+#endif
+#define PBGI_PACKET_TRAVERSAL PacketTraversal256
+#define PBGI_PACKET_ISA 1
+#include "gi/hierarchy_packet_traversal.inc"
+#undef PBGI_PACKET_TRAVERSAL
+#undef PBGI_PACKET_ISA
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
+#pragma GCC pop_options
+#endif
 #if defined(__clang__)
 #pragma clang attribute push(__attribute__((target("avx512f,avx512vl,avx512dq,avx512bw"))), apply_to = function)
 #else
@@ -94,10 +112,10 @@ struct VectorTypes<16> {
 #pragma GCC target("avx512f,avx512vl,avx512dq,avx512bw")
 #endif
 #define PBGI_PACKET_TRAVERSAL PacketTraversal512
-#define PBGI_PACKET_AVX512 1
+#define PBGI_PACKET_ISA 2
 #include "gi/hierarchy_packet_traversal.inc"
 #undef PBGI_PACKET_TRAVERSAL
-#undef PBGI_PACKET_AVX512
+#undef PBGI_PACKET_ISA
 #if defined(__clang__)
 #pragma clang attribute pop
 #else
@@ -123,18 +141,18 @@ void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receiver
 
 #if defined(__x86_64__) || defined(__i386__)
 template <class Tables>
-[[gnu::target("avx2")]] void find_cut_avx2(const Tables& tables, bool use_clusters, std::uint32_t root,
-                                           const float* root_weight, std::span<const Sample> receivers,
-                                           PacketCut& cut, std::size_t* counters) {
-  PacketTraversal<8>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
+[[gnu::target("avx2,fma")]] void find_cut_avx2(const Tables& tables, bool use_clusters, std::uint32_t root,
+                                               const float* root_weight, std::span<const Sample> receivers,
+                                               PacketCut& cut, std::size_t* counters) {
+  PacketTraversal256<8>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
 template <bool kEmittingOnly, int kChannels, bool kRows, class Tables>
-[[gnu::target("avx2")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
-                                               const PacketCut& cut, const float* part_weight, PartSums* part_sums,
-                                               const std::uint8_t* keep, PacketSums& out, const Tables* rows,
-                                               PacketSums* row_out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight,
-                                                                           part_sums, keep, out, rows, row_out);
+[[gnu::target("avx2,fma")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
+                                                   const PacketCut& cut, const float* part_weight,
+                                                   PartSums* part_sums, const std::uint8_t* keep, PacketSums& out,
+                                                   const Tables* rows, PacketSums* row_out) {
+  PacketTraversal256<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight,
+                                                                              part_sums, keep, out, rows, row_out);
 }
 template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
@@ -157,7 +175,7 @@ template <bool kEmittingOnly, int kChannels, bool kRows, class Tables>
 
 HierarchicalEmitters::Build HierarchicalEmitters::pick_build(int vector_width) {
 #if defined(__x86_64__) || defined(__i386__)
-  static const bool has_avx2 = __builtin_cpu_supports("avx2");
+  static const bool has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
   static const bool has_avx512 = has_avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
                                  __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
   if (has_avx512 && (vector_width == 0 || vector_width == 16)) return Build::avx512;

@@ -1,10 +1,19 @@
-// The packet traversal's code, included twice by gi/hierarchy_packet.cpp: as PacketTraversal
-// (8 lanes, for the generic and the AVX2 build) and, with every function compiled for AVX-512
-// (`#pragma GCC target`, Clang's `#pragma clang attribute`), as PacketTraversal512 (16 lanes),
-// which may then call AVX-512 intrinsics. Neither compiler inlines a target-specific intrinsic
-// into code compiled for another target, and under Clang a helper compiled without AVX that
-// takes a vector argument from AVX code gets it through a different ABI (wrong values, once).
-// Expects PBGI_PACKET_TRAVERSAL (the struct's name) and PBGI_PACKET_AVX512 (0 or 1).
+// The packet traversal's code, included three times by gi/hierarchy_packet.cpp: as
+// PacketTraversal (8 lanes, the generic build), and with every function compiled for its target
+// (`#pragma GCC target`, Clang's `#pragma clang attribute`) as PacketTraversal256 (8 lanes,
+// AVX2 and FMA) and PacketTraversal512 (16 lanes, AVX-512), which may then call their
+// intrinsics. Neither compiler inlines a target-specific intrinsic into code compiled for
+// another target, and under Clang a helper compiled without AVX that takes a vector argument
+// from AVX code gets it through a different ABI (wrong values, once).
+// Expects PBGI_PACKET_TRAVERSAL (the struct's name) and PBGI_PACKET_ISA (0 generic, 1 AVX2 and
+// FMA, 2 AVX-512).
+//
+// Fused multiply-adds. fmadd(a, b, c) is a * b + c rounded once, as IEEE 754 defines it, in
+// every build: the FMA instructions of AVX2 and AVX-512, fmaf in the generic build (which C
+// requires to round once too: an instruction on AArch64, glibc's exact software on an x86
+// without FMA, slow but the same bits). The dot products and the sums' accumulations use it: a
+// fifth fewer operations than separate products and sums. Nothing else is fused (the project
+// builds with -ffp-contract=off), so every lane rounds the same on every ISA.
 
 // The traversal for packets of N lanes (8 or 16).
 template <int N>
@@ -19,7 +28,7 @@ struct PBGI_PACKET_TRAVERSAL {
     if constexpr (N == 8) return __builtin_shufflevector(first, first, 0, 0, 0, 0, 0, 0, 0, 0);
     else return __builtin_shufflevector(first, first, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
   }
-#if PBGI_PACKET_AVX512
+#if PBGI_PACKET_ISA == 2
   // The AVX-512 build's 16 lanes: one mask test, one vsqrtps
   static_assert(N == 16);
   [[gnu::always_inline]] static bool any(M m) { return _mm512_test_epi32_mask((__m512i)m, (__m512i)m) != 0; }
@@ -30,6 +39,22 @@ struct PBGI_PACKET_TRAVERSAL {
   [[gnu::always_inline]] static bool any(M m) { return any8(m); }
   [[gnu::always_inline]] static V vsqrt(V x) { return vsqrt8(x); }
 #endif
+  // a * b + c, rounded once (see the top of the file)
+  [[gnu::always_inline]] static V fmadd(V a, V b, V c) {
+#if PBGI_PACKET_ISA == 2
+    return (V)_mm512_fmadd_ps((__m512)a, (__m512)b, (__m512)c);
+#elif PBGI_PACKET_ISA == 1
+    return (V)_mm256_fmadd_ps((__m256)a, (__m256)b, (__m256)c);
+#else
+    V out;
+    for (int l = 0; l < N; ++l) out[l] = std::fma(a[l], b[l], c[l]);
+    return out;
+#endif
+  }
+  // (a . b), the x product first, then y and z fused onto it
+  [[gnu::always_inline]] static V dot(V ax, V ay, V az, V bx, V by, V bz) {
+    return fmadd(az, bz, fmadd(ay, by, ax * bx));
+  }
   [[gnu::always_inline]] static V select(M m, V a, V b) { return (V)((m & (M)a) | (~m & (M)b)); }
   [[gnu::always_inline]] static V clamp01(V x) {
     return select(x < splat(0.0f), splat(0.0f), select(x > splat(1.0f), splat(1.0f), x));
@@ -86,9 +111,9 @@ struct PBGI_PACKET_TRAVERSAL {
     const auto& node = tables.visit[index];
     const auto& shape = tables.shape[index];
     const V vx = splat(node.cx) - lanes.px, vy = splat(node.cy) - lanes.py, vz = splat(node.cz) - lanes.pz;
-    const V r2 = (vx * vx + vy * vy) + vz * vz;
-    const V ci = (lanes.nx * vx + lanes.ny * vy) + lanes.nz * vz;
-    const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
+    const V r2 = dot(vx, vy, vz, vx, vy, vz);
+    const V ci = dot(lanes.nx, lanes.ny, lanes.nz, vx, vy, vz);
+    const V cj = dot(splat(shape.nx), splat(shape.ny), splat(shape.nz), vx, vy, vz);
     const M in_front = cj < zero;
     const V f = w / (r2 * (r2 + splat(shape.a)));
     const V fm = (V)((ci > zero) & (M)f);
@@ -100,10 +125,10 @@ struct PBGI_PACKET_TRAVERSAL {
         const V ax = select(in_front, splat(fr.x), splat(bk.x));
         const V ay = select(in_front, splat(fr.y), splat(bk.y));
         const V az = select(in_front, splat(fr.z), splat(bk.z));
-        const V x = ((ax * vx + ay * vy) + az * vz) * fm;
-        to.gx[c] += x * vx;
-        to.gy[c] += x * vy;
-        to.gz[c] += x * vz;
+        const V x = dot(ax, ay, az, vx, vy, vz) * fm;
+        to.gx[c] = fmadd(x, vx, to.gx[c]);
+        to.gy[c] = fmadd(x, vy, to.gy[c]);
+        to.gz[c] = fmadd(x, vz, to.gz[c]);
       }
     };
     add(tables.radiance[index], kChannels, sums);
@@ -120,9 +145,9 @@ struct PBGI_PACKET_TRAVERSAL {
     for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
       const auto& m = tables.members[k];
       const V mx = splat(m.px) - lanes.px, my = splat(m.py) - lanes.py, mz = splat(m.pz) - lanes.pz;
-      const V mr2 = (mx * mx + my * my) + mz * mz;
-      const V mci = (lanes.nx * mx + lanes.ny * my) + lanes.nz * mz;
-      const V mcj = (splat(m.nx) * mx + splat(m.ny) * my) + splat(m.nz) * mz;
+      const V mr2 = dot(mx, my, mz, mx, my, mz);
+      const V mci = dot(lanes.nx, lanes.ny, lanes.nz, mx, my, mz);
+      const V mcj = dot(splat(m.nx), splat(m.ny), splat(m.nz), mx, my, mz);
       const M faces_receiver = mcj < zero;
       const V cos_j = (V)((M)mcj & 0x7fffffff);
       const V f_all = cos_j / (mr2 * (mr2 + splat(m.a)));
@@ -130,9 +155,9 @@ struct PBGI_PACKET_TRAVERSAL {
       auto add = [&](const auto& member, int channels, Sums& to) {
         for (int c = 0; c < channels; ++c) {
           const V x = select(faces_receiver, splat(member.front[c]), splat(member.back[c])) * f;
-          to.hx[c] += x * mx;
-          to.hy[c] += x * my;
-          to.hz[c] += x * mz;
+          to.hx[c] = fmadd(x, mx, to.hx[c]);
+          to.hy[c] = fmadd(x, my, to.hy[c]);
+          to.hz[c] = fmadd(x, mz, to.hz[c]);
         }
       };
       add(m, kChannels, sums);
@@ -173,15 +198,15 @@ struct PBGI_PACKET_TRAVERSAL {
     // the cluster's share, is at most (minority height) / r, so the cluster stays in full use
     // while that angle is below error / 4 and not at all from `error` on.
     const V r = vsqrt(r2);
-    const V hc = (nx * (splat(shape.bx) - px) + ny * (splat(shape.by) - py)) + nz * (splat(shape.bz) - pz);
+    const V hc = dot(nx, ny, nz, splat(shape.bx) - px, splat(shape.by) - py, splat(shape.bz) - pz);
     const V abs_nx = (V)((M)nx & 0x7fffffff), abs_ny = (V)((M)ny & 0x7fffffff), abs_nz = (V)((M)nz & 0x7fffffff);
-    const V he = (abs_nx * splat(shape.hx) + abs_ny * splat(shape.hy)) + abs_nz * splat(shape.hz);
+    const V he = dot(abs_nx, abs_ny, abs_nz, splat(shape.hx), splat(shape.hy), splat(shape.hz));
     const V minority = select(hc >= zero, zero - (hc - he), hc + he);
     // Emitter side. Each member's n_j . v_j differs from the centre's n_C . v by at most
     // sigma = sin theta (r + radius) + thickness; members may face the receiver with the
     // other side only while |n_C . v| < sigma, and then by at most sigma - |n_C . v|: the
     // same angle test as above
-    const V cj = (splat(shape.nx) * vx + splat(shape.ny) * vy) + splat(shape.nz) * vz;
+    const V cj = dot(splat(shape.nx), splat(shape.ny), splat(shape.nz), vx, vy, vz);
     const V cj_abs = (V)((M)cj & 0x7fffffff);
     const V sigma = splat(shape.cone_sin) * (r + splat(shape.radius)) + splat(shape.thickness);
     const V inv_error_r = splat(4.0f / 3.0f) / (splat(shape.error) * r);
@@ -268,7 +293,7 @@ struct PBGI_PACKET_TRAVERSAL {
         const V w = level->weight[k].v;
         const Visit& node = tables.visit[index];
         const V vx = splat(node.cx) - lanes.px, vy = splat(node.cy) - lanes.py, vz = splat(node.cz) - lanes.pz;
-        const V r2 = (vx * vx + vy * vy) + vz * vz;
+        const V r2 = dot(vx, vy, vz, vx, vy, vz);
         // (The one branch: most nodes of the upper levels are too close, most of the lower ones not.)
         const V t = use_clusters && !too_close_in_every_lane(node, r2)
                         ? cluster_weight(node, tables.shape[index], lanes, r2, vx, vy, vz)

@@ -58,6 +58,8 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   nodes_.clear();
   parts_.clear();
   above_parts_.clear();
+  work_subtrees_.clear();
+  work_top_.clear();
   if (n == 0) return;
 
   // Sort keys: (group, moves, emissive, normal bin, Morton code of the position in the bounding box)
@@ -94,15 +96,33 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   // nodes outside every subtree are above the parts
   std::vector<std::uint8_t> in_part(nodes_.size(), 0);
   for (Part& part : parts_) {
-    std::uint32_t last = part.root;
-    while (!nodes_[last].leaf()) last = nodes_[last].child[1];
-    part.node_end = last + 1;
+    part.node_end = subtree_end(part.root);
     std::fill(in_part.begin() + part.root, in_part.begin() + part.node_end, 1);
   }
   for (std::uint32_t i = 0; i < nodes_.size(); ++i)
     if (!in_part[i]) above_parts_.push_back(i);
+  // The work shares: from the root down, a node of more than n / kWorkShares samples is split
+  const std::uint32_t share = std::max<std::uint32_t>(kLeafSize, static_cast<std::uint32_t>(n / kWorkShares));
+  std::vector<std::uint32_t> stack{0};
+  while (!stack.empty()) {
+    const std::uint32_t i = stack.back();
+    stack.pop_back();
+    const ClusterNode& node = nodes_[i];
+    if (node.leaf() || node.count <= share) {
+      work_subtrees_.push_back({i, subtree_end(i), node.first, node.count});
+    } else {
+      work_top_.push_back(i);
+      stack.push_back(node.child[1]);
+      stack.push_back(node.child[0]);
+    }
+  }
 
   refit(samples);
+}
+
+std::uint32_t ClusterTree::subtree_end(std::uint32_t i) const {
+  while (!nodes_[i].leaf()) i = nodes_[i].child[1];
+  return i + 1;
 }
 
 std::uint32_t ClusterTree::build_range(std::uint32_t first, std::uint32_t last, bool in_part) {
@@ -248,7 +268,8 @@ void ClusterTree::refit_node(std::span<const Sample> samples, std::size_t i) {
 }
 
 std::size_t ClusterTree::memory_bytes() const {
-  return (order_.capacity() + above_parts_.capacity()) * sizeof(std::uint32_t) +
+  return (order_.capacity() + above_parts_.capacity() + work_top_.capacity()) * sizeof(std::uint32_t) +
+         work_subtrees_.capacity() * sizeof(Subtree) +
          nodes_.capacity() * sizeof(ClusterNode) + parts_.capacity() * sizeof(Part) +
          normal_sum_.capacity() * sizeof(vec3);
 }

@@ -115,6 +115,16 @@ class ClusterTree {
     std::uint32_t root, group, first, count, node_end;
   };
   const std::vector<Part>& parts() const { return parts_; }
+  // Subtrees that share a whole pass over the tree among threads: disjoint, each of at most
+  // 1/kWorkShares of the samples (or a leaf), in pre-order, together holding every member and
+  // every node but those above them (work_top(), pre-order): nodes root .. node_end - 1,
+  // sorted positions first .. first + count - 1.
+  static constexpr std::uint32_t kWorkShares = 32;
+  struct Subtree {
+    std::uint32_t root, node_end, first, count;
+  };
+  const std::vector<Subtree>& work_subtrees() const { return work_subtrees_; }
+  const std::vector<std::uint32_t>& work_top() const { return work_top_; }
   // Bytes held by the tree (order and nodes).
   std::size_t memory_bytes() const;
 
@@ -129,6 +139,10 @@ class ClusterTree {
   std::vector<Part> parts_;
   std::vector<std::uint32_t> above_parts_;  // the nodes above the parts' roots, pre-order
   std::vector<vec3> normal_sum_;            // per node, the a-weighted sum of member normals
+  std::vector<Subtree> work_subtrees_;
+  std::vector<std::uint32_t> work_top_;
+  // One past the last node of node i's subtree (pre-order: the leaf at the end of its right spine)
+  std::uint32_t subtree_end(std::uint32_t i) const;
 };
 
 }  // namespace pbgi::gi

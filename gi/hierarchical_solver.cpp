@@ -283,12 +283,19 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   // all sample attributes each frame")
   const bool compared = built_ && tree_.sample_count() == n && cut_samples_.size() == n;
   if (compared) {
+    // (In the samples' order, where the memory is read in sequence: all at once, and only if
+    // something changed sample by sample, then each part's through the tree's order)
     const std::vector<ClusterTree::Part>& parts = tree_.parts();
-    part_samples_changed_.resize(parts.size());
-    for (std::size_t q = 0; q < parts.size(); ++q)
-      part_samples_changed_[q] = std::any_of(
-          tree_.order().begin() + parts[q].first, tree_.order().begin() + parts[q].first + parts[q].count,
-          [&](std::uint32_t i) { return std::memcmp(&samples[i], &cut_samples_[i], sizeof(Sample)) != 0; });
+    part_samples_changed_.assign(parts.size(), 0);
+    if (std::memcmp(samples.data(), cut_samples_.data(), n * sizeof(Sample)) != 0) {
+      sample_changed_.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+        sample_changed_[i] = std::memcmp(&samples[i], &cut_samples_[i], sizeof(Sample)) != 0;
+      for (std::size_t q = 0; q < parts.size(); ++q)
+        part_samples_changed_[q] =
+            std::any_of(tree_.order().begin() + parts[q].first, tree_.order().begin() + parts[q].first + parts[q].count,
+                        [&](std::uint32_t i) { return sample_changed_[i] != 0; });
+    }
   } else {
     part_samples_changed_.clear();
   }
@@ -397,7 +404,7 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
       n, packets.size(), options, pool, on_iteration, initial,
       [&](std::span<const SampleIrradiance> current) {
         ++iteration;
-        emitters.set_radiance(current);
+        emitters.set_radiance(current, &pool);
       },
       [&](std::size_t p, auto&& store) {
         SampleIrradiance gathered[kPacketSize];
@@ -430,7 +437,7 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   const std::vector<PacketRange> packets = fixed_packets(n, emitters.packet_size());
   const GatherScaling scaling =
       measure_gather_scaling(receivers, packets, identity, emitters, options.bound_row_sums, pool);
-  emitters.set_radiance(solved);
+  emitters.set_radiance(solved, &pool);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance gathered[kPacketSize];
     std::size_t packet_index[kPacketSize];

@@ -142,6 +142,7 @@ class HierarchicalSolver {
   std::vector<std::uint8_t> changed_parts_;
   std::vector<std::uint8_t> part_samples_changed_;  // per part: a sample's field changed (bitwise) since
                                                     // the last solve (empty: not known)
+  std::vector<std::uint8_t> sample_changed_;        // (scratch: the same per sample)
   // The row sums' part sums (PartSums) of the last measured row scaling, per packet and part,
   // and which of them this solve keeps
   std::vector<PartSums> part_sums_;

@@ -3,6 +3,7 @@
 #include "gi/hierarchy.h"
 
 #include "core/error.h"
+#include "core/thread_pool.h"
 #include "gi/form_factor.h"
 #include "gi/gather_scaling.h"
 #include "gi/solver.h"
@@ -126,10 +127,10 @@ void HierarchicalEmitters::set_unit_radiance() {
   refit_radiance(Radiance::row_sums, changed_parts);
 }
 
-void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> current) {
+void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> current, ThreadPool* pool) {
   std::vector<Member>& members = members_[static_cast<int>(Radiance::solve)];
   PBGI_ASSERT(current.size() == members.size());
-  for (std::size_t k = 0; k < members.size(); ++k) {
+  auto member_radiance = [&](std::size_t k) {
     Member& m = members[k];
     const Sample& s = samples_[tree_.order()[k]];
     const vec3 r = received_along_normal(current[tree_.order()[k]]);
@@ -139,8 +140,23 @@ void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> curren
       m.front[c] = plus_zero(m.a * bp[c]);
       m.back[c] = plus_zero(m.a * bm[c]);
     }
+  };
+  if (!pool || pool->size() < 2) {
+    for (std::size_t k = 0; k < members.size(); ++k) member_radiance(k);
+    refit_radiance(Radiance::solve);
+    return;
   }
-  refit_radiance(Radiance::solve);
+  // The tree's work shares on the threads, each its members then its nodes bottom-up, then the
+  // nodes above them: every member and node computed as above, the same bits
+  node_radiance_[static_cast<int>(Radiance::solve)].resize(tree_.nodes().size());
+  const std::vector<ClusterTree::Subtree>& shares = tree_.work_subtrees();
+  pool->parallel_for(shares.size(), [&](std::size_t w, unsigned) {
+    const ClusterTree::Subtree& share = shares[w];
+    for (std::size_t k = share.first; k < share.first + share.count; ++k) member_radiance(k);
+    for (std::size_t i = share.node_end; i-- > share.root;) node_radiance(Radiance::solve, i);
+  });
+  const std::vector<std::uint32_t>& top = tree_.work_top();
+  for (std::size_t k = top.size(); k-- > 0;) node_radiance(Radiance::solve, top[k]);
 }
 
 void HierarchicalEmitters::set_direct_radiance() {
@@ -161,32 +177,33 @@ void HierarchicalEmitters::set_direct_radiance() {
 
 // -F_c and K_c bottom-up: leaves sum their members in order, inner nodes add their two children.
 void HierarchicalEmitters::refit_radiance(Radiance set, std::span<const std::uint8_t> changed_parts) {
-  const std::vector<ClusterNode>& nodes = tree_.nodes();
+  node_radiance_[static_cast<int>(set)].resize(tree_.nodes().size());
+  tree_.for_each_node_bottom_up(changed_parts, [&](std::size_t i) { node_radiance(set, i); });
+}
+
+void HierarchicalEmitters::node_radiance(Radiance set, std::size_t i) {
+  const ClusterNode& node = tree_.nodes()[i];
   const std::vector<Member>& members = members_[static_cast<int>(set)];
   std::vector<NodeRadiance>& sums = node_radiance_[static_cast<int>(set)];
-  sums.resize(nodes.size());
-  tree_.for_each_node_bottom_up(changed_parts, [&](std::size_t i) {
-    const ClusterNode& node = nodes[i];
-    NodeRadiance& r = sums[i];
-    if (node.leaf()) {
-      for (int c = 0; c < 3; ++c) r.neg_front[c] = r.back[c] = vec3(0.0f);
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
-        const Member& m = members[k];
-        const vec3 n(m.nx, m.ny, m.nz);
-        for (int c = 0; c < 3; ++c) {
-          r.neg_front[c] += -m.front[c] * n;
-          r.back[c] += m.back[c] * n;
-        }
-      }
-    } else {
-      const NodeRadiance& r0 = sums[node.child[0]];
-      const NodeRadiance& r1 = sums[node.child[1]];
+  NodeRadiance& r = sums[i];
+  if (node.leaf()) {
+    for (int c = 0; c < 3; ++c) r.neg_front[c] = r.back[c] = vec3(0.0f);
+    for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+      const Member& m = members[k];
+      const vec3 n(m.nx, m.ny, m.nz);
       for (int c = 0; c < 3; ++c) {
-        r.neg_front[c] = r0.neg_front[c] + r1.neg_front[c];
-        r.back[c] = r0.back[c] + r1.back[c];
+        r.neg_front[c] += -m.front[c] * n;
+        r.back[c] += m.back[c] * n;
       }
     }
-  });
+  } else {
+    const NodeRadiance& r0 = sums[node.child[0]];
+    const NodeRadiance& r1 = sums[node.child[1]];
+    for (int c = 0; c < 3; ++c) {
+      r.neg_front[c] = r0.neg_front[c] + r1.neg_front[c];
+      r.back[c] = r0.back[c] + r1.back[c];
+    }
+  }
 }
 
 std::size_t HierarchicalEmitters::memory_bytes() const {

@@ -59,6 +59,10 @@
 #include "gi/group_dependencies.h"
 #include "gi/sample.h"
 
+namespace pbgi {
+class ThreadPool;
+}
+
 namespace pbgi::gi {
 
 struct SampleIrradiance;
@@ -148,8 +152,9 @@ class HierarchicalEmitters {
   //    (t_emitter);
   void set_unit_radiance();
   //  - solve: B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples),
-  //    which gather_packet sums, and gather_cut by default;
-  void set_radiance(std::span<const SampleIrradiance> current);
+  //    which gather_packet sums, and gather_cut by default (on the pool's threads if given, the
+  //    same bits);
+  void set_radiance(std::span<const SampleIrradiance> current, ThreadPool* pool = nullptr);
   //  - direct: set_radiance of R = 0 (the same bits): B+ = E, B- = 0, the direct light, which
   //    gather_cut_emitting sums by default.
   // The row-sum and direct sets depend on the samples only: each set_...() recomputes the parts
@@ -203,6 +208,8 @@ class HierarchicalEmitters {
  private:
   static constexpr int kRadianceSets = 3;  // (Radiance)
   void refit_radiance(Radiance set, std::span<const std::uint8_t> changed_parts = {});
+  // Node i's radiance sums in set `set` from its members' (a leaf) or its children's
+  void node_radiance(Radiance set, std::size_t i);
   // The parts that set `set` must recompute (empty: all), their members' geometry copied into
   // its table; then none are stale
   std::vector<std::uint8_t> take_stale_parts(Radiance set);

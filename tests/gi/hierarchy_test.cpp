@@ -151,6 +151,32 @@ TEST_CASE("Hierarchy: the same bits for any thread count and either kernel build
   }
 }
 
+TEST_CASE("Hierarchy: the clusters' radiance, summed on several threads, is the same bits as on one, up to the root") {
+  // (HierarchicalEmitters::set_radiance shares the tree among threads, then sums the nodes above
+  // the shares; receivers far away use those top clusters, which nearer ones never do)
+  const std::vector<Sample> samples = cornell_samples(1500);
+  ThreadPool one(1), three(3);
+  SolveOptions options;
+  options.fixed_iterations = 2;
+  const SolveResult solved = solve(samples, options, one);
+  std::vector<Sample> far;
+  for (float d : {2.0f, 4.0f, 8.0f, 16.0f, 32.0f})
+    for (float x : {-0.5f, 0.0f, 0.5f}) {
+      Sample s;
+      s.position = vec3(x * d, 0.5f, d);  // in front of the box, facing it
+      s.normal = vec3(0.0f, 0.0f, -1.0f), s.tangent = vec3(1.0f, 0.0f, 0.0f), s.bitangent = vec3(0.0f, -1.0f, 0.0f);
+      s.area = 1e-4f;
+      far.push_back(s);
+    }
+  HierarchicalSolver solver;
+  solver.solve(samples, options, one);
+  const std::vector<SampleIrradiance> a = solver.gather_at(far, samples, solved.irradiance, options, one);
+  const std::vector<SampleIrradiance> b = solver.gather_at(far, samples, solved.irradiance, options, three);
+  CHECK(same_bits(a, b));
+  // (They see the box: its walls' backs, which send their negative light)
+  for (const SampleIrradiance& r : a) CHECK(r.ir[0][0] < 0.0f);
+}
+
 TEST_CASE("Hierarchy: packet cuts are kept while the geometry stays, and change no bit") {
   std::vector<Sample> samples = cornell_samples(1500);
   SolveOptions options;

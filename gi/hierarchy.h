@@ -55,6 +55,7 @@
 #include <span>
 #include <vector>
 
+#include "core/uninitialized_allocator.h"
 #include "gi/cluster_tree.h"
 #include "gi/group_dependencies.h"
 #include "gi/sample.h"
@@ -98,8 +99,11 @@ struct PacketCut {
   static constexpr std::uint32_t kWeighted = 0x80000000u;
   static constexpr float kWeightOne = 32768.0f;
   std::uint32_t lanes = 0;  // the packet size it was found for, floats per stored weight
-  std::vector<std::uint32_t> clusters, leaves;
-  std::vector<std::uint16_t> cluster_weights, leaf_weights;
+  // (The find makes room for a whole level's entries before it writes them: not zeroed first)
+  template <class T>
+  using Array = std::vector<T, UninitializedAllocator<T>>;
+  Array<std::uint32_t> clusters, leaves;
+  Array<std::uint16_t> cluster_weights, leaf_weights;
   // The cut is the cuts of the tree's parts (ClusterTree::parts()) one after another, in each
   // of the four arrays; part_ends[p] is where part p's entries end. So the entries of a part
   // that did not change can be kept while another part is found again (refind_cut).

@@ -264,8 +264,8 @@ struct PBGI_PACKET_TRAVERSAL {
       V v;
     };
     struct Frontier {
-      std::vector<std::uint32_t> node;
-      std::vector<Weight> weight;
+      PacketCut::Array<std::uint32_t> node;
+      PacketCut::Array<Weight> weight;
     };
     thread_local Frontier frontier[2];
     Frontier* level = &frontier[0];

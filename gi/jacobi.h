@@ -28,8 +28,8 @@ SolveResult jacobi_solve(std::size_t n, std::size_t blocks, const SolveOptions& 
   PBGI_ASSERT(options.damping > 0.0f && options.damping <= 1.0f);
   PBGI_ASSERT(initial.empty() || initial.size() == n);
   SolveResult result;
-  result.irradiance.assign(n, SampleIrradiance{});
-  if (!initial.empty()) std::copy(initial.begin(), initial.end(), result.irradiance.begin());
+  if (initial.empty()) result.irradiance.assign(n, SampleIrradiance{});
+  else result.irradiance.assign(initial.begin(), initial.end());
   if (n == 0) return result;
 
   struct BlockStats {

@@ -34,6 +34,12 @@ struct PBGI_PACKET_TRAVERSAL {
   [[gnu::always_inline]] static bool any(M m) { return _mm512_test_epi32_mask((__m512i)m, (__m512i)m) != 0; }
   // (maskz with every lane: _mm512_sqrt_ps reads _mm512_undefined_ps, which GCC 12 warns about)
   [[gnu::always_inline]] static V vsqrt(V x) { return (V)_mm512_maskz_sqrt_ps(0xffff, (__m512)x); }
+#elif PBGI_PACKET_ISA == 1
+  // The AVX2 build's 8 lanes: one vmovmskps, one vsqrtps (helpers compiled without AVX must not
+  // take its vectors: Clang rejects the ABI change)
+  static_assert(N == 8);
+  [[gnu::always_inline]] static bool any(M m) { return _mm256_movemask_ps((__m256)m) != 0; }
+  [[gnu::always_inline]] static V vsqrt(V x) { return (V)_mm256_sqrt_ps((__m256)x); }
 #else
   static_assert(N == 8);
   [[gnu::always_inline]] static bool any(M m) { return any8(m); }

@@ -70,7 +70,10 @@ struct PacketCutUse {
 void keep_cut(const PacketCut& from, PacketCut& to) {
   auto keep = [](const auto& a, auto& b) {
     if (b.capacity() != 0 && b.capacity() < a.size()) b.reserve(a.size() + a.size() / 8);
-    b.assign(a.begin(), a.end());
+    // (Resized, then copied over: one memmove, where assign() would copy a PacketCut::Array
+    // element by element through its allocator)
+    b.resize(a.size());
+    std::copy(a.begin(), a.end(), b.begin());
   };
   to.lanes = from.lanes;
   keep(from.clusters, to.clusters);

@@ -230,11 +230,22 @@ void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, std::sp
   const PacketCut::Ends start = first == 0 ? PacketCut::Ends{0, 0, 0, 0} : cut.part_ends[first - 1];
   thread_local PacketCut aside;
   thread_local std::vector<PacketCut::Ends> old_ends;
+  // (Arrays copied by resize and std::copy, one memmove each: insert() and assign() would copy a
+  // PacketCut::Array element by element through its allocator)
+  auto append = [](auto from_begin, auto from_end, auto& to) {
+    const std::size_t at = to.size();
+    to.resize(at + static_cast<std::size_t>(from_end - from_begin));
+    std::copy(from_begin, from_end, to.begin() + static_cast<std::ptrdiff_t>(at));
+  };
   if (!all && std::find(changed.begin() + first, changed.end(), 0) != changed.end()) {
-    aside.clusters.assign(cut.clusters.begin() + start.clusters, cut.clusters.end());
-    aside.cluster_weights.assign(cut.cluster_weights.begin() + start.cluster_weights, cut.cluster_weights.end());
-    aside.leaves.assign(cut.leaves.begin() + start.leaves, cut.leaves.end());
-    aside.leaf_weights.assign(cut.leaf_weights.begin() + start.leaf_weights, cut.leaf_weights.end());
+    auto set_aside = [&](const auto& from, std::uint32_t begin, auto& to) {
+      to.clear();
+      append(from.begin() + begin, from.end(), to);
+    };
+    set_aside(cut.clusters, start.clusters, aside.clusters);
+    set_aside(cut.cluster_weights, start.cluster_weights, aside.cluster_weights);
+    set_aside(cut.leaves, start.leaves, aside.leaves);
+    set_aside(cut.leaf_weights, start.leaf_weights, aside.leaf_weights);
     old_ends = cut.part_ends;
   }
   cut.lanes = static_cast<std::uint32_t>(packet_size());
@@ -248,8 +259,8 @@ void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, std::sp
       find_part_cut(receivers, p, cut, counters);
     } else {
       // Part p's entries in `aside`: from the end of part p - 1 to its own end, less `start`
-      auto put_back = [](const auto& from, std::uint32_t offset, std::uint32_t begin, std::uint32_t end, auto& to) {
-        to.insert(to.end(), from.begin() + (begin - offset), from.begin() + (end - offset));
+      auto put_back = [&](const auto& from, std::uint32_t offset, std::uint32_t begin, std::uint32_t end, auto& to) {
+        append(from.begin() + (begin - offset), from.begin() + (end - offset), to);
       };
       const PacketCut::Ends& b = old_ends[p - 1];
       const PacketCut::Ends& e = old_ends[p];

@@ -22,15 +22,16 @@
 namespace pbgi::gi {
 namespace {
 
-// The helpers below are always inlined, so no vector crosses a call (whose ABI would differ
-// between the builds); GCC warns about their signatures regardless.
+// The helpers below, for the generic build's 8 lanes (the AVX2 and AVX-512 copies have their
+// own, gi/hierarchy_packet_traversal.inc), are always inlined, so no vector crosses a call;
+// GCC warns about their signatures regardless.
 #pragma GCC diagnostic ignored "-Wpsabi"
 typedef float V8 __attribute__((vector_size(32)));
 typedef int M8 __attribute__((vector_size(32)));
 
-// any8() and vsqrt8() use SSE on x86 (part of x86-64, so every build has it, encoded with VEX or
-// EVEX): one movemask instead of eight lane extractions, and sqrtps, which rounds exactly as
-// sqrtss (IEEE), instead of eight scalar roots each with an errno check.
+// any8() and vsqrt8() use SSE on x86 (part of x86-64, so the generic build has it): one
+// movemask instead of eight lane extractions, and sqrtps, which rounds exactly as sqrtss (IEEE),
+// instead of eight scalar roots each with an errno check.
 [[gnu::always_inline]] inline bool any8(M8 m) {
 #if defined(__x86_64__) || defined(__i386__)
   const __m128i both = _mm_or_si128((__m128i)__builtin_shufflevector(m, m, 0, 1, 2, 3),

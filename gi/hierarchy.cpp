@@ -82,7 +82,8 @@ void HierarchicalEmitters::update(std::span<const Sample> samples, const GroupDe
     sum_a2_[i] = sum_a2;
     const float member_a = node.a > 0.0f ? sum_a2 / node.a : 0.0f;
     const float full2 = node.radius * node.radius * (node.emissive ? inv_emitter_error2 : inv_error2);
-    visit_[i] = {plus_zero(node.centre.x), plus_zero(node.centre.y), plus_zero(node.centre.z), plus_zero(full2),
+    const float ramp_scale = 1.0f / (kDistanceRamp * full2);
+    visit_[i] = {plus_zero(node.centre.x), plus_zero(node.centre.y), plus_zero(node.centre.z), plus_zero(ramp_scale),
                  node.leaf() ? kNoChild : node.child[1], node.first, node.count, emits};
     shape_[i] = {plus_zero(node.normal.x), plus_zero(node.normal.y), plus_zero(node.normal.z),
                  plus_zero(node.cone_sin), plus_zero(node.box_centre.x), plus_zero(node.box_centre.y),

@@ -20,9 +20,16 @@
 // children (for a leaf: its members, exactly) with 1 - t, recursively. Each factor is a
 // smoothstep of a ramp, so t is a continuous function of the geometry and nothing pops when
 // samples move across a threshold:
-//   - t_distance: 0 for r <= r_full, 1 for r >= 1.32 r_full (a smoothstep of r2 from r_full^2 to
-//     1.75 r_full^2), r_full = radius / error (HierarchyOptions::error, about the angle in
-//     radians that the cluster's bounding sphere may subtend for it to start standing alone);
+//   - t_distance: 0 for r <= r_full, 1 for r >= 1.14 r_full (a smoothstep of r2 from r_full^2 to
+//     (1 + kDistanceRamp) r_full^2), r_full = radius / error (HierarchyOptions::error, about the
+//     angle in radians that the cluster's bounding sphere may subtend for it to start standing
+//     alone). The narrower the ramp, the fewer clusters are summed together with their children,
+//     and the steeper (still continuous) the blend. Until session 9 it ran from r_full to
+//     1.32 r_full (a ramp of 0.75) with error 0.4: this ramp of 0.3 at error 0.36 is a little more
+//     accurate (RMS 0.75 % against 0.78 % on the default scene, bench/hierarchy_bench) with 12 %
+//     fewer clusters and 6 % fewer members, and a moving light's error changes as smoothly from
+//     step to step (tests/gi/hierarchy_test.cpp, "no popping": 0.029 of the largest error, 0.027
+//     before, 0.18 with a hard switch);
 //   - t_receiver: 0 for |n_i . v| <= radius, 1 for >= 2 radius: the cluster must lie clearly
 //     on one side of the receiver's tangent plane (the receiver's cosine is clamped per member);
 //   - t_emitter: for a cluster whose normals spread in a cone of half-angle theta, the receiver
@@ -68,10 +75,13 @@ namespace pbgi::gi {
 
 struct SampleIrradiance;
 
+// t_distance's ramp in r2, as a fraction of r_full^2 (above)
+inline constexpr float kDistanceRamp = 0.3f;
+
 struct HierarchyOptions {
   // The angle, in radians, below which a cluster's bounding sphere (seen from the receiver) lets
   // the cluster stand for its members. Smaller is more accurate and slower; 0 is brute force.
-  float error = 0.4f;
+  float error = 0.36f;
   // Clusters of emitters (area lights: Sample::emission > 0) use error * emitter_error_scale:
   // direct light is the brightest and sharpest part of the result.
   float emitter_error_scale = 0.25f;
@@ -254,10 +264,13 @@ class HierarchicalEmitters {
   };
   Stale stale_[kRadianceSets];
   // Per node, what the traversal reads, compact (the tree's ClusterNode has 88 bytes with
-  // build-only fields): the half line every visit reads (centre, r_full^2, links) and the line
+  // build-only fields): the half line every visit reads (centre, distance ramp, links) and the line
   // that only the cluster's weight and sums read.
   struct alignas(32) NodeVisit {
-    float cx, cy, cz, full2;       // full2 = r_full^2 = radius^2 / error^2 (0 with error 0)
+    // ramp_scale = 1 / (kDistanceRamp r_full^2), r_full = radius / error: t_distance is the
+    // smoothstep of r2 ramp_scale - 1 / kDistanceRamp clamped to [0, 1] (one fused multiply-add,
+    // no division); infinite where r_full = 0 (in use at any distance)
+    float cx, cy, cz, ramp_scale;
     std::uint32_t second_child;    // kNoChild for a leaf; the first child is the next node (pre-order)
     std::uint32_t first, count;       // a leaf's members
     std::uint32_t emits;              // 1 if a member's emission is not 0 (gather_cut_emitting)

@@ -65,12 +65,6 @@ struct PBGI_PACKET_TRAVERSAL {
   [[gnu::always_inline]] static V clamp01(V x) {
     return select(x < splat(0.0f), splat(0.0f), select(x > splat(1.0f), splat(1.0f), x));
   }
-  // 0 at x <= lo, 1 at x >= 2 lo, smoothstep between; 1 everywhere when lo == 0.
-  [[gnu::always_inline]] static V smooth_ramp(V x, V lo) {
-    const V t = clamp01((x - lo) / lo);
-    const V s = t * t * (splat(3.0f) - splat(2.0f) * t);
-    return select(lo > splat(0.0f), s, splat(1.0f));
-  }
   // smoothstep of x clamped to [0, 1]
   [[gnu::always_inline]] static V smooth_unit(V x) {
     const V t = clamp01(x);
@@ -197,7 +191,8 @@ struct PBGI_PACKET_TRAVERSAL {
                                                  V vx, V vy, V vz) {
     const V zero = {};
     const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
-    const V t_distance = smooth_ramp(distance_ramp(node, r2), splat(0.75f) * splat(node.full2));
+    // (r2 ramp_scale - 1 / kDistanceRamp runs from 0 at r_full to 1 at 1.14 r_full, NodeVisit)
+    const V t_distance = smooth_unit(fmadd(r2, splat(node.ramp_scale), splat(-1.0f / kDistanceRamp)));
     // Receiver side. The members' heights over the receiver's tangent plane lie in hc -+ he
     // (their box). Members on the minority side (behind the receiver while the centre is in
     // front, or the reverse) are misjudged by the cluster; the error they cause, relative to
@@ -221,18 +216,6 @@ struct PBGI_PACKET_TRAVERSAL {
     // (r2 = 0: the receiver at the centre, where inv_error_r is infinite, uses the children)
     return select(r2 > zero, (t_distance * t_receiver) * t_emitter, zero);
   }
-  // t_distance ramps over x = r2 - r_full^2 / 4 in [lo, 2 lo], lo = 3 r_full^2 / 4 (so from r_full
-  // to 1.32 r_full), and is 1 everywhere when r_full = 0
-  template <class Visit>
-  [[gnu::always_inline]] static V distance_ramp(const Visit& node, V r2) {
-    return r2 - splat(0.25f) * splat(node.full2);
-  }
-  // Whether t_distance is 0 in every lane (x - lo <= 0), so that t is 0 without the rest
-  template <class Visit>
-  [[gnu::always_inline]] static bool too_close_in_every_lane(const Visit& node, V r2) {
-    return node.full2 != 0.0f && !any(distance_ramp(node, r2) - splat(0.75f) * splat(node.full2) > V{});
-  }
-
   // Appends an entry at entries[count] and its weights at weights[stored]: no weights (and no
   // kWeighted flag) when they are the unit weights (1 in every receiver's lane, 0 in empty lanes),
   // else 16-bit fixed point, w = q / 2^15 (PacketCut). Both are written in any case; count and
@@ -300,10 +283,9 @@ struct PBGI_PACKET_TRAVERSAL {
         const Visit& node = tables.visit[index];
         const V vx = splat(node.cx) - lanes.px, vy = splat(node.cy) - lanes.py, vz = splat(node.cz) - lanes.pz;
         const V r2 = dot(vx, vy, vz, vx, vy, vz);
-        // (The one branch: most nodes of the upper levels are too close, most of the lower ones not.)
-        const V t = use_clusters && !too_close_in_every_lane(node, r2)
-                        ? cluster_weight(node, tables.shape[index], lanes, r2, vx, vy, vz)
-                        : zero;
+        // (Computed even where every lane is too close, t = 0 there: a branch on that was
+        // mispredicted often enough to cost 5 % of the find, with the overlap of the next nodes.)
+        const V t = use_clusters ? cluster_weight(node, tables.shape[index], lanes, r2, vx, vy, vz) : zero;
         const V w_cluster = w * t;
         const V w_open = w - w_cluster;
         const bool used = any(w_cluster > zero);

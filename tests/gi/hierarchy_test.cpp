@@ -474,7 +474,7 @@ TEST_CASE("Hierarchy: no popping - the approximation error changes smoothly as a
   MESSAGE("largest error " << max_error << ", largest change of the error in one step " << max_error_step);
   CHECK(solver.builds() == 1);
   CHECK(max_error > 0);
-  CHECK(max_error_step <= 0.1 * max_error);  // measured: 0.04 blended, 0.18 with a hard switch
+  CHECK(max_error_step <= 0.1 * max_error);  // measured: 0.029 blended, 0.18 with a hard switch
 }
 
 }  // namespace

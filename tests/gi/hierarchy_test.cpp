@@ -290,6 +290,40 @@ TEST_CASE("Hierarchy: when one part moves, the cuts into the others are kept, wi
   CHECK(solver.scaling_reuses() == scaling_reuses);  // measured again
 }
 
+TEST_CASE("Hierarchy: a receiver's gather is the same bits alone as in a packet of its neighbours") {
+  // (gi/hierarchy.h: a lane's own weights make its result independent of the other lanes of
+  // its packet except for added zeros.) A lone receiver's packet opens only the nodes it needs
+  // itself; in a packet of 16 it also visits, with weight 0, every node its neighbours open, and
+  // empty lanes and lanes that do not see a part (weight 0) ride along. Any of these leaking
+  // into a lane's sums (a -0, a weight not exactly 0, a term of another lane) changes bits here.
+  std::vector<Sample> samples = cornell_samples(1500);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].group = (i / 50) % 2;
+  ClusterTree tree;
+  tree.build(samples, 2);
+  SolveOptions options;
+  options.dependencies = GroupDependencies::uniform(2);
+  options.dependencies.weight[1] = 0.0f;  // group 0 does not see group 1
+  HierarchicalEmitters emitters(tree, samples, options.hierarchy, options.dependencies);
+  std::vector<SampleIrradiance> current(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) current[i].ir[0] = current[i].ir[1] = current[i].ir[2] = vec3(0.3f);
+  emitters.set_radiance(current);
+  std::size_t differ = 0, receivers_checked = 0;
+  for (std::size_t first = 0; first < samples.size(); first += 5 * emitters.packet_size()) {
+    std::vector<Sample> packet;
+    for (std::size_t k = first; k < std::min(samples.size(), first + emitters.packet_size()); ++k)
+      packet.push_back(samples[tree.order()[k]]);
+    std::vector<SampleIrradiance> together(packet.size()), alone(1);
+    emitters.gather_packet(packet, together.data());
+    for (std::size_t l = 0; l < packet.size(); ++l) {
+      emitters.gather_packet(std::span<const Sample>(&packet[l], 1), alone.data());
+      differ += same_bits({together[l]}, alone) ? 0 : 1;
+      ++receivers_checked;
+    }
+  }
+  CHECK(receivers_checked > 250);
+  CHECK(differ == 0);
+}
+
 TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row sums over two channels, have the bits of the whole cut") {
   // (The solver's row-sum pass and the bounded receivers' direct light, gi/gather_scaling.h.)
   const std::vector<Sample> samples = cornell_samples(1500);

@@ -419,8 +419,12 @@ int main(int argc, char** argv) {
   std::printf("accuracy: converged solves, error of the irradiance relative to the scene's mean\n");
   std::printf("%-22s %8s %7s %11s %10s %6s %6s %9s %9s\n", "scene", "samples", "error", "RMS", "max", "it bf",
               "it h", "bf ms/it", "h ms/it");
-  const std::vector<float> errors = quick ? std::vector<float>{pbgi::gi::HierarchyOptions{}.error}
-                                          : std::vector<float>{0.0f, 0.1f, 0.2f, 0.25f, 0.3f, 0.4f, 0.5f};
+  // (The default setting among the others, in order)
+  std::vector<float> errors = {pbgi::gi::HierarchyOptions{}.error};
+  if (!quick)
+    for (const float e : {0.0f, 0.1f, 0.2f, 0.25f, 0.3f, 0.4f, 0.5f})
+      if (e != errors[0]) errors.push_back(e);
+  std::sort(errors.begin(), errors.end());
   accuracy("cornell (default)", cornell, 4096, errors, pool);
   if (!quick) {
     accuracy("cornell", cornell, 16000, {pbgi::gi::HierarchyOptions{}.error}, pool);

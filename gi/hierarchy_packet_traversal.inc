@@ -277,7 +277,8 @@ struct PBGI_PACKET_TRAVERSAL {
       cut.leaves.resize(leaves + width);
       cut.leaf_weights.resize(leaf_weights + width * N);
       std::size_t children = 0;
-      for (std::size_t k = 0; k < width; ++k) {
+      // Node k's weights: the cluster's (w t) and its children's (w - w t)
+      auto weigh = [&](std::size_t k, V& w_cluster, V& w_open) {
         const std::uint32_t index = level->node[k];
         const V w = level->weight[k].v;
         const Visit& node = tables.visit[index];
@@ -286,8 +287,13 @@ struct PBGI_PACKET_TRAVERSAL {
         // (Computed even where every lane is too close, t = 0 there: a branch on that was
         // mispredicted often enough to cost 5 % of the find, with the overlap of the next nodes.)
         const V t = use_clusters ? cluster_weight(node, tables.shape[index], lanes, r2, vx, vy, vz) : zero;
-        const V w_cluster = w * t;
-        const V w_open = w - w_cluster;
+        w_cluster = w * t;
+        w_open = w - w_cluster;
+      };
+      // Node k's entries and children, appended in node order
+      auto record = [&](std::size_t k, V w_cluster, V w_open) {
+        const std::uint32_t index = level->node[k];
+        const Visit& node = tables.visit[index];
         const bool used = any(w_cluster > zero);
         append_entry(used, index, w_cluster, unit, cut.clusters.data(), clusters, cut.cluster_weights.data(),
                      cluster_weights);
@@ -303,6 +309,24 @@ struct PBGI_PACKET_TRAVERSAL {
           counters[0] += used;
           counters[1] += (open && !inner) ? node.count : 0;
         }
+      };
+      // Two nodes (a pair of siblings: every level but the root's has an even width) weighed before
+      // either is recorded. A node's weight is a chain of about 25 dependent operations and its
+      // record's stores wait for it; written one node after the other, the core overlapped
+      // little more than two nodes' chains, and the find was 7 % slower (bench/README). Four at
+      // a time spill registers and are slower again.
+      std::size_t k = 0;
+      for (; k + 2 <= width; k += 2) {
+        V c0, o0, c1, o1;
+        weigh(k, c0, o0);
+        weigh(k + 1, c1, o1);
+        record(k, c0, o0);
+        record(k + 1, c1, o1);
+      }
+      if (k < width) {
+        V c0, o0;
+        weigh(k, c0, o0);
+        record(k, c0, o0);
       }
       next->node.resize(children);
       next->weight.resize(children);

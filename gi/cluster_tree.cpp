@@ -181,11 +181,13 @@ std::uint32_t ClusterTree::build_range(std::uint32_t first, std::uint32_t last, 
   return index;
 }
 
-void ClusterTree::refit(std::span<const Sample> samples, std::span<const std::uint8_t> changed_parts) {
+void ClusterTree::refit(std::span<const Sample> samples, std::span<const std::uint8_t> changed_parts,
+                        ThreadPool* pool) {
   PBGI_ASSERT(samples.size() == order_.size());
   PBGI_ASSERT(changed_parts.empty() || (changed_parts.size() == parts_.size() && normal_sum_.size() == nodes_.size()));
   normal_sum_.resize(nodes_.size());
-  for_each_node_bottom_up(changed_parts, [&](std::size_t i) { refit_node(samples, i); });
+  for_each_bottom_up(
+      changed_parts, pool, [](std::size_t) {}, [&](std::size_t i) { refit_node(samples, i); });
 }
 
 // Node i's geometry from its members (a leaf) or its children (already refit)

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "core/thread_pool.h"
 #include "gi/sample.h"
 
 namespace pbgi::gi {
@@ -76,7 +77,9 @@ class ClusterTree {
   // `changed_parts` (one per part), only the nodes of the parts p with changed_parts[p] = 1 and
   // the nodes above the parts: the same bits as a whole refit if every other part's samples are
   // those of the last refit, bit for bit.
-  void refit(std::span<const Sample> samples, std::span<const std::uint8_t> changed_parts = {});
+  // On the pool's threads if given (for_each_bottom_up): the same bits.
+  void refit(std::span<const Sample> samples, std::span<const std::uint8_t> changed_parts = {},
+             ThreadPool* pool = nullptr);
   // Calls visit(i) for every node a refit with `changed_parts` recomputes (every node when it is
   // empty), children before parents.
   template <class Visit>
@@ -102,6 +105,40 @@ class ClusterTree {
     for (std::size_t p = 0; p < parts_.size(); ++p)
       if (changed_parts[p])
         for (std::size_t k = parts_[p].first; k < parts_[p].first + parts_[p].count; ++k) visit(k);
+  }
+
+  // for_each_member and for_each_node_bottom_up in one pass, on the pool's threads (null or one
+  // thread: on the caller's): every work share (work_subtrees()) that holds a sorted position of
+  // a part with changed_parts[p] = 1 (every share when changed_parts is empty) calls member(k)
+  // for its positions, then node(i) for its nodes, children first; then node(i) for every node
+  // above the shares (work_top()), children first. So a share that holds a changed part and
+  // unchanged ones visits those too, and every node above the shares is visited: for visits that
+  // compute a member from its sample and a node from its members or children, the same bits as
+  // the two serial passes wherever the unchanged parts' samples are those of the last pass (as
+  // refit() requires).
+  template <class Member, class Node>
+  void for_each_bottom_up(std::span<const std::uint8_t> changed_parts, ThreadPool* pool, Member&& member,
+                          Node&& node) const {
+    auto holds_changed_part = [&](const Subtree& share) {
+      if (changed_parts.empty()) return true;
+      for (std::size_t p = 0; p < parts_.size(); ++p)
+        if (changed_parts[p] && parts_[p].first < share.first + share.count &&
+            share.first < parts_[p].first + parts_[p].count)
+          return true;
+      return false;
+    };
+    auto visit_share = [&](std::size_t w, unsigned) {
+      const Subtree& share = work_subtrees_[w];
+      if (!holds_changed_part(share)) return;
+      for (std::size_t k = share.first; k < share.first + share.count; ++k) member(k);
+      for (std::size_t i = share.node_end; i-- > share.root;) node(i);
+    };
+    if (pool && pool->size() > 1) {
+      pool->parallel_for(work_subtrees_.size(), visit_share);
+    } else {
+      for (std::size_t w = 0; w < work_subtrees_.size(); ++w) visit_share(w, 0);
+    }
+    for (std::size_t k = work_top_.size(); k-- > 0;) node(work_top_[k]);
   }
 
   std::size_t sample_count() const { return order_.size(); }

@@ -144,7 +144,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
                                      Index index, HierarchicalEmitters& emitters, bool bound_row_sums,
                                      ThreadPool& pool) {
   GatherScaling scaling(receivers.size(), bound_row_sums);
-  emitters.set_unit_radiance();
+  emitters.set_unit_radiance(&pool);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance sums[kPacketSize];
     std::size_t packet_index[kPacketSize];
@@ -155,7 +155,7 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
   // depend on the other lanes of its packet.
   const std::vector<std::size_t>& bounded = scaling.collect_bounded();
   if (bounded.empty()) return scaling;
-  emitters.set_direct_radiance();
+  emitters.set_direct_radiance(&pool);
   const std::vector<PacketRange> direct_packets = fixed_packets(bounded.size(), emitters.packet_size());
   auto bounded_index = [&](std::size_t k) { return bounded[k]; };
   pool.parallel_for(direct_packets.size(), [&](std::size_t p, unsigned) {
@@ -262,9 +262,9 @@ void HierarchicalSolver::fit(std::span<const Sample> samples, const SolveOptions
 }
 
 void HierarchicalSolver::prepare_tree(std::span<const Sample> samples, std::size_t groups,
-                                      std::span<const std::uint8_t> changed_parts) {
+                                      std::span<const std::uint8_t> changed_parts, ThreadPool* pool) {
   if (built_ && tree_.sample_count() == samples.size() && groups_ == groups) {
-    tree_.refit(samples, changed_parts);
+    tree_.refit(samples, changed_parts, pool);
     ++refits_;
     part_refits_ += !changed_parts.empty();
     return;
@@ -309,12 +309,12 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   const int builds_before = builds_;
   const std::span<const std::uint8_t> changed =
       fitted_ ? std::span<const std::uint8_t>(part_samples_changed_) : std::span<const std::uint8_t>{};
-  prepare_tree(samples, groups, changed);
+  prepare_tree(samples, groups, changed, &pool);
   if (!emitters_ || emitters_builds_ != builds_ || !emitters_->fits(options.hierarchy, options.vector_width)) {
     emitters_.emplace(tree_, samples, options.hierarchy, options.dependencies, options.vector_width);
     emitters_builds_ = builds_;
   } else {
-    emitters_->update(samples, options.dependencies, changed);
+    emitters_->update(samples, options.dependencies, changed, &pool);
   }
   HierarchicalEmitters& emitters = *emitters_;
   const std::vector<std::uint32_t>& order = tree_.order();
@@ -350,8 +350,8 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
           keep_part_sums_[p * parts + q] = cut_use.refresh[p] != Refresh::find_all && !cut_use.changed[p * parts + q] &&
                                            !part_samples_changed_[q];
     scaling_.emplace(n, options.bound_row_sums);
-    emitters.set_unit_radiance();
-    emitters.set_direct_radiance();
+    emitters.set_unit_radiance(&pool);
+    emitters.set_direct_radiance(&pool);
   }
   part_sums_valid_ = measure_in_first_iteration || (keep_scaling && part_sums_valid_);
   scaling_bound_ = options.bound_row_sums;

@@ -102,9 +102,10 @@ class HierarchicalSolver {
   int part_refits() const { return part_refits_; }
 
  private:
-  // Builds the tree, or refits it (only the parts p with changed_parts[p] = 1 if not empty)
+  // Builds the tree, or refits it (only the parts p with changed_parts[p] = 1 if not empty; on
+  // the pool's threads if given)
   void prepare_tree(std::span<const Sample> samples, std::size_t groups,
-                    std::span<const std::uint8_t> changed_parts = {});
+                    std::span<const std::uint8_t> changed_parts = {}, ThreadPool* pool = nullptr);
   // The cuts of the solve's packets (cuts_, one per packet), brought up to date by the solve's
   // first gather: a packet whose receivers and whose parts (ClusterTree::parts) did not change
   // keeps its cut; one whose receivers did not change finds again only the parts that did

@@ -32,7 +32,7 @@ bool HierarchicalEmitters::fits(const HierarchyOptions& options, int vector_widt
 }
 
 void HierarchicalEmitters::update(std::span<const Sample> samples, const GroupDependencies& dependencies,
-                                  std::span<const std::uint8_t> changed_parts) {
+                                  std::span<const std::uint8_t> changed_parts, ThreadPool* pool) {
   PBGI_ASSERT(tree_.sample_count() == samples.size());
   const std::vector<ClusterNode>& nodes = tree_.nodes();
   const bool whole = changed_parts.empty() || visit_.size() != nodes.size();
@@ -41,7 +41,7 @@ void HierarchicalEmitters::update(std::span<const Sample> samples, const GroupDe
   dependencies_ = &dependencies;
   std::vector<Member>& members = members_[static_cast<int>(Radiance::solve)];
   members.resize(samples.size());
-  tree_.for_each_member(changed_parts, [&](std::size_t k) {
+  auto member = [&](std::size_t k) {
     const Sample& s = samples[tree_.order()[k]];
     Member& m = members[k];
     m.px = plus_zero(s.position.x);
@@ -51,7 +51,7 @@ void HierarchicalEmitters::update(std::span<const Sample> samples, const GroupDe
     m.ny = plus_zero(s.normal.y);
     m.nz = plus_zero(s.normal.z);
     m.a = plus_zero(s.area / kPiF);
-  });
+  };
 
   // The traversal's compact copy of the node geometry (as the tree's refit left it), bottom-up:
   // per node also the sum of its members' a^2, since a_C's far field uses the members' own disk
@@ -64,7 +64,7 @@ void HierarchicalEmitters::update(std::span<const Sample> samples, const GroupDe
   visit_.resize(nodes.size());
   shape_.resize(nodes.size());
   sum_a2_.resize(nodes.size());
-  tree_.for_each_node_bottom_up(changed_parts, [&](std::size_t i) {
+  tree_.for_each_bottom_up(changed_parts, pool, member, [&](std::size_t i) {
     const ClusterNode& node = nodes[i];
     PBGI_ASSERT(node.leaf() || node.child[0] == i + 1);
     float sum_a2 = 0.0f;
@@ -107,31 +107,31 @@ std::vector<std::uint8_t> HierarchicalEmitters::take_stale_parts(Radiance set) {
   std::vector<std::uint8_t> parts = stale.all ? std::vector<std::uint8_t>{} : stale.parts;
   stale.all = false;
   stale.parts.assign(tree_.parts().size(), 0);
-  // The geometry, copied, whose radiance the caller sets
-  std::vector<Member>& members = members_[static_cast<int>(set)];
-  members.resize(geometry().size());
-  tree_.for_each_member(parts, [&](std::size_t k) { members[k] = geometry()[k]; });
+  members_[static_cast<int>(set)].resize(geometry().size());
+  node_radiance_[static_cast<int>(set)].resize(tree_.nodes().size());
   return parts;
 }
 
-void HierarchicalEmitters::set_unit_radiance() {
+void HierarchicalEmitters::set_unit_radiance(ThreadPool* pool) {
   const std::vector<std::uint8_t> changed_parts = take_stale_parts(Radiance::row_sums);
   std::vector<Member>& members = members_[static_cast<int>(Radiance::row_sums)];
-  tree_.for_each_member(changed_parts, [&](std::size_t k) {
+  auto member = [&](std::size_t k) {
     Member& m = members[k];
+    m = geometry()[k];
     const RowSumRadiance unit = row_sum_radiance(samples_[tree_.order()[k]]);
     for (int c = 0; c < 3; ++c) {
       m.front[c] = plus_zero(unit.front[c] * m.a);
       m.back[c] = plus_zero(unit.back[c] * m.a);
     }
-  });
-  refit_radiance(Radiance::row_sums, changed_parts);
+  };
+  tree_.for_each_bottom_up(changed_parts, pool, member, [&](std::size_t i) { node_radiance(Radiance::row_sums, i); });
 }
 
 void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> current, ThreadPool* pool) {
   std::vector<Member>& members = members_[static_cast<int>(Radiance::solve)];
   PBGI_ASSERT(current.size() == members.size());
-  auto member_radiance = [&](std::size_t k) {
+  node_radiance_[static_cast<int>(Radiance::solve)].resize(tree_.nodes().size());
+  auto member = [&](std::size_t k) {
     Member& m = members[k];
     const Sample& s = samples_[tree_.order()[k]];
     const vec3 r = received_along_normal(current[tree_.order()[k]]);
@@ -142,46 +142,27 @@ void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> curren
       m.back[c] = plus_zero(m.a * bm[c]);
     }
   };
-  if (!pool || pool->size() < 2) {
-    for (std::size_t k = 0; k < members.size(); ++k) member_radiance(k);
-    refit_radiance(Radiance::solve);
-    return;
-  }
-  // The tree's work shares on the threads, each its members then its nodes bottom-up, then the
-  // nodes above them: every member and node computed as above, the same bits
-  node_radiance_[static_cast<int>(Radiance::solve)].resize(tree_.nodes().size());
-  const std::vector<ClusterTree::Subtree>& shares = tree_.work_subtrees();
-  pool->parallel_for(shares.size(), [&](std::size_t w, unsigned) {
-    const ClusterTree::Subtree& share = shares[w];
-    for (std::size_t k = share.first; k < share.first + share.count; ++k) member_radiance(k);
-    for (std::size_t i = share.node_end; i-- > share.root;) node_radiance(Radiance::solve, i);
-  });
-  const std::vector<std::uint32_t>& top = tree_.work_top();
-  for (std::size_t k = top.size(); k-- > 0;) node_radiance(Radiance::solve, top[k]);
+  tree_.for_each_bottom_up({}, pool, member, [&](std::size_t i) { node_radiance(Radiance::solve, i); });
 }
 
-void HierarchicalEmitters::set_direct_radiance() {
+void HierarchicalEmitters::set_direct_radiance(ThreadPool* pool) {
   // (What set_radiance computes for R = 0: E + rho * 0 = E and -s * 0 = -0 become plus_zero's +0.)
   const std::vector<std::uint8_t> changed_parts = take_stale_parts(Radiance::direct);
   std::vector<Member>& members = members_[static_cast<int>(Radiance::direct)];
-  tree_.for_each_member(changed_parts, [&](std::size_t k) {
+  auto member = [&](std::size_t k) {
     Member& m = members[k];
+    m = geometry()[k];
     const Sample& s = samples_[tree_.order()[k]];
     const vec3 bp = s.emission + s.reflectance * vec3(0.0f);
     for (int c = 0; c < 3; ++c) {
       m.front[c] = plus_zero(m.a * bp[c]);
       m.back[c] = plus_zero(m.a * (-s.shadow * 0.0f));
     }
-  });
-  refit_radiance(Radiance::direct, changed_parts);
+  };
+  tree_.for_each_bottom_up(changed_parts, pool, member, [&](std::size_t i) { node_radiance(Radiance::direct, i); });
 }
 
 // -F_c and K_c bottom-up: leaves sum their members in order, inner nodes add their two children.
-void HierarchicalEmitters::refit_radiance(Radiance set, std::span<const std::uint8_t> changed_parts) {
-  node_radiance_[static_cast<int>(set)].resize(tree_.nodes().size());
-  tree_.for_each_node_bottom_up(changed_parts, [&](std::size_t i) { node_radiance(set, i); });
-}
-
 void HierarchicalEmitters::node_radiance(Radiance set, std::size_t i) {
   const ClusterNode& node = tree_.nodes()[i];
   const std::vector<Member>& members = members_[static_cast<int>(set)];

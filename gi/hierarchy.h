@@ -150,9 +150,9 @@ class HierarchicalEmitters {
   // `changed_parts` (one per part of the tree) only the parts p with changed_parts[p] = 1 (and
   // the nodes above the parts), the same bits as all if every other part's samples are those of
   // the last update, bit for bit (the tree's topology unchanged). The dependencies and samples
-  // must outlive the gathers.
+  // must outlive the gathers. On the pool's threads if given (the same bits).
   void update(std::span<const Sample> samples, const GroupDependencies& dependencies,
-              std::span<const std::uint8_t> changed_parts = {});
+              std::span<const std::uint8_t> changed_parts = {}, ThreadPool* pool = nullptr);
 
   // The radiance the gathers sum, in three sets that coexist (so that one pass over a packet's
   // cut can measure its row sums, its direct light and its first iteration, gi/hierarchical_solver.h):
@@ -164,7 +164,7 @@ class HierarchicalEmitters {
   //    their backs, used apart (in front of the cluster F, behind it K), which is the sum of the
   //    members' |terms| wherever they all show the receiver one side, as the cut requires
   //    (t_emitter);
-  void set_unit_radiance();
+  void set_unit_radiance(ThreadPool* pool = nullptr);
   //  - solve: B+_j = E_j + rho_j R_j, B-_j = -s_j R_j from `current` (indexed like the samples),
   //    which gather_packet sums, and gather_cut by default (on the pool's threads if given, the
   //    same bits);
@@ -173,8 +173,9 @@ class HierarchicalEmitters {
   //    gather_cut_emitting sums by default.
   // The row-sum and direct sets depend on the samples only: each set_...() recomputes the parts
   // that an update() changed since that set's last setting (every part the first time, or after
-  // an update of all), the same bits as recomputing all.
-  void set_direct_radiance();
+  // an update of all), the same bits as recomputing all. Each set_...() runs on the pool's threads
+  // if given, the same bits.
+  void set_direct_radiance(ThreadPool* pool = nullptr);
 
   // Receivers per packet: 16 when the AVX-512 build runs, else 8. A receiver's result does not
   // depend on it (nor on which receivers share its packet).
@@ -221,11 +222,10 @@ class HierarchicalEmitters {
 
  private:
   static constexpr int kRadianceSets = 3;  // (Radiance)
-  void refit_radiance(Radiance set, std::span<const std::uint8_t> changed_parts = {});
   // Node i's radiance sums in set `set` from its members' (a leaf) or its children's
   void node_radiance(Radiance set, std::size_t i);
-  // The parts that set `set` must recompute (empty: all), their members' geometry copied into
-  // its table; then none are stale
+  // The parts that set `set` must recompute (empty: all), its tables sized; then none are stale.
+  // (Its members' radiance is set on a copy of their geometry: geometry())
   std::vector<std::uint8_t> take_stale_parts(Radiance set);
   // The traversal's build (gi/hierarchy_packet.cpp), by SolveOptions::vector_width and the CPU:
   // 0 the best the CPU has, 16 AVX-512 (16 lanes), 8 AVX2 and FMA, 4 or 1 the generic one (both 8 lanes);

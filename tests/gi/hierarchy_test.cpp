@@ -235,10 +235,13 @@ TEST_CASE("Hierarchy: when one part moves, the cuts into the others are kept, wi
   CHECK(moving < samples.size() / 4);
   SolveOptions options;
   options.fixed_iterations = 2;
-  ThreadPool pool(2);
-  HierarchicalSolver solver, fresh;
+  ThreadPool pool(2), one(1);
+  // (`serial` does what `solver` does on one thread: the parts' refits of the tree and the tables
+  // run on the pool's threads, the same bits)
+  HierarchicalSolver solver, fresh, serial;
   solver.solve(samples, options, pool);
   fresh.solve(samples, options, pool);
+  serial.solve(samples, options, one);
   REQUIRE(solver.tree().parts().size() == 2);
   auto solve_both = [&](const char* what) {
     const std::string label = what;
@@ -248,6 +251,7 @@ TEST_CASE("Hierarchy: when one part moves, the cuts into the others are kept, wi
     const SolveResult found = fresh.solve(samples, options, pool);
     CHECK(fresh.last_cut_counts().kept + fresh.last_cut_counts().partly_found == 0);
     CHECK(same_bits(kept.irradiance, found.irradiance));
+    CHECK(same_bits(kept.irradiance, serial.solve(samples, options, one).irradiance));
     return solver.last_cut_counts();
   };
   // The block slides: the static receivers find again only their cuts into the block, the
@@ -433,16 +437,20 @@ TEST_CASE("Cluster tree: every sample in one leaf, nested ranges, bounds that ho
 TEST_CASE("Cluster tree: a refit of the parts that moved has the bits of a whole refit") {
   std::vector<Sample> samples = cornell_samples(2000);
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i].moves = (i * 5 / samples.size()) == 2;
-  ClusterTree partial, whole;
+  ClusterTree partial, whole, threaded;
   partial.build(samples, 1);
   whole.build(samples, 1);
+  threaded.build(samples, 1);
   REQUIRE(partial.parts().size() == 2);
+  REQUIRE(partial.work_subtrees().size() > 8);
   const std::uint8_t changed[2] = {0, 1};  // the moving part
+  ThreadPool three(3);
   for (int frame = 1; frame <= 3; ++frame) {
     for (Sample& s : samples)
       if (s.moves) s.position += vec3(0.01f * frame, -0.02f, 0.005f), s.area *= 1.1f;
     partial.refit(samples, changed);
     whole.refit(samples);
+    threaded.refit(samples, changed, &three);  // (its work shares on three threads)
     REQUIRE(partial.nodes().size() == whole.nodes().size());
     auto bits = [](const ClusterNode& n) {
       std::vector<std::uint32_t> b;
@@ -452,9 +460,13 @@ TEST_CASE("Cluster tree: a refit of the parts that moved has the bits of a whole
         b.push_back(std::bit_cast<std::uint32_t>(x));
       return b;
     };
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < whole.nodes().size(); ++i) differ += bits(partial.nodes()[i]) != bits(whole.nodes()[i]);
+    std::size_t differ = 0, differ_threaded = 0;
+    for (std::size_t i = 0; i < whole.nodes().size(); ++i) {
+      differ += bits(partial.nodes()[i]) != bits(whole.nodes()[i]);
+      differ_threaded += bits(threaded.nodes()[i]) != bits(whole.nodes()[i]);
+    }
     CHECK(differ == 0);
+    CHECK(differ_threaded == 0);
   }
   // What it skips: the static part's nodes (kept as they were)
   const ClusterTree::Part& still = partial.parts()[0];

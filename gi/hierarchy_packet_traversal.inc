@@ -217,7 +217,9 @@ struct PBGI_PACKET_TRAVERSAL {
     const V hc = dot(nx, ny, nz, splat(shape.bx) - px, splat(shape.by) - py, splat(shape.bz) - pz);
     const V abs_nx = (V)((M)nx & 0x7fffffff), abs_ny = (V)((M)ny & 0x7fffffff), abs_nz = (V)((M)nz & 0x7fffffff);
     const V he = dot(abs_nx, abs_ny, abs_nz, splat(shape.hx), splat(shape.hy), splat(shape.hz));
-    const V minority = select(hc >= zero, zero - (hc - he), hc + he);
+    // (he - |hc|: the same bits as he - hc for hc >= 0 and hc + he below, rounding being
+    // symmetric, in two instructions instead of five)
+    const V minority = he - (V)((M)hc & 0x7fffffff);
     // Emitter side. Each member's n_j . v_j differs from the centre's n_C . v by at most
     // sigma = sin theta (r + radius) + thickness; members may face the receiver with the
     // other side only while |n_C . v| < sigma, and then by at most sigma - |n_C . v|: the

@@ -172,9 +172,25 @@ int run(int argc, char** argv) {
   }
   pbgi::scenes::subdivision::GltfSubdivision subdivision;
   if (cage) framing = cage->camera;
+  // The scene's bounds at time 0, whatever the frame: the default camera frames them, and the
+  // lights sized by the scene's extent measure them while an animation moves it
+  // (Scene::reference_bounds). Posed once for the whole run.
+  std::optional<pbgi::scenes::Bounds> bounds_at_zero;
+  auto zero_bounds = [&] {
+    if (!bounds_at_zero) {
+      pbgi::scenes::SceneSelection at_zero = selection;
+      at_zero.time = 0.0f;
+      bounds_at_zero = pbgi::scenes::instantiate(asset, at_zero).bounds();
+    }
+    return *bounds_at_zero;
+  };
   for (int frame = first; frame <= last; ++frame) {
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
-    pbgi::scenes::Scene scene = cage ? cage->scene : pbgi::scenes::instantiate(asset, selection);
+    pbgi::scenes::Scene scene =
+        cage ? cage->scene
+             : pbgi::scenes::instantiate(asset, selection,
+                                         selection.time == 0.0f ? std::nullopt : std::optional(zero_bounds()));
+    if (!cage && selection.time == 0.0f && !bounds_at_zero) bounds_at_zero = scene.bounds();  // (before subdivision)
     if (!cage) subdivision.apply(scene, &pool);  // glTF subdivision meshes; their topology is cached across frames
     if (frame == first && scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
     pbgi::scenes::Camera camera;
@@ -184,9 +200,7 @@ int run(int argc, char** argv) {
       if (!framing) {
         // Framed on the scene at time 0, whatever the frame, so a still and the same frame of a
         // sequence see the same camera.
-        pbgi::scenes::SceneSelection at_zero = selection;
-        at_zero.time = 0.0f;
-        framing = pbgi::scenes::framing_camera(pbgi::scenes::instantiate(asset, at_zero).bounds(), aspect);
+        framing = pbgi::scenes::framing_camera(zero_bounds(), aspect);
         pbgi::vec3 eye(framing->camera_to_world[3]);
         if (!options.quiet)
           std::fprintf(stderr, "pbgi: %s has no camera: using a default camera at (%g, %g, %g) looking along -z that frames the scene's bounds\n",

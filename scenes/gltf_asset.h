@@ -17,6 +17,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,7 +74,11 @@ GltfAsset load_gltf_asset_text(const std::string& text, const std::string& name,
 
 // The chosen scene posed at selection.time with the chosen animation (by default the first, if
 // the file has any), flattened to world space; the camera and lights placed by their nodes.
-Scene instantiate(const GltfAsset& asset, const SceneSelection& selection);
+// A scene its animation moves gets Scene::reference_bounds, the bounds of the same selection at
+// time 0: `bounds_at_zero` if given (instantiate(asset, the selection at time 0).bounds(), which
+// a sequence measures once), else the scene is posed at time 0 a second time to measure them.
+Scene instantiate(const GltfAsset& asset, const SceneSelection& selection,
+                  const std::optional<Bounds>& bounds_at_zero = std::nullopt);
 
 // The time range [start, end] of the animation `selection` picks, or {0, 0} without animations.
 std::pair<float, float> animation_range(const GltfAsset& asset, const SceneSelection& selection);

@@ -68,7 +68,8 @@ void recompute_flat_normals(Primitive& p) {
 
 class Instancer {
  public:
-  Instancer(const GltfAsset& asset, const SceneSelection& selection) : a_(asset), selection_(selection) {}
+  Instancer(const GltfAsset& asset, const SceneSelection& selection, const std::optional<Bounds>& bounds_at_zero)
+      : a_(asset), selection_(selection), bounds_at_zero_(bounds_at_zero) {}
 
   Scene run() {
     Scene scene;
@@ -109,7 +110,9 @@ class Instancer {
     if (moves) {
       SceneSelection at_zero = selection_;
       at_zero.time = 0.0f;
-      scene.reference_bounds = selection_.time == 0.0f ? scene.bounds() : Instancer(a_, at_zero).run().bounds();
+      scene.reference_bounds = selection_.time == 0.0f ? scene.bounds()
+                               : bounds_at_zero_       ? *bounds_at_zero_
+                                                       : Instancer(a_, at_zero, std::nullopt).run().bounds();
     }
     return scene;
   }
@@ -203,6 +206,7 @@ class Instancer {
 
   const GltfAsset& a_;
   const SceneSelection& selection_;
+  const std::optional<Bounds>& bounds_at_zero_;
   std::vector<NodePose> poses_;
   std::vector<mat4> world_;
   std::vector<char> animated_;
@@ -211,7 +215,9 @@ class Instancer {
 
 }  // namespace
 
-Scene instantiate(const GltfAsset& asset, const SceneSelection& selection) { return Instancer(asset, selection).run(); }
+Scene instantiate(const GltfAsset& asset, const SceneSelection& selection, const std::optional<Bounds>& bounds_at_zero) {
+  return Instancer(asset, selection, bounds_at_zero).run();
+}
 
 std::pair<float, float> animation_range(const GltfAsset& asset, const SceneSelection& selection) {
   int animation = selected_animation(asset, selection);

@@ -279,4 +279,17 @@ TEST_CASE("glTF: a scene its animation moves measures its lights by its bounds a
   CHECK(same(later.light_bounds(), zero.bounds()));
   // Nothing moves in the rest pose: the bounds themselves
   CHECK(!at("none", 1.5f).reference_bounds);
+  // A sequence measures the bounds at time 0 once and hands them to every frame's instantiate,
+  // which then poses the scene once: they are what it keeps (here deliberately others)
+  const pbgi::scenes::GltfAsset asset =
+      pbgi::scenes::load_gltf_asset_file(kAssets + "/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb",
+                                         [](const std::string&) {});
+  pbgi::scenes::SceneSelection frame;
+  frame.time = 1.5f;
+  pbgi::scenes::Bounds given = zero.bounds();
+  CHECK(same(*pbgi::scenes::instantiate(asset, frame, given).reference_bounds, zero.bounds()));
+  given.hi.x += 1.0f;
+  CHECK(same(*pbgi::scenes::instantiate(asset, frame, given).reference_bounds, given));
+  frame.time = 0.0f;  // (at time 0 they are the scene's own)
+  CHECK(same(*pbgi::scenes::instantiate(asset, frame, given).reference_bounds, zero.bounds()));
 }

@@ -87,6 +87,7 @@ struct PBGI_PACKET_TRAVERSAL {
   // The receivers' frames, one lane each (empty lanes hold zeros)
   struct Lanes {
     V px{}, py{}, pz{}, nx{}, ny{}, nz{}, tx{}, ty{}, tz{}, bx{}, by{}, bz{};
+    V abs_nx{}, abs_ny{}, abs_nz{};  // |normal| per axis (cluster_weight's box extent along it)
   };
   [[gnu::always_inline]] static Lanes load_lanes(std::span<const Sample> receivers) {
     Lanes r;
@@ -97,6 +98,7 @@ struct PBGI_PACKET_TRAVERSAL {
       r.tx[l] = s.tangent.x, r.ty[l] = s.tangent.y, r.tz[l] = s.tangent.z;
       r.bx[l] = s.bitangent.x, r.by[l] = s.bitangent.y, r.bz[l] = s.bitangent.z;
     }
+    r.abs_nx = (V)((M)r.nx & 0x7fffffff), r.abs_ny = (V)((M)r.ny & 0x7fffffff), r.abs_nz = (V)((M)r.nz & 0x7fffffff);
     return r;
   }
 
@@ -215,8 +217,7 @@ struct PBGI_PACKET_TRAVERSAL {
     // while that angle is below error / 4 and not at all from `error` on.
     const V r = vsqrt(r2);
     const V hc = dot(nx, ny, nz, splat(shape.bx) - px, splat(shape.by) - py, splat(shape.bz) - pz);
-    const V abs_nx = (V)((M)nx & 0x7fffffff), abs_ny = (V)((M)ny & 0x7fffffff), abs_nz = (V)((M)nz & 0x7fffffff);
-    const V he = dot(abs_nx, abs_ny, abs_nz, splat(shape.hx), splat(shape.hy), splat(shape.hz));
+    const V he = dot(lanes.abs_nx, lanes.abs_ny, lanes.abs_nz, splat(shape.hx), splat(shape.hy), splat(shape.hz));
     // (he - |hc|: the same bits as he - hc for hc >= 0 and hc + he below, rounding being
     // symmetric, in two instructions instead of five)
     const V minority = he - (V)((M)hc & 0x7fffffff);

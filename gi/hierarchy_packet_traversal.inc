@@ -206,7 +206,6 @@ struct PBGI_PACKET_TRAVERSAL {
   template <class Visit, class Shape>
   [[gnu::always_inline]] static V cluster_weight(const Visit& node, const Shape& shape, const Lanes& lanes, V r2,
                                                  V vx, V vy, V vz) {
-    const V zero = {};
     const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
     // (r2 ramp_scale - 1 / kDistanceRamp runs from 0 at r_full to 1 at 1.14 r_full, NodeVisit)
     const V t_distance = smooth_unit(fmadd(r2, splat(node.ramp_scale), splat(-1.0f / kDistanceRamp)));
@@ -231,8 +230,10 @@ struct PBGI_PACKET_TRAVERSAL {
     const V inv_error_r = splat(4.0f / 3.0f) / (splat(shape.error) * r);
     const V t_receiver = splat(1.0f) - smooth_unit(minority * inv_error_r - splat(1.0f / 3.0f));
     const V t_emitter = splat(1.0f) - smooth_unit((sigma - cj_abs) * inv_error_r - splat(1.0f / 3.0f));
-    // (r2 = 0: the receiver at the centre, where inv_error_r is infinite, uses the children)
-    return select(r2 > zero, (t_distance * t_receiver) * t_emitter, zero);
+    // (r2 = 0, the receiver at the centre, where inv_error_r is infinite: the horizon ramps may
+    // take a NaN, which clamp01 turns into 0, and t_distance is +0 (r2 ramp_scale - 1 /
+    // kDistanceRamp is negative, or a NaN where ramp_scale is infinite), so t is +0: the children)
+    return (t_distance * t_receiver) * t_emitter;
   }
   // Appends an entry at entries[count] and its weights at weights[stored]: no weights (and no
   // kWeighted flag) when they are the unit weights (1 in every receiver's lane, 0 in empty lanes),

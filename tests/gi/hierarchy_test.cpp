@@ -151,6 +151,39 @@ TEST_CASE("Hierarchy: the same bits for any thread count and either kernel build
   }
 }
 
+TEST_CASE("Hierarchy: a receiver at a cluster's centre uses its children, and gets brute force's gather") {
+  // (r2 = 0 there: the weight's horizon ramps divide by the distance, cluster_weight. A NaN can
+  // only arise for an exactly flat cluster and a receiver in its plane, where every member's
+  // term is 0 anyway; here the ramps see infinities, which must still give the children)
+  const std::vector<Sample> samples = cornell_samples(800);
+  ThreadPool pool(2);
+  SolveOptions options;
+  options.fixed_iterations = 3;
+  const SolveResult solved = solve(samples, options, pool);
+  HierarchicalSolver solver;
+  solver.solve(samples, options, pool);
+  std::vector<Sample> receivers;
+  for (const ClusterNode& node : solver.tree().nodes()) {
+    if (node.count < 4) continue;
+    Sample s;
+    s.position = node.centre;
+    // (A frame around the cluster's normal)
+    s.normal = node.normal;
+    const vec3 side = std::fabs(s.normal.x) < 0.9f ? vec3(1.0f, 0.0f, 0.0f) : vec3(0.0f, 1.0f, 0.0f);
+    s.tangent = glm::normalize(glm::cross(side, s.normal));
+    s.bitangent = glm::cross(s.normal, s.tangent);
+    s.area = 1e-4f;
+    receivers.push_back(s);
+  }
+  REQUIRE(receivers.size() > 100);
+  const std::vector<SampleIrradiance> brute = gather_at(receivers, samples, solved.irradiance, pool);
+  const std::vector<SampleIrradiance> tree = solver.gather_at(receivers, samples, solved.irradiance, options, pool);
+  std::size_t finite = 0;
+  for (const SampleIrradiance& r : tree) finite += std::isfinite(r.ir[0][0] + r.ir[1][1] + r.ir[2][2]) ? 1 : 0;
+  CHECK(finite == receivers.size());
+  CHECK(error_against(brute, tree).rms < 0.02);
+}
+
 TEST_CASE("Hierarchy: the clusters' radiance, summed on several threads, is the same bits as on one, up to the root") {
   // (HierarchicalEmitters::set_radiance shares the tree among threads, then sums the nodes above
   // the shares; receivers far away use those top clusters, which nearer ones never do)

@@ -271,6 +271,8 @@ struct PBGI_PACKET_TRAVERSAL {
     struct alignas(sizeof(V)) Weight {
       V v;
     };
+    // A level: its nodes, and the weight each pair of siblings is entered with (its parent's open
+    // weight, stored once: node k's is weight[k / 2]; the root's level holds the root alone)
     struct Frontier {
       PacketCut::Array<std::uint32_t> node;
       PacketCut::Array<Weight> weight;
@@ -290,7 +292,7 @@ struct PBGI_PACKET_TRAVERSAL {
       const std::size_t width = level->node.size();
       // Room for every node of the level to be used, opened and weighted
       next->node.resize(2 * width);
-      next->weight.resize(2 * width);
+      next->weight.resize(width);
       cut.clusters.resize(clusters + width);
       cut.cluster_weights.resize(cluster_weights + width * N);
       cut.leaves.resize(leaves + width);
@@ -299,7 +301,7 @@ struct PBGI_PACKET_TRAVERSAL {
       // Node k's weights: the cluster's (w t) and its children's (w - w t)
       auto weigh = [&](std::size_t k, V& w_cluster, V& w_open) {
         const std::uint32_t index = level->node[k];
-        const V w = level->weight[k].v;
+        const V w = level->weight[k >> 1].v;  // (a pair of siblings shares its parent's weight)
         const Visit& node = tables.visit[index];
         const V vx = splat(node.cx) - lanes.px, vy = splat(node.cy) - lanes.py, vz = splat(node.cz) - lanes.pz;
         const V r2 = dot(vx, vy, vz, vx, vy, vz);
@@ -319,7 +321,7 @@ struct PBGI_PACKET_TRAVERSAL {
         const bool open = any(w_open > zero);
         const bool inner = node.second_child != kNoChild;
         next->node[children] = index + 1, next->node[children + 1] = node.second_child;
-        next->weight[children].v = w_open, next->weight[children + 1].v = w_open;
+        next->weight[children >> 1].v = w_open;
         children += (open && inner) ? 2 : 0;
         append_entry(open && !inner, index, w_open, unit, cut.leaves.data(), leaves, cut.leaf_weights.data(),
                      leaf_weights);
@@ -348,7 +350,7 @@ struct PBGI_PACKET_TRAVERSAL {
         record(k, c0, o0);
       }
       next->node.resize(children);
-      next->weight.resize(children);
+      next->weight.resize(children >> 1);
       std::swap(level, next);
     }
     cut.clusters.resize(clusters);

@@ -57,7 +57,6 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   order_.clear();
   nodes_.clear();
   parts_.clear();
-  above_parts_.clear();
   work_subtrees_.clear();
   work_top_.clear();
   if (n == 0) return;
@@ -92,15 +91,8 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   nodes_.reserve(n / 2 + 16);
   build_range(0, static_cast<std::uint32_t>(n), false);
   sorted_key_ = {};
-  // Each part's subtree ends after its last node, the leaf at the end of its right spine; the
-  // nodes outside every subtree are above the parts
-  std::vector<std::uint8_t> in_part(nodes_.size(), 0);
-  for (Part& part : parts_) {
-    part.node_end = subtree_end(part.root);
-    std::fill(in_part.begin() + part.root, in_part.begin() + part.node_end, 1);
-  }
-  for (std::uint32_t i = 0; i < nodes_.size(); ++i)
-    if (!in_part[i]) above_parts_.push_back(i);
+  // Each part's subtree ends after its last node, the leaf at the end of its right spine
+  for (Part& part : parts_) part.node_end = subtree_end(part.root);
   // The work shares: from the root down, a node of more than n / kWorkShares samples is split
   const std::uint32_t share = std::max<std::uint32_t>(kLeafSize, static_cast<std::uint32_t>(n / kWorkShares));
   std::vector<std::uint32_t> stack{0};
@@ -270,7 +262,7 @@ void ClusterTree::refit_node(std::span<const Sample> samples, std::size_t i) {
 }
 
 std::size_t ClusterTree::memory_bytes() const {
-  return (order_.capacity() + above_parts_.capacity() + work_top_.capacity()) * sizeof(std::uint32_t) +
+  return (order_.capacity() + work_top_.capacity()) * sizeof(std::uint32_t) +
          work_subtrees_.capacity() * sizeof(Subtree) +
          nodes_.capacity() * sizeof(ClusterNode) + parts_.capacity() * sizeof(Part) +
          normal_sum_.capacity() * sizeof(vec3);

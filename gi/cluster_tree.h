@@ -80,42 +80,15 @@ class ClusterTree {
   // On the pool's threads if given (for_each_bottom_up): the same bits.
   void refit(std::span<const Sample> samples, std::span<const std::uint8_t> changed_parts = {},
              ThreadPool* pool = nullptr);
-  // Calls visit(i) for every node a refit with `changed_parts` recomputes (every node when it is
-  // empty), children before parents.
-  template <class Visit>
-  void for_each_node_bottom_up(std::span<const std::uint8_t> changed_parts, Visit&& visit) const {
-    if (changed_parts.empty()) {
-      for (std::size_t i = nodes_.size(); i-- > 0;) visit(i);
-      return;
-    }
-    for (std::size_t p = 0; p < parts_.size(); ++p)
-      if (changed_parts[p])
-        for (std::size_t i = parts_[p].node_end; i-- > parts_[p].root;) visit(i);
-    for (std::size_t k = above_parts_.size(); k-- > 0;) visit(above_parts_[k]);
-  }
-
-  // Calls visit(k) for every sorted position k of the parts p with changed_parts[p] = 1 (every
-  // position when it is empty).
-  template <class Visit>
-  void for_each_member(std::span<const std::uint8_t> changed_parts, Visit&& visit) const {
-    if (changed_parts.empty()) {
-      for (std::size_t k = 0; k < order_.size(); ++k) visit(k);
-      return;
-    }
-    for (std::size_t p = 0; p < parts_.size(); ++p)
-      if (changed_parts[p])
-        for (std::size_t k = parts_[p].first; k < parts_[p].first + parts_[p].count; ++k) visit(k);
-  }
-
-  // for_each_member and for_each_node_bottom_up in one pass, on the pool's threads (null or one
-  // thread: on the caller's): every work share (work_subtrees()) that holds a sorted position of
-  // a part with changed_parts[p] = 1 (every share when changed_parts is empty) calls member(k)
-  // for its positions, then node(i) for its nodes, children first; then node(i) for every node
-  // above the shares (work_top()), children first. So a share that holds a changed part and
-  // unchanged ones visits those too, and every node above the shares is visited: for visits that
-  // compute a member from its sample and a node from its members or children, the same bits as
-  // the two serial passes wherever the unchanged parts' samples are those of the last pass (as
-  // refit() requires).
+  // The pass of a refit (or of anything computed like it: a member from its sample, a node from
+  // its members or children) over the parts p with changed_parts[p] = 1 (every part when it is
+  // empty), on the pool's threads (null or one thread: on the caller's): every work share
+  // (work_subtrees()) that holds a sorted position of such a part calls member(k) for its
+  // positions, then node(i) for its nodes, children first; then node(i) for every node above the
+  // shares (work_top()), children first. So a share that holds a changed part and unchanged ones
+  // visits those too, and every node above the shares is visited: the same bits as visiting only
+  // the changed parts and the nodes above them, wherever the unchanged parts' inputs are those
+  // of the last pass (as refit() requires).
   template <class Member, class Node>
   void for_each_bottom_up(std::span<const std::uint8_t> changed_parts, ThreadPool* pool, Member&& member,
                           Node&& node) const {
@@ -174,7 +147,6 @@ class ClusterTree {
   std::vector<std::uint64_t> sorted_key_;  // during build(): the sort key of each sorted position
   std::vector<ClusterNode> nodes_;
   std::vector<Part> parts_;
-  std::vector<std::uint32_t> above_parts_;  // the nodes above the parts' roots, pre-order
   std::vector<vec3> normal_sum_;            // per node, the a-weighted sum of member normals
   std::vector<Subtree> work_subtrees_;
   std::vector<std::uint32_t> work_top_;

@@ -501,17 +501,33 @@ TEST_CASE("Cluster tree: a refit of the parts that moved has the bits of a whole
     CHECK(differ == 0);
     CHECK(differ_threaded == 0);
   }
-  // What it skips: the static part's nodes (kept as they were)
+  // What it skips: the static part's members, and its nodes but those above the work shares
+  // (kept as they were); every node of the moving part once, children first
   const ClusterTree::Part& still = partial.parts()[0];
   const ClusterTree::Part& moved = partial.parts()[1];
-  std::size_t visited = 0, visited_still = 0;
-  partial.for_each_node_bottom_up(changed, [&](std::size_t i) {
-    ++visited;
-    visited_still += i >= still.root && i < still.node_end;
-  });
-  CHECK(visited_still == 0);
-  CHECK(visited > moved.node_end - moved.root);  // and the root above the parts
-  CHECK(visited + (still.node_end - still.root) == whole.nodes().size());
+  std::vector<int> visits(partial.nodes().size(), 0), order(partial.nodes().size(), -1);
+  std::size_t members = 0, visited_still = 0;
+  int step = 0;
+  partial.for_each_bottom_up(
+      changed, nullptr,
+      [&](std::size_t k) { members += k >= moved.first && k < moved.first + moved.count; },
+      [&](std::size_t i) {
+        ++visits[i];
+        order[i] = step++;
+        visited_still += i >= still.root && i < still.node_end;
+      });
+  CHECK(members == moved.count);
+  for (std::uint32_t i = moved.root; i < moved.node_end; ++i) CHECK(visits[i] == 1);
+  CHECK(std::all_of(visits.begin(), visits.end(), [](int v) { return v <= 1; }));
+  CHECK(visits[0] == 1);  // the root, above the parts
+  CHECK(visited_still <= partial.work_top().size());
+  CHECK(visited_still < (still.node_end - still.root) / 8);
+  // Children first: a visited node's children are visited before it, or not at all (kept)
+  std::size_t late = 0;
+  for (std::size_t i = 0; i < partial.nodes().size(); ++i)
+    if (order[i] >= 0 && !partial.nodes()[i].leaf())
+      for (std::uint32_t c : partial.nodes()[i].child) late += order[c] > order[i];
+  CHECK(late == 0);
 }
 
 TEST_CASE("Hierarchy: no popping - the approximation error changes smoothly as a light moves") {

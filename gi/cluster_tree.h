@@ -74,10 +74,10 @@ class ClusterTree {
   // Sample::group.
   void build(std::span<const Sample> samples, std::size_t groups);
   // Recomputes node geometry from the samples (same count and order as at build()). With
-  // `changed_parts` (one per part), only the nodes of the parts p with changed_parts[p] = 1 and
-  // the nodes above the parts: the same bits as a whole refit if every other part's samples are
-  // those of the last refit, bit for bit.
-  // On the pool's threads if given (for_each_bottom_up): the same bits.
+  // `changed_parts` (one per part), only the nodes of the parts p with changed_parts[p] = 1 (and
+  // the nodes above the work shares: for_each_bottom_up below): the same bits as a whole refit if
+  // every other part's samples are those of the last refit, bit for bit. On the pool's threads
+  // if given: the same bits.
   void refit(std::span<const Sample> samples, std::span<const std::uint8_t> changed_parts = {},
              ThreadPool* pool = nullptr);
   // The pass of a refit (or of anything computed like it: a member from its sample, a node from

@@ -64,15 +64,15 @@ struct PBGI_PACKET_TRAVERSAL {
   [[gnu::always_inline]] static V select(M m, V a, V b) { return (V)((m & (M)a) | (~m & (M)b)); }
   // x clamped to [0, 1] in the order of x86's max and min: max(x, 0) = x > 0 ? x : 0, then
   // min(m, 1) = m < 1 ? m : 1 (so -0 becomes +0, which smooth_unit maps to +0 either way, and a
-  // NaN becomes 0; cluster_weight discards the only lanes where one arises). Two instructions
-  // where the selects took four, in the find's longest chain.
+  // NaN becomes 0, which cluster_weight relies on at r2 = 0). Two instructions where the selects
+  // took four, in the find's longest chain.
   [[gnu::always_inline]] static V clamp01(V x) {
 #if PBGI_PACKET_ISA == 2
     // (maskz with every lane, as vsqrt above)
     return (V)_mm512_maskz_min_ps(0xffff, _mm512_maskz_max_ps(0xffff, (__m512)x, (__m512)splat(0.0f)),
                                   (__m512)splat(1.0f));
 #elif PBGI_PACKET_ISA == 1
-    return (V)_mm256_min_ps(_mm256_max_ps((__m256)x, _mm256_setzero_ps()), _mm256_set1_ps(1.0f));
+    return (V)_mm256_min_ps(_mm256_max_ps((__m256)x, (__m256)splat(0.0f)), (__m256)splat(1.0f));
 #else
     const V low = select(x > splat(0.0f), x, splat(0.0f));
     return select(low < splat(1.0f), low, splat(1.0f));

@@ -68,7 +68,7 @@ void recompute_flat_normals(Primitive& p) {
 
 class Instancer {
  public:
-  Instancer(const GltfAsset& asset, const SceneSelection& selection, const std::optional<Bounds>& bounds_at_zero)
+  Instancer(const GltfAsset& asset, const SceneSelection& selection, std::optional<Bounds> bounds_at_zero)
       : a_(asset), selection_(selection), bounds_at_zero_(bounds_at_zero) {}
 
   Scene run() {
@@ -206,7 +206,7 @@ class Instancer {
 
   const GltfAsset& a_;
   const SceneSelection& selection_;
-  const std::optional<Bounds>& bounds_at_zero_;
+  const std::optional<Bounds> bounds_at_zero_;
   std::vector<NodePose> poses_;
   std::vector<mat4> world_;
   std::vector<char> animated_;

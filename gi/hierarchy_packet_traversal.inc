@@ -298,33 +298,44 @@ struct PBGI_PACKET_TRAVERSAL {
       cut.leaves.resize(leaves + width);
       cut.leaf_weights.resize(leaf_weights + width * N);
       std::size_t children = 0;
+      // (Every array through a local pointer the compiler may keep in a register: through
+      // `cut`, `level`, `next` and `tables` it reloaded each pointer after every store, which
+      // might have changed it, and spilled them: about a tenth of a visit's instructions.)
+      const std::uint32_t* __restrict level_node = level->node.data();
+      const Weight* __restrict level_weight = level->weight.data();
+      std::uint32_t* __restrict next_node = next->node.data();
+      Weight* __restrict next_weight = next->weight.data();
+      std::uint32_t* __restrict cluster_entries = cut.clusters.data();
+      std::uint16_t* __restrict cluster_weight_data = cut.cluster_weights.data();
+      std::uint32_t* __restrict leaf_entries = cut.leaves.data();
+      std::uint16_t* __restrict leaf_weight_data = cut.leaf_weights.data();
+      const Visit* __restrict visit = tables.visit;
+      const Shape* __restrict shape = tables.shape;
       // Node k's weights: the cluster's (w t) and its children's (w - w t)
       auto weigh = [&](std::size_t k, V& w_cluster, V& w_open) {
-        const std::uint32_t index = level->node[k];
-        const V w = level->weight[k >> 1].v;  // (a pair of siblings shares its parent's weight)
-        const Visit& node = tables.visit[index];
+        const std::uint32_t index = level_node[k];
+        const V w = level_weight[k >> 1].v;  // (a pair of siblings shares its parent's weight)
+        const Visit& node = visit[index];
         const V vx = splat(node.cx) - lanes.px, vy = splat(node.cy) - lanes.py, vz = splat(node.cz) - lanes.pz;
         const V r2 = dot(vx, vy, vz, vx, vy, vz);
         // (Computed even where every lane is too close, t = 0 there: a branch on that was
         // mispredicted often enough to cost 5 % of the find, with the overlap of the next nodes.)
-        const V t = use_clusters ? cluster_weight(node, tables.shape[index], lanes, r2, vx, vy, vz) : zero;
+        const V t = use_clusters ? cluster_weight(node, shape[index], lanes, r2, vx, vy, vz) : zero;
         w_cluster = w * t;
         w_open = w - w_cluster;
       };
       // Node k's entries and children, appended in node order
       auto record = [&](std::size_t k, V w_cluster, V w_open) {
-        const std::uint32_t index = level->node[k];
-        const Visit& node = tables.visit[index];
+        const std::uint32_t index = level_node[k];
+        const Visit& node = visit[index];
         const bool used = any(w_cluster > zero);
-        append_entry(used, index, w_cluster, unit, cut.clusters.data(), clusters, cut.cluster_weights.data(),
-                     cluster_weights);
+        append_entry(used, index, w_cluster, unit, cluster_entries, clusters, cluster_weight_data, cluster_weights);
         const bool open = any(w_open > zero);
         const bool inner = node.second_child != kNoChild;
-        next->node[children] = index + 1, next->node[children + 1] = node.second_child;
-        next->weight[children >> 1].v = w_open;
+        next_node[children] = index + 1, next_node[children + 1] = node.second_child;
+        next_weight[children >> 1].v = w_open;
         children += (open && inner) ? 2 : 0;
-        append_entry(open && !inner, index, w_open, unit, cut.leaves.data(), leaves, cut.leaf_weights.data(),
-                     leaf_weights);
+        append_entry(open && !inner, index, w_open, unit, leaf_entries, leaves, leaf_weight_data, leaf_weights);
         if (counters) {
           ++counters[2];
           counters[0] += used;

@@ -1,7 +1,10 @@
 // subsurface_bench: time of the subsurface gather (gi/subsurface.h) over one translucent set of
-// n samples, all lit, on 1 and 2 threads. The set is a unit square grid; the medium's cut-off
-// (z_v + 20 / sigma_tr) covers the whole square, so every pair is evaluated (the worst case).
-// Usage: subsurface_bench [ROUNDS]; prints the median of ROUNDS runs per row.
+// n samples on 1 and 2 threads, brute force (error 0) against the hierarchy (the default error),
+// and the hierarchy's error against brute force. The set is a unit square grid; the medium's
+// cut-off (z_v + 20 / sigma_tr) covers the whole square, so brute force evaluates every pair
+// (its worst case). The left half of the square is lit, the right half not, so that light
+// diffuses across an edge; the lit half's irradiance varies smoothly.
+// Usage: subsurface_bench [ROUNDS] [MAX_SIDE] [ERROR]; prints the median of ROUNDS runs per row.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,31 +20,60 @@ using namespace pbgi;
 
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  const int max_side = argc > 2 ? std::atoi(argv[2]) : 128;
+  const double error = argc > 3 ? std::atof(argv[3]) : gi::kSubsurfaceError;
   const gi::DipoleRgb medium = gi::make_dipole(scenes::Subsurface{vec3(0.5f, 2.0f, 8.0f), vec3(50.0f), 1.3f});
-  std::printf("%8s %8s %12s %14s\n", "samples", "threads", "median_ms", "ns_per_pair");
-  for (int side : {16, 32, 45, 64}) {
+  std::printf("%8s %8s %13s %13s %9s %10s %10s\n", "samples", "threads", "brute_ms", "hierarchy_ms", "speed-up",
+              "rms_error", "max_error");
+  for (int side : {16, 32, 64, 128, 256}) {
+    if (side > max_side) break;
     const std::size_t n = static_cast<std::size_t>(side) * side;
     std::vector<gi::Sample> samples(n);
     std::vector<gi::SampleIrradiance> irradiance(n);
     for (std::size_t i = 0; i < n; ++i) {
-      samples[i].position = vec3(float(i % side) / side, float(i / side) / side, 0.0f);
+      const float x = float(i % side) / side, y = float(i / side) / side;
+      samples[i].position = vec3(x, y, 0.0f);
       samples[i].area = 1.0f / float(n);
-      for (auto& ir : irradiance[i].ir) ir = vec3(1.0f);
+      const vec3 e = x < 0.5f ? vec3(1.0f + 0.5f * std::sin(7.0f * y), 1.0f, 0.5f + y) : vec3(0.0f);
+      for (auto& ir : irradiance[i].ir) ir = e;
     }
     std::vector<gi::TranslucentSet> sets = {{medium, std::vector<std::uint32_t>(n)}};
     std::iota(sets[0].samples.begin(), sets[0].samples.end(), 0u);
+    const bool brute = n <= 16384;  // (above, brute force takes minutes)
+    std::vector<vec3> reference, hierarchical;
     for (unsigned threads : {1u, 2u}) {
       ThreadPool pool(threads);
-      std::vector<double> ms;
-      for (int r = 0; r < rounds; ++r) {
-        const auto start = std::chrono::steady_clock::now();
-        const std::vector<vec3> m = gi::subsurface_exitance(samples, irradiance, sets, pool);
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-        if (!(m[n / 2].x > 0.0f)) return 1;  // keep the work observable
+      auto time = [&](double error, std::vector<vec3>& out) {
+        std::vector<double> ms;
+        for (int r = 0; r < rounds; ++r) {
+          const auto start = std::chrono::steady_clock::now();
+          out = gi::subsurface_exitance(samples, irradiance, sets, pool, error);
+          ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::sort(ms.begin(), ms.end());
+        return ms[ms.size() / 2];
+      };
+      const double brute_ms = brute ? time(0.0, reference) : 0.0;
+      const double hierarchy_ms = time(error, hierarchical);
+      // Errors per sample and channel relative to the channel's mean exitance
+      double rms = 0, worst = 0;
+      if (brute) {
+        dvec3 mean(0.0);
+        for (const vec3& m : reference) mean += dvec3(m);
+        mean /= double(n);
+        for (std::size_t i = 0; i < n; ++i)
+          for (int c = 0; c < 3; ++c) {
+            const double e = (double(hierarchical[i][c]) - double(reference[i][c])) / mean[c];
+            rms += e * e;
+            worst = std::max(worst, std::fabs(e));
+          }
+        rms = std::sqrt(rms / double(3 * n));
       }
-      std::sort(ms.begin(), ms.end());
-      const double median = ms[ms.size() / 2];
-      std::printf("%8zu %8u %12.2f %14.1f\n", n, threads, median, median * 1e6 / (double(n) * double(n)));
+      if (brute)
+        std::printf("%8zu %8u %13.2f %13.2f %8.1fx %9.3f%% %9.3f%%\n", n, threads, brute_ms, hierarchy_ms,
+                    brute_ms / hierarchy_ms, 100 * rms, 100 * worst);
+      else
+        std::printf("%8zu %8u %13s %13.2f %9s %10s %10s\n", n, threads, "-", hierarchy_ms, "-", "-", "-");
     }
   }
   return 0;

@@ -12,12 +12,27 @@ namespace {
 
 constexpr std::size_t kReceiversPerTask = 32;
 constexpr double kCutoffExponent = 20.0;
+constexpr std::size_t kSourceLeafSize = 8;
+// The blend where a cluster takes over from its children: from r_full to sqrt(1 + kBlend) r_full
+constexpr double kBlend = 0.3;
 
 // A source sample as the gather reads it.
 struct Source {
   dvec3 position;
   double radius;  // of the disk of area A_j
   dvec3 irradiance;
+  double area;
+};
+
+// A node of a set's source tree: its members' power sum_j E_j A_j per channel, placed at their
+// power-weighted centre (the sum of the three channels weights), and a sphere about that centre
+// that holds every member's disk.
+struct SourceNode {
+  dvec3 centre;
+  double radius = 0;
+  dvec3 power{0.0};
+  std::uint32_t first = 0, count = 0;  // members: sources[first .. first + count)
+  std::uint32_t second_child = 0;      // 0 for a leaf; the first child is the next node (pre-order)
 };
 
 double cutoff_distance(const DipoleRgb& medium) {
@@ -27,6 +42,76 @@ double cutoff_distance(const DipoleRgb& medium) {
     r = std::max(r, d.z_v + kCutoffExponent / d.sigma_tr);
   }
   return r;
+}
+
+// Sorts `sources` along a Morton curve of their positions (21 bits per axis in their bounding
+// box; ties in set order) and builds the tree top-down as gi/cluster_tree.h does: a run of more
+// than kSourceLeafSize splits at the highest Morton bit in which its ends differ (in the middle
+// if none), nodes parents first. A pure function of the sources.
+std::vector<SourceNode> build_source_tree(std::vector<Source>& sources) {
+  std::vector<SourceNode> nodes;
+  if (sources.empty()) return nodes;
+  dvec3 lo = sources[0].position, hi = lo;
+  for (const Source& s : sources) lo = glm::min(lo, s.position), hi = glm::max(hi, s.position);
+  auto spread = [](std::uint64_t v) {  // the low 21 bits of v, two zero bits between each
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffull;
+    v = (v | v << 16) & 0x1f0000ff0000ffull;
+    v = (v | v << 8) & 0x100f00f00f00f00full;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+    v = (v | v << 2) & 0x1249249249249249ull;
+    return v;
+  };
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(sources.size());
+  for (std::uint32_t i = 0; i < sources.size(); ++i) {
+    std::uint64_t key = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double extent = hi[a] - lo[a];
+      const double u = extent > 0 ? (sources[i].position[a] - lo[a]) / extent : 0.0;
+      key |= spread(static_cast<std::uint64_t>(std::clamp(u, 0.0, 1.0) * 2097151.0)) << a;
+    }
+    keys[i] = {key, i};
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<Source> sorted(sources.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) sorted[i] = sources[keys[i].second];
+  sources.swap(sorted);
+
+  // Top-down, then each node's power, centre and radius from its members (leaves) or children
+  auto build = [&](auto&& self, std::uint32_t first, std::uint32_t last) -> std::uint32_t {
+    const auto index = static_cast<std::uint32_t>(nodes.size());
+    nodes.push_back({});
+    nodes[index].first = first, nodes[index].count = last - first;
+    if (last - first > kSourceLeafSize) {
+      const std::uint64_t differ = keys[first].first ^ keys[last - 1].first;
+      std::uint32_t split = first + (last - first) / 2;
+      if (differ != 0) {
+        const std::uint64_t bit = std::uint64_t{1} << (63 - __builtin_clzll(differ));
+        split = static_cast<std::uint32_t>(
+            std::partition_point(keys.begin() + first, keys.begin() + last,
+                                 [&](const auto& k) { return (k.first & bit) == 0; }) - keys.begin());
+      }
+      self(self, first, split);
+      nodes[index].second_child = self(self, split, last);
+    }
+    SourceNode& node = nodes[index];
+    double weight = 0;
+    dvec3 weighted(0.0), plain(0.0);
+    for (std::uint32_t j = first; j < last; ++j) {  // (members in order: the same sums at any depth)
+      const Source& s = sources[j];
+      const dvec3 power = s.irradiance * s.area;
+      node.power += power;
+      weight += power.x + power.y + power.z;
+      weighted += (power.x + power.y + power.z) * s.position;
+      plain += s.position;
+    }
+    node.centre = weight > 0 ? weighted / weight : plain / double(last - first);
+    for (std::uint32_t j = first; j < last; ++j)
+      node.radius = std::max(node.radius, glm::length(sources[j].position - node.centre) + sources[j].radius);
+    return index;
+  };
+  build(build, 0, static_cast<std::uint32_t>(sources.size()));
+  return nodes;
 }
 
 }  // namespace
@@ -51,10 +136,11 @@ std::vector<TranslucentSet> translucent_sets(const scenes::Scene& scene, const S
 }
 
 std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span<const SampleIrradiance> irradiance,
-                                      std::span<const TranslucentSet> sets, ThreadPool& pool) {
+                                      std::span<const TranslucentSet> sets, ThreadPool& pool, double error) {
   std::vector<vec3> exitance(samples.size(), vec3(0.0f));
-  // Gather each set's lit sources, in set order.
+  // Each set's lit sources, in set order, and (hierarchical) their tree, sorted along it
   std::vector<std::vector<Source>> sources(sets.size());
+  std::vector<std::vector<SourceNode>> trees(sets.size());
   struct Task {
     std::size_t set, begin, end;
   };
@@ -63,25 +149,76 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
     for (std::uint32_t j : sets[s].samples) {
       const vec3 e = glm::max(received_along_normal(irradiance[j]), vec3(0.0f));
       if (e == vec3(0.0f)) continue;  // adds exactly 0
-      sources[s].push_back({dvec3(samples[j].position), std::sqrt(double(samples[j].area) / detmath::kPi), dvec3(e)});
+      const double area = samples[j].area;
+      sources[s].push_back({dvec3(samples[j].position), std::sqrt(area / detmath::kPi), dvec3(e), area});
     }
+    if (error > 0) trees[s] = build_source_tree(sources[s]);
     for (std::size_t b = 0; b < sets[s].samples.size(); b += kReceiversPerTask)
       tasks.push_back({s, b, std::min(b + kReceiversPerTask, sets[s].samples.size())});
   }
+  // A source's exact term: its irradiance times the profile over its disk
+  auto add_source = [](const DipoleRgb& medium, const Source& src, double r, double weight, dvec3& sum) {
+    for (int c = 0; c < 3; ++c)
+      sum[c] += weight * (src.irradiance[c] * dipole_disk_integral(medium.channel[c], r, src.radius));
+  };
   // Each receiver sums the dipole-weighted irradiance of its set's sources.
   pool.parallel_for(tasks.size(), [&](std::size_t t, unsigned) {
     const Task& task = tasks[t];
     const TranslucentSet& set = sets[task.set];
     const double cutoff = cutoff_distance(set.medium);
+    const std::vector<Source>& set_sources = sources[task.set];
+    const std::vector<SourceNode>& tree = trees[task.set];
+    struct Pending {
+      std::uint32_t node;
+      double weight;
+    };
+    std::vector<Pending> stack;
     for (std::size_t k = task.begin; k < task.end; ++k) {
       const std::uint32_t i = set.samples[k];
       const dvec3 x = dvec3(samples[i].position);
       dvec3 sum(0.0);
-      for (const Source& src : sources[task.set]) {
-        const double r = glm::length(x - src.position);
-        if (r > cutoff) continue;
-        for (int c = 0; c < 3; ++c)
-          sum[c] += src.irradiance[c] * dipole_disk_integral(set.medium.channel[c], r, src.radius);
+      if (tree.empty()) {
+        for (const Source& src : set_sources) {
+          const double r = glm::length(x - src.position);
+          if (r > cutoff) continue;
+          add_source(set.medium, src, r, 1.0, sum);
+        }
+      } else {
+        // Depth first, first child first. A node stands for its members with weight t, a
+        // smoothstep of r^2 from r_full^2 to (1 + kBlend) r_full^2 (r_full = radius / error, so the
+        // receiver is outside its sphere), and its children take the rest, 1 - t: the result is a
+        // continuous function of the positions. A node wholly beyond the cut-off is skipped, as
+        // brute force skips each of its members.
+        stack.assign(1, {0, 1.0});
+        while (!stack.empty()) {
+          const Pending p = stack.back();
+          stack.pop_back();
+          const SourceNode& node = tree[p.node];
+          const double r2 = glm::dot(x - node.centre, x - node.centre);
+          const double reach = cutoff + node.radius;
+          if (r2 > reach * reach) continue;
+          const double r_full = node.radius / error;
+          const double ramp = (r2 - r_full * r_full) / (kBlend * r_full * r_full);
+          const double u = std::clamp(ramp, 0.0, 1.0);
+          const double use = u * u * (3.0 - 2.0 * u);
+          if (use > 0) {
+            const double r = std::sqrt(r2);
+            for (int c = 0; c < 3; ++c)
+              sum[c] += (p.weight * use) * (node.power[c] * dipole_profile(set.medium.channel[c], r));
+          }
+          if (use >= 1) continue;
+          const double rest = p.weight * (1.0 - use);
+          if (node.second_child == 0) {
+            for (std::uint32_t j = node.first; j < node.first + node.count; ++j) {
+              const double r = glm::length(x - set_sources[j].position);
+              if (r > cutoff) continue;
+              add_source(set.medium, set_sources[j], r, rest, sum);
+            }
+          } else {
+            stack.push_back({node.second_child, rest});
+            stack.push_back({p.node + 1, rest});
+          }
+        }
       }
       exitance[i] = vec3(sum);
     }

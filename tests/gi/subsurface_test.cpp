@@ -112,3 +112,79 @@ TEST_CASE("Subsurface: a translucent material's set holds its front and back sam
   CHECK(sets[0].samples[vertices] == sampled.back_first_sample[1]);
   CHECK(sets[0].medium.eta == 1.3f);
 }
+
+namespace {
+
+// A translucent square of side x side samples, its left half lit (a smooth pattern), the right
+// half dark: light diffuses across the edge. The medium's reach covers the whole square.
+struct LitSquare {
+  std::vector<gi::Sample> samples;
+  std::vector<gi::SampleIrradiance> irradiance;
+  std::vector<gi::TranslucentSet> sets;
+};
+LitSquare lit_square(int side) {
+  LitSquare s;
+  const std::size_t n = static_cast<std::size_t>(side) * side;
+  s.samples.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float x = float(i % side) / side, y = float(i / side) / side;
+    s.samples[i].position = vec3(x, y, 0.0f);
+    s.samples[i].area = 1.0f / float(n);
+    s.irradiance.push_back(uniform_irradiance(x < 0.5f ? vec3(1.0f + 0.5f * std::sin(7.0f * y), 1.0f, 0.5f + y)
+                                                       : vec3(0.0f)));
+  }
+  s.sets = {{gi::make_dipole(scenes::Subsurface{vec3(0.5f, 2.0f, 8.0f), vec3(50.0f), 1.3f}), all_indices(n)}};
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("Subsurface: the hierarchical gather is within its error of brute force") {
+  const LitSquare square = lit_square(48);
+  ThreadPool pool(2);
+  const std::vector<vec3> brute = gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool, 0.0);
+  const std::vector<vec3> fast = gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool);
+  // Clusters were used (else this compares brute force with itself)
+  CHECK(std::memcmp(brute.data(), fast.data(), brute.size() * sizeof(vec3)) != 0);
+  dvec3 mean(0.0);
+  for (const vec3& m : brute) mean += dvec3(m);
+  mean /= double(brute.size());
+  double rms = 0, worst = 0;
+  for (std::size_t i = 0; i < brute.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double e = (double(fast[i][c]) - double(brute[i][c])) / mean[c];
+      rms += e * e;
+      worst = std::max(worst, std::fabs(e));
+    }
+  rms = std::sqrt(rms / double(3 * brute.size()));
+  MESSAGE("RMS " << 100 * rms << " %, max " << 100 * worst << " %");
+  CHECK(rms < 0.005);
+  CHECK(worst < 0.02);
+}
+
+TEST_CASE("Subsurface: the hierarchical gather changes smoothly as a receiver moves (no popping)") {
+  // An unlit probe (a receiver, not a source: the tree stays) moved in small steps across the
+  // lit square; its error against brute force must change by small steps too, as clusters
+  // blend in and out instead of switching.
+  LitSquare square = lit_square(16);
+  gi::Sample probe = square.samples[0];
+  square.samples.push_back(probe);
+  square.irradiance.push_back(uniform_irradiance(vec3(0.0f)));
+  square.sets[0].samples.push_back(static_cast<std::uint32_t>(square.samples.size() - 1));
+  ThreadPool pool(2);
+  std::vector<double> error;
+  double largest = 0;
+  for (int step = 0; step <= 300; ++step) {
+    square.samples.back().position = vec3(-0.5f + 2.0f * float(step) / 300.0f, 0.37f, 0.0f);
+    const float brute =
+        gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool, 0.0).back().x;
+    const float fast = gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool).back().x;
+    error.push_back(double(fast) - double(brute));
+    largest = std::max(largest, std::fabs(error.back()));
+  }
+  double largest_step = 0;
+  for (std::size_t k = 1; k < error.size(); ++k) largest_step = std::max(largest_step, std::fabs(error[k] - error[k - 1]));
+  MESSAGE("largest error " << largest << ", largest step " << largest_step);
+  REQUIRE(largest > 0.0);
+  CHECK(largest_step < 0.1 * largest);
+}

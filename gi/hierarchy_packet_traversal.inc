@@ -278,6 +278,7 @@ struct PBGI_PACKET_TRAVERSAL {
       PacketCut::Array<Weight> weight;
     };
     thread_local Frontier frontier[2];
+    thread_local PacketCut::Array<Weight> weighed;  // a level's weights: node k's cluster 2k, open 2k + 1
     Frontier* level = &frontier[0];
     Frontier* next = &frontier[1];
     level->node.clear();
@@ -342,24 +343,13 @@ struct PBGI_PACKET_TRAVERSAL {
           counters[1] += (open && !inner) ? node.count : 0;
         }
       };
-      // Two nodes (a pair of siblings: every level but the root's has an even width) weighed before
-      // either is recorded. A node's weight is a chain of about 25 dependent operations and its
-      // record's stores wait for it; written one node after the other, the core overlapped
-      // little more than two nodes' chains, and the find was 7 % slower (bench/README). Four at
-      // a time spill registers and are slower again.
-      std::size_t k = 0;
-      for (; k + 2 <= width; k += 2) {
-        V c0, o0, c1, o1;
-        weigh(k, c0, o0);
-        weigh(k + 1, c1, o1);
-        record(k, c0, o0);
-        record(k + 1, c1, o1);
-      }
-      if (k < width) {
-        V c0, o0;
-        weigh(k, c0, o0);
-        record(k, c0, o0);
-      }
+      // Two passes over the level: every node's weights, then every node's records. A node's
+      // weight is a chain of about 25 dependent operations and its record's stores wait for it;
+      // weighed and recorded node after node, the core overlapped little more than two nodes'
+      // chains. The first pass's nodes do not depend on one another at all.
+      weighed.resize(2 * width);
+      for (std::size_t k = 0; k < width; ++k) weigh(k, weighed[2 * k].v, weighed[2 * k + 1].v);
+      for (std::size_t k = 0; k < width; ++k) record(k, weighed[2 * k].v, weighed[2 * k + 1].v);
       next->node.resize(children);
       next->weight.resize(children >> 1);
       std::swap(level, next);

@@ -203,9 +203,10 @@ struct PBGI_PACKET_TRAVERSAL {
 
   // The cluster's weight t per lane (gi/hierarchy.h): distance, receiver horizon, emitter
   // horizon. 0 in every lane that is too close (t_distance = 0), 1 in every lane in full use.
+  // (u: from the cluster's centre to the receiver, -v, and r2 = |u|^2; only |n_C . u| is read.)
   template <class Visit, class Shape>
   [[gnu::always_inline]] static V cluster_weight(const Visit& node, const Shape& shape, const Lanes& lanes, V r2,
-                                                 V vx, V vy, V vz) {
+                                                 V ux, V uy, V uz) {
     const V px = lanes.px, py = lanes.py, pz = lanes.pz, nx = lanes.nx, ny = lanes.ny, nz = lanes.nz;
     // (r2 ramp_scale - 1 / kDistanceRamp runs from 0 at r_full to 1 at 1.14 r_full, NodeVisit)
     const V t_distance = smooth_unit(fmadd(r2, splat(node.ramp_scale), splat(-1.0f / kDistanceRamp)));
@@ -215,7 +216,8 @@ struct PBGI_PACKET_TRAVERSAL {
     // the cluster's share, is at most (minority height) / r, so the cluster stays in full use
     // while that angle is below error / 4 and not at all from `error` on.
     const V r = vsqrt(r2);
-    const V hc = dot(nx, ny, nz, splat(shape.bx) - px, splat(shape.by) - py, splat(shape.bz) - pz);
+    // (hc from the box's centre to the receiver, the negated height: only |hc| is read below)
+    const V hc = dot(nx, ny, nz, px - splat(shape.bx), py - splat(shape.by), pz - splat(shape.bz));
     const V he = dot(lanes.abs_nx, lanes.abs_ny, lanes.abs_nz, splat(shape.hx), splat(shape.hy), splat(shape.hz));
     // (he - |hc|: the same bits as he - hc for hc >= 0 and hc + he below, rounding being
     // symmetric, in two instructions instead of five)
@@ -224,7 +226,7 @@ struct PBGI_PACKET_TRAVERSAL {
     // sigma = sin theta (r + radius) + thickness; members may face the receiver with the
     // other side only while |n_C . v| < sigma, and then by at most sigma - |n_C . v|: the
     // same angle test as above
-    const V cj = dot(splat(shape.nx), splat(shape.ny), splat(shape.nz), vx, vy, vz);
+    const V cj = dot(splat(shape.nx), splat(shape.ny), splat(shape.nz), ux, uy, uz);
     const V cj_abs = (V)((M)cj & 0x7fffffff);
     const V sigma = splat(shape.cone_sin) * (r + splat(shape.radius)) + splat(shape.thickness);
     const V inv_error_r = splat(4.0f / 3.0f) / (splat(shape.error) * r);
@@ -317,11 +319,15 @@ struct PBGI_PACKET_TRAVERSAL {
         const std::uint32_t index = level_node[k];
         const V w = level_weight[k >> 1].v;  // (a pair of siblings shares its parent's weight)
         const Visit& node = visit[index];
-        const V vx = splat(node.cx) - lanes.px, vy = splat(node.cy) - lanes.py, vz = splat(node.cz) - lanes.pz;
-        const V r2 = dot(vx, vy, vz, vx, vy, vz);
+        // (From the centre to the receiver, u = -v: each component one subtraction with the
+        // centre's coordinate broadcast from memory, where v took a broadcast and a subtraction.
+        // The weight reads it only through r2 and |n_C . u| = |n_C . v|, the same bits, as
+        // rounding is symmetric.)
+        const V ux = lanes.px - splat(node.cx), uy = lanes.py - splat(node.cy), uz = lanes.pz - splat(node.cz);
+        const V r2 = dot(ux, uy, uz, ux, uy, uz);
         // (Computed even where every lane is too close, t = 0 there: a branch on that was
         // mispredicted often enough to cost 5 % of the find, with the overlap of the next nodes.)
-        const V t = use_clusters ? cluster_weight(node, shape[index], lanes, r2, vx, vy, vz) : zero;
+        const V t = use_clusters ? cluster_weight(node, shape[index], lanes, r2, ux, uy, uz) : zero;
         w_cluster = w * t;
         w_open = w - w_cluster;
       };

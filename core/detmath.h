@@ -3,7 +3,8 @@
 // System libm implementations of pow, exp, sin, ... differ between libm versions, compilers and
 // architectures in their last bits. Anything that reaches a pixel uses these instead: they are
 // built only from + - * / and sqrt (which IEEE 754 rounds identically everywhere) plus exact
-// exponent manipulation (frexp/ldexp), evaluated in double and rounded once to the result type.
+// exponent manipulation (frexp, scale_by_power_of_two), evaluated in double and rounded once to the
+// result type.
 // Accuracy (measured by tests/core/detmath_test.cpp against the system functions, which are
 // correctly rounded or nearly so): within 1 ulp in float over the tested ranges, a few ulps in
 // double.
@@ -15,6 +16,11 @@
 #pragma once
 
 namespace pbgi::detmath {
+
+// m * 2^n for m in [0.5, 2): the same bits as std::ldexp (exact, or correctly rounded where the
+// result is subnormal or overflows), in inline arithmetic instead of a call into libm, which
+// exp, exp2 and pow scale their results with.
+double scale_by_power_of_two(double m, long n);
 
 double exp(double x);
 double exp2(double x);

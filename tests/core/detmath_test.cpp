@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <vector>
 
 namespace {
 
@@ -117,4 +118,29 @@ TEST_CASE("detmath: sin and cos near multiples of pi/2 keep their precision up t
   std::printf("detmath sin/cos at k pi/2, k < 63000: max error %lld float ulp (at x = %.17g)\n",
               static_cast<long long>(worst), worst_x);
   CHECK(worst <= 1);
+}
+
+TEST_CASE("detmath: scale_by_power_of_two is std::ldexp, bit for bit, subnormal and overflowing results included") {
+  std::size_t compared = 0, differing = 0;
+  // m over [0.5, 2): the ends, 1, and values whose low bits round (to even) in subnormal results
+  std::vector<double> ms = {0.5, 1.0, std::nextafter(2.0, 0.0), std::nextafter(0.5, 1.0), 0.75, 1.5};
+  for (int i = 0; i < 400; ++i) ms.push_back(0.5 + 1.5 * std::fmod(i * 0.6180339887498949, 1.0));
+  for (std::uint64_t low = 1; low < 64; ++low) {
+    std::uint64_t bits;
+    double one = 1.0;
+    std::memcpy(&bits, &one, sizeof bits);
+    bits |= low;  // 1 + low ulps: ties and near-ties when shifted into the subnormal range
+    double m;
+    std::memcpy(&m, &bits, sizeof m);
+    ms.push_back(m);
+  }
+  for (double m : ms)
+    for (long n = -1140; n <= 1100; ++n) {
+      const double ours = detmath::scale_by_power_of_two(m, n);
+      const double libm = std::ldexp(m, static_cast<int>(n));
+      ++compared;
+      differing += std::memcmp(&ours, &libm, sizeof ours) != 0;
+    }
+  CAPTURE(compared);
+  CHECK(differing == 0);
 }

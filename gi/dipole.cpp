@@ -21,7 +21,35 @@ double source_term(double sigma_tr, double z, double r) {
   return z * (1.0 + sigma_tr * d) * detmath::exp(-sigma_tr * d) / (d * d * d);
 }
 
+// One source of the profile and its first two derivatives in r: with d = sqrt(r^2 + z^2) and
+// g(d) = (1 + sigma d) e^{-sigma d} / d^3,
+//   g'(d)  = -(sigma^2 d^2 + 3 sigma d + 3) e^{-sigma d} / d^4,
+//   g''(d) = (sigma^3 d^3 + 5 sigma^2 d^2 + 12 sigma d + 12) e^{-sigma d} / d^5,
+//   dF/dr = g' r / d,   d2F/dr2 = g'' r^2 / d^2 + g' z^2 / d^3   (F(r) = z g(d(r))).
+void source_term_derivatives(double sigma, double z, double r, double& value, double& first, double& second) {
+  const double d = std::sqrt(r * r + z * z);
+  const double e = detmath::exp(-sigma * d);
+  const double s = sigma * d;
+  const double d2 = d * d, d3 = d2 * d;
+  const double g1 = -((s * s + 3.0 * s) + 3.0) * e / (d3 * d);
+  const double g2 = (((s * s * s + 5.0 * s * s) + 12.0 * s) + 12.0) * e / (d3 * d2);
+  value = z * (1.0 + s) * e / (d * d * d);  // (source_term's operations: the same bits)
+  first = z * (g1 * r / d);
+  second = z * (g2 * (r * r) / d2 + g1 * (z * z) / d3);
+}
+
 }  // namespace
+
+void dipole_profile_derivatives(const Dipole& d, double r, double& value, double& first, double& second) {
+  constexpr double kInv4Pi = 1.0 / (4.0 * detmath::kPi);
+  double v_r, f_r, s_r, v_v, f_v, s_v;
+  source_term_derivatives(d.sigma_tr, d.z_r, r, v_r, f_r, s_r);
+  source_term_derivatives(d.sigma_tr, d.z_v, r, v_v, f_v, s_v);
+  const double scale = d.alpha_prime * kInv4Pi;
+  value = scale * (v_r + v_v);
+  first = scale * (f_r + f_v);
+  second = scale * (s_r + s_v);
+}
 
 // Jensen et al. 2001, section 2.4 (Egan and Hilgeman's fit): note the square in eta^2.
 double diffuse_fresnel_reflectance(double eta) { return -1.440 / (eta * eta) + 0.710 / eta + 0.668 + 0.0636 * eta; }

@@ -34,6 +34,9 @@ Dipole make_dipole(double sigma_a, double sigma_s_prime, double eta);
 
 // R_d(r), 1 / scene unit^2.
 double dipole_profile(const Dipole& d, double r);
+// R_d(r) and its first and second derivatives in r (closed forms, the same exponentials): for a
+// cluster of sources' second-order term (gi/subsurface.h).
+void dipole_profile_derivatives(const Dipole& d, double r, double& value, double& first, double& second);
 
 // The profile integrated over a disk of radius rho whose centre lies at distance h from the
 // receiver along the disk's axis: integral over s in [0, rho] of 2 pi s R_d(sqrt(s^2 + h^2)).

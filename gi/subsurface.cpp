@@ -22,15 +22,18 @@ struct Source {
   double radius;  // of the disk of area A_j
   dvec3 irradiance;
   double area;
+  dvec3 normal;
 };
 
 // A node of a set's source tree: its members' power sum_j E_j A_j per channel, placed at their
-// power-weighted centre (the sum of the three channels weights), and a sphere about that centre
-// that holds every member's disk.
+// power-weighted centre (the sum of the three channels weights), the power-weighted second
+// moment of its members' disks about that centre (C, below), and a sphere about the centre that
+// holds every member's disk.
 struct SourceNode {
   dvec3 centre;
   double radius = 0;
   dvec3 power{0.0};
+  double moment[6] = {};  // C: xx, xy, xz, yy, yz, zz
   std::uint32_t first = 0, count = 0;  // members: sources[first .. first + count)
   std::uint32_t second_child = 0;      // 0 for a leaf; the first child is the next node (pre-order)
 };
@@ -106,8 +109,24 @@ std::vector<SourceNode> build_source_tree(std::vector<Source>& sources) {
       plain += s.position;
     }
     node.centre = weight > 0 ? weighted / weight : plain / double(last - first);
-    for (std::uint32_t j = first; j < last; ++j)
-      node.radius = std::max(node.radius, glm::length(sources[j].position - node.centre) + sources[j].radius);
+    // C = sum_j w_j (d_j d_j^T + rho_j^2 / 4 (I - n_j n_j^T)) / sum_j w_j, d_j = x_j - centre: the
+    // members' spread and each disk's own (a uniform disk of radius rho has rho^2 / 4 along
+    // each axis of its plane)
+    for (std::uint32_t j = first; j < last; ++j) {
+      const Source& s = sources[j];
+      const dvec3 d = s.position - node.centre;
+      node.radius = std::max(node.radius, glm::length(d) + s.radius);
+      if (!(weight > 0)) continue;
+      const double w = (s.irradiance.x * s.area + s.irradiance.y * s.area + s.irradiance.z * s.area) / weight;
+      const double disk = 0.25 * s.radius * s.radius;
+      const dvec3& n = s.normal;
+      node.moment[0] += w * (d.x * d.x + disk * (1.0 - n.x * n.x));
+      node.moment[1] += w * (d.x * d.y - disk * n.x * n.y);
+      node.moment[2] += w * (d.x * d.z - disk * n.x * n.z);
+      node.moment[3] += w * (d.y * d.y + disk * (1.0 - n.y * n.y));
+      node.moment[4] += w * (d.y * d.z - disk * n.y * n.z);
+      node.moment[5] += w * (d.z * d.z + disk * (1.0 - n.z * n.z));
+    }
     return index;
   };
   build(build, 0, static_cast<std::uint32_t>(sources.size()));
@@ -150,7 +169,8 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
       const vec3 e = glm::max(received_along_normal(irradiance[j]), vec3(0.0f));
       if (e == vec3(0.0f)) continue;  // adds exactly 0
       const double area = samples[j].area;
-      sources[s].push_back({dvec3(samples[j].position), std::sqrt(area / detmath::kPi), dvec3(e), area});
+      sources[s].push_back(
+          {dvec3(samples[j].position), std::sqrt(area / detmath::kPi), dvec3(e), area, dvec3(samples[j].normal)});
     }
     if (error > 0) trees[s] = build_source_tree(sources[s]);
     for (std::size_t b = 0; b < sets[s].samples.size(); b += kReceiversPerTask)
@@ -202,9 +222,23 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
           const double u = std::clamp(ramp, 0.0, 1.0);
           const double use = u * u * (3.0 - 2.0 * u);
           if (use > 0) {
+            // The members' sum to second order about the centre: P_c (R_d(r) + 1/2 tr(H C)), H
+            // the Hessian of R_d(|x - y|) in y: R_d'' along u = (x - c) / r, R_d' / r across
+            // it, so 1/2 (R_d'' u.Cu + R_d' / r (tr C - u.Cu)). (The first order vanishes about
+            // the power-weighted centre.)
             const double r = std::sqrt(r2);
-            for (int c = 0; c < 3; ++c)
-              sum[c] += (p.weight * use) * (node.power[c] * dipole_profile(set.medium.channel[c], r));
+            const dvec3 u = (x - node.centre) / r;
+            const double* m = node.moment;
+            const double along = (u.x * (m[0] * u.x + m[1] * u.y + m[2] * u.z) +
+                                  u.y * (m[1] * u.x + m[3] * u.y + m[4] * u.z)) +
+                                 u.z * (m[2] * u.x + m[4] * u.y + m[5] * u.z);
+            const double across = (m[0] + m[3] + m[5]) - along;
+            for (int c = 0; c < 3; ++c) {
+              double value, first, second;
+              dipole_profile_derivatives(set.medium.channel[c], r, value, first, second);
+              const double profile = value + 0.5 * (second * along + first / r * across);
+              sum[c] += (p.weight * use) * (node.power[c] * profile);
+            }
           }
           if (use >= 1) continue;
           const double rest = p.weight * (1.0 - use);

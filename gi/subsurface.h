@@ -19,17 +19,20 @@
 //    the profile is below e^-20 of its peak. sigma_tr = 0 (no absorption): no cut-off.
 //  - Hierarchy (Jensen & Buhler 2002, section 4): each set's lit sources form a binary tree
 //    (Morton order in their bounding box, leaves of 8). A node holds its members' power
-//    P_c = sum_j E_j,c A_j at their power-weighted centre, inside a sphere of radius R that holds
-//    every member's disk, and stands for them as P_c R_d(r) where R / r (the angle its sphere
-//    subtends) is below `error`: fully from r = 1.14 R / error, blended with its children (a
-//    smoothstep of r^2) from R / error, so the result is a continuous function of the positions
-//    and moving receivers do not pop (tested). Leaves' members are summed exactly. Error 0 is
-//    brute force, the oracle: every pair, in set order.
+//    P_c = sum_j E_j,c A_j at their power-weighted centre, their power-weighted second moment C
+//    about it (each disk's own spread included), and a sphere of radius R that holds every
+//    member's disk. It stands for its members where R / r (the angle its sphere subtends) is
+//    below `error`: fully from r = 1.14 R / error, blended with its children (a smoothstep of
+//    r^2) from R / error, so the result is a continuous function of the positions and moving
+//    receivers do not pop (tested). Its term is the members' sum to second order about the
+//    centre, P_c (R_d(r) + 1/2 tr(H C)) with H the profile's Hessian (the first order vanishes
+//    about the power-weighted centre): 5x more accurate than Jensen & Buhler's P_c R_d(r) at
+//    the same cut, so twice the angle for the same error. Leaves' members are summed exactly.
+//    Error 0 is brute force, the oracle: every pair, in set order.
 //  - Cost: brute force is O(n^2) pairs per set, 12 exponentials per pair within the cut-off;
-//    the hierarchy at the default error 0.2 is 8x faster at 4 096 samples and 22-25x at 16 384
-//    (bench/subsurface_bench), with errors against brute force of 0.16 % and 0.40 % RMS there
-//    (of the mean exitance; max 0.6 % and 1.3 %). The error grows with the sample count at a
-//    fixed setting.
+//    the hierarchy at the default error 0.4 is 18-20x faster at 4 096 samples and 65-74x at
+//    16 384 (bench/subsurface_bench), with errors against brute force of 0.17 % and 0.18 % RMS
+//    there (of the mean exitance; max 0.84 % at both).
 //  - Sources with E_j = 0 (unlit samples) are left out at no change in the result (brute force),
 //    and so are not in the tree: which clusters stand for which sources depends on what is lit,
 //    and the tree is built again on every call (no state): a source that moves or is lit anew can
@@ -64,7 +67,7 @@ std::vector<TranslucentSet> translucent_sets(const scenes::Scene& scene, const S
 
 // The default error of the hierarchical gather (the angle below which a cluster of sources
 // stands for them); 0 is brute force.
-inline constexpr double kSubsurfaceError = 0.2;
+inline constexpr double kSubsurfaceError = 0.4;
 
 // M_o per sample of `samples` (irradiance: one entry per sample).
 std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span<const SampleIrradiance> irradiance,

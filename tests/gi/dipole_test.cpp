@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -81,4 +82,24 @@ TEST_CASE("Dipole: exitance_to_radiance integrates over the hemisphere to 1 (ene
   CHECK(gi::fresnel_transmittance(0.0, 1.3) == doctest::Approx(0.0));
   // Normal incidence: 1 - ((eta - 1) / (eta + 1))^2.
   CHECK(gi::fresnel_transmittance(1.0, 1.5) == doctest::Approx(0.96).epsilon(1e-12));
+}
+
+TEST_CASE("Dipole: the profile's derivatives are its central differences") {
+  for (const gi::Dipole& d : {gi::make_dipole(0.5, 50.0, 1.3), gi::make_dipole(8.0, 50.0, 1.3),
+                              gi::make_dipole(0.02, 1.0, 1.5)}) {
+    for (double r : {0.001, 0.01, 0.05, 0.2, 1.0, 3.0}) {
+      CAPTURE(d.sigma_tr);
+      CAPTURE(r);
+      double value, first, second;
+      gi::dipole_profile_derivatives(d, r, value, first, second);
+      CHECK(value == gi::dipole_profile(d, r));
+      const double h = std::max(1e-5 * r, 1e-6);
+      const double up = gi::dipole_profile(d, r + h), down = gi::dipole_profile(d, r - h);
+      CHECK(first == approx_rel((up - down) / (2.0 * h), 1e-6));
+      double first_up, first_down, unused;
+      gi::dipole_profile_derivatives(d, r + h, unused, first_up, unused);
+      gi::dipole_profile_derivatives(d, r - h, unused, first_down, unused);
+      CHECK(second == approx_rel((first_up - first_down) / (2.0 * h), 1e-6));
+    }
+  }
 }

@@ -158,33 +158,39 @@ TEST_CASE("Subsurface: the hierarchical gather is within its error of brute forc
     }
   rms = std::sqrt(rms / double(3 * brute.size()));
   MESSAGE("RMS " << 100 * rms << " %, max " << 100 * worst << " %");
-  CHECK(rms < 0.005);
-  CHECK(worst < 0.02);
+  // (Without the clusters' second-order term it is about 1 % RMS at this setting)
+  CHECK(rms < 0.003);
+  CHECK(worst < 0.015);
 }
 
 TEST_CASE("Subsurface: the hierarchical gather changes smoothly as a receiver moves (no popping)") {
   // An unlit probe (a receiver, not a source: the tree stays) moved in small steps across the
-  // lit square; its error against brute force must change by small steps too, as clusters
-  // blend in and out instead of switching.
+  // lit square; its error against brute force must be continuous: halving the step must about
+  // halve the largest step-to-step change of the error, which a cluster that switched on or off
+  // at a threshold (a jump of the same size at any step) would not.
   LitSquare square = lit_square(16);
   gi::Sample probe = square.samples[0];
   square.samples.push_back(probe);
   square.irradiance.push_back(uniform_irradiance(vec3(0.0f)));
   square.sets[0].samples.push_back(static_cast<std::uint32_t>(square.samples.size() - 1));
   ThreadPool pool(2);
-  std::vector<double> error;
   double largest = 0;
-  for (int step = 0; step <= 300; ++step) {
-    square.samples.back().position = vec3(-0.5f + 2.0f * float(step) / 300.0f, 0.37f, 0.0f);
-    const float brute =
-        gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool, 0.0).back().x;
-    const float fast = gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool).back().x;
-    error.push_back(double(fast) - double(brute));
-    largest = std::max(largest, std::fabs(error.back()));
-  }
-  double largest_step = 0;
-  for (std::size_t k = 1; k < error.size(); ++k) largest_step = std::max(largest_step, std::fabs(error[k] - error[k - 1]));
-  MESSAGE("largest error " << largest << ", largest step " << largest_step);
+  auto largest_step = [&](int steps) {
+    double previous = 0, out = 0;
+    for (int step = 0; step <= steps; ++step) {
+      square.samples.back().position = vec3(-0.5f + 2.0f * float(step) / float(steps), 0.37f, 0.0f);
+      const float brute =
+          gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool, 0.0).back().x;
+      const float fast = gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool).back().x;
+      const double error = double(fast) - double(brute);
+      if (step > 0) out = std::max(out, std::fabs(error - previous));
+      previous = error;
+      largest = std::max(largest, std::fabs(error));
+    }
+    return out;
+  };
+  const double coarse = largest_step(200), fine = largest_step(400);
+  MESSAGE("largest error " << largest << ", largest step " << coarse << " (200 steps), " << fine << " (400)");
   REQUIRE(largest > 0.0);
-  CHECK(largest_step < 0.1 * largest);
+  CHECK(fine < 0.7 * coarse);
 }

@@ -352,7 +352,9 @@ struct PBGI_PACKET_TRAVERSAL {
       // Two passes over the level: every node's weights, then every node's records. A node's
       // weight is a chain of about 25 dependent operations and its record's stores wait for it;
       // weighed and recorded node after node, the core overlapped little more than two nodes'
-      // chains. The first pass's nodes do not depend on one another at all.
+      // chains. The first pass's nodes do not depend on one another at all. (On a core whose
+      // sibling thread is busy the find is 12 % faster for it; on a quiet core the same,
+      // bench/README.)
       weighed.resize(2 * width);
       for (std::size_t k = 0; k < width; ++k) weigh(k, weighed[2 * k].v, weighed[2 * k + 1].v);
       for (std::size_t k = 0; k < width; ++k) record(k, weighed[2 * k].v, weighed[2 * k + 1].v);

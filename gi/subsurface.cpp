@@ -80,7 +80,12 @@ std::vector<SourceNode> build_source_tree(std::vector<Source>& sources) {
   for (std::size_t i = 0; i < keys.size(); ++i) sorted[i] = sources[keys[i].second];
   sources.swap(sorted);
 
-  // Top-down, then each node's power, centre and radius from its members (leaves) or children
+  // A member's weight in its node's centre and moment: its power, the three channels summed
+  auto power_of = [](const Source& s) {
+    return (s.irradiance.x * s.area + s.irradiance.y * s.area) + s.irradiance.z * s.area;
+  };
+  // Top-down, then each node's power, centre, moment and radius from its members, in order (the
+  // same sums at any depth)
   auto build = [&](auto&& self, std::uint32_t first, std::uint32_t last) -> std::uint32_t {
     const auto index = static_cast<std::uint32_t>(nodes.size());
     nodes.push_back({});
@@ -100,12 +105,11 @@ std::vector<SourceNode> build_source_tree(std::vector<Source>& sources) {
     SourceNode& node = nodes[index];
     double weight = 0;
     dvec3 weighted(0.0), plain(0.0);
-    for (std::uint32_t j = first; j < last; ++j) {  // (members in order: the same sums at any depth)
+    for (std::uint32_t j = first; j < last; ++j) {
       const Source& s = sources[j];
-      const dvec3 power = s.irradiance * s.area;
-      node.power += power;
-      weight += power.x + power.y + power.z;
-      weighted += (power.x + power.y + power.z) * s.position;
+      node.power += s.irradiance * s.area;
+      weight += power_of(s);
+      weighted += power_of(s) * s.position;
       plain += s.position;
     }
     node.centre = weight > 0 ? weighted / weight : plain / double(last - first);
@@ -117,7 +121,7 @@ std::vector<SourceNode> build_source_tree(std::vector<Source>& sources) {
       const dvec3 d = s.position - node.centre;
       node.radius = std::max(node.radius, glm::length(d) + s.radius);
       if (!(weight > 0)) continue;
-      const double w = (s.irradiance.x * s.area + s.irradiance.y * s.area + s.irradiance.z * s.area) / weight;
+      const double w = power_of(s) / weight;
       const double disk = 0.25 * s.radius * s.radius;
       const dvec3& n = s.normal;
       node.moment[0] += w * (d.x * d.x + disk * (1.0 - n.x * n.x));

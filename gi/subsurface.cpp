@@ -221,10 +221,11 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
           const double r2 = glm::dot(x - node.centre, x - node.centre);
           const double reach = cutoff + node.radius;
           if (r2 > reach * reach) continue;
-          const double r_full = node.radius / error;
-          const double ramp = (r2 - r_full * r_full) / (kBlend * r_full * r_full);
-          const double u = std::clamp(ramp, 0.0, 1.0);
-          const double use = u * u * (3.0 - 2.0 * u);
+          // (A node of zero radius, all its members on one point, is used at any r > 0: the
+          // ramp is then infinite, not NaN)
+          const double r_full2 = (node.radius / error) * (node.radius / error);
+          const double ramp = r2 > r_full2 ? std::min(1.0, (r2 - r_full2) / (kBlend * r_full2)) : 0.0;
+          const double use = ramp * ramp * (3.0 - 2.0 * ramp);
           if (use > 0) {
             // The members' sum to second order about the centre: P_c (R_d(r) + 1/2 tr(H C)), H
             // the Hessian of R_d(|x - y|) in y: R_d'' along u = (x - c) / r, R_d' / r across
@@ -235,7 +236,7 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
             const double* m = node.moment;
             const double along = (u.x * (m[0] * u.x + m[1] * u.y + m[2] * u.z) +
                                   u.y * (m[1] * u.x + m[3] * u.y + m[4] * u.z)) +
-                                 u.z * (m[2] * u.x + m[4] * u.y + m[5] * u.z);
+                                 u.z * (m[2] * u.x + m[4] * u.y + m[5] * u.z);  // u.Cu
             const double across = (m[0] + m[3] + m[5]) - along;
             for (int c = 0; c < 3; ++c) {
               double value, first, second;

@@ -4,6 +4,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstring>
 #include <numeric>
 
@@ -193,4 +194,27 @@ TEST_CASE("Subsurface: the hierarchical gather changes smoothly as a receiver mo
   MESSAGE("largest error " << largest << ", largest step " << coarse << " (200 steps), " << fine << " (400)");
   REQUIRE(largest > 0.0);
   CHECK(fine < 0.7 * coarse);
+}
+
+TEST_CASE("Subsurface: sources of zero area on one point (a cluster of radius 0) give finite light") {
+  // Sixteen lit samples of zero area on one point form leaves of radius 0, which a receiver on
+  // that point reaches at r = 0: the cluster's ramp must not be 0 / 0.
+  LitSquare square = lit_square(12);
+  for (int k = 0; k < 16; ++k) {
+    gi::Sample s = square.samples[0];
+    s.position = vec3(0.25f, 0.25f, 0.0f);
+    s.area = 0.0f;
+    square.samples.push_back(s);
+    square.irradiance.push_back(uniform_irradiance(vec3(1.0f)));
+    square.sets[0].samples.push_back(static_cast<std::uint32_t>(square.samples.size() - 1));
+  }
+  ThreadPool pool(1);
+  const std::vector<vec3> m = gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool);
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    CAPTURE(i);
+    REQUIRE(std::isfinite(m[i].x));
+    REQUIRE(std::isfinite(m[i].y));
+    REQUIRE(std::isfinite(m[i].z));
+  }
+  CHECK(m.back().x > 0.0f);  // lit from the square around it
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/thread_pool.h"
+#include "gi/irradiance_error.h"
 #include "gi/subsurface.h"
 
 using namespace pbgi;
@@ -56,19 +57,8 @@ int main(int argc, char** argv) {
       const double brute_ms = brute ? time(0.0, reference) : 0.0;
       const double hierarchy_ms = time(error, hierarchical);
       // Errors per sample and channel relative to the channel's mean exitance
-      double rms = 0, worst = 0;
-      if (brute) {
-        dvec3 mean(0.0);
-        for (const vec3& m : reference) mean += dvec3(m);
-        mean /= double(n);
-        for (std::size_t i = 0; i < n; ++i)
-          for (int c = 0; c < 3; ++c) {
-            const double e = (double(hierarchical[i][c]) - double(reference[i][c])) / mean[c];
-            rms += e * e;
-            worst = std::max(worst, std::fabs(e));
-          }
-        rms = std::sqrt(rms / double(3 * n));
-      }
+      const gi::IrradianceError measured = brute ? gi::colour_error(reference, hierarchical) : gi::IrradianceError{};
+      const double rms = measured.rms, worst = measured.max;
       if (brute)
         std::printf("%8zu %8u %13.2f %13.2f %8.1fx %9.3f%% %9.3f%%\n", n, threads, brute_ms, hierarchy_ms,
                     brute_ms / hierarchy_ms, 100 * rms, 100 * worst);

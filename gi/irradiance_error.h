@@ -38,4 +38,21 @@ inline IrradianceError irradiance_error(std::span<const SampleIrradiance> refere
   return out;
 }
 
+// The same for per-sample colours (the subsurface exitance, gi/subsurface.h), each channel
+// relative to that channel's mean over the reference: e = (approx - ref) / mean_c(ref).
+inline IrradianceError colour_error(std::span<const vec3> reference, std::span<const vec3> approx) {
+  dvec3 mean(0.0);
+  for (const vec3& m : reference) mean += dvec3(m);
+  mean /= static_cast<double>(std::max<std::size_t>(reference.size(), 1));
+  IrradianceError out;
+  for (std::size_t i = 0; i < reference.size(); ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double e = (double(approx[i][c]) - double(reference[i][c])) / mean[c];
+      out.rms += e * e;
+      out.max = std::max(out.max, std::fabs(e));
+    }
+  out.rms = std::sqrt(out.rms / double(3 * std::max<std::size_t>(reference.size(), 1)));
+  return out;
+}
+
 }  // namespace pbgi::gi

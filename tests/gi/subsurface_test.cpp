@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "core/thread_pool.h"
+#include "gi/irradiance_error.h"
 #include "gi_test_util.h"
 
 using namespace pbgi;
@@ -147,17 +148,8 @@ TEST_CASE("Subsurface: the hierarchical gather is within its error of brute forc
   const std::vector<vec3> fast = gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool);
   // Clusters were used (else this compares brute force with itself)
   CHECK(std::memcmp(brute.data(), fast.data(), brute.size() * sizeof(vec3)) != 0);
-  dvec3 mean(0.0);
-  for (const vec3& m : brute) mean += dvec3(m);
-  mean /= double(brute.size());
-  double rms = 0, worst = 0;
-  for (std::size_t i = 0; i < brute.size(); ++i)
-    for (int c = 0; c < 3; ++c) {
-      const double e = (double(fast[i][c]) - double(brute[i][c])) / mean[c];
-      rms += e * e;
-      worst = std::max(worst, std::fabs(e));
-    }
-  rms = std::sqrt(rms / double(3 * brute.size()));
+  const gi::IrradianceError error = gi::colour_error(brute, fast);
+  const double rms = error.rms, worst = error.max;
   MESSAGE("RMS " << 100 * rms << " %, max " << 100 * worst << " %");
   // (Without the clusters' second-order term it is about 1 % RMS at this setting)
   CHECK(rms < 0.003);

@@ -15,6 +15,7 @@
 #endif
 
 #include "core/error.h"
+#include "core/vector_targets.h"
 #include "gi/hierarchy.h"
 #include "gi/irradiance_basis.h"
 #include "gi/solver.h"
@@ -88,40 +89,21 @@ struct VectorTypes<16> {
 #undef PBGI_PACKET_TRAVERSAL
 #undef PBGI_PACKET_ISA
 #if defined(__x86_64__) || defined(__i386__)
-// Every function of the second copy compiled for AVX2 and FMA, of the third for AVX-512 (Clang
-// ignores GCC's pragma and has its own)
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx2,fma")
-#endif
+// Every function of the second copy compiled for AVX2 and FMA, of the third for AVX-512
+PBGI_TARGET_AVX2_BEGIN
 #define PBGI_PACKET_TRAVERSAL PacketTraversal256
 #define PBGI_PACKET_ISA 1
 #include "gi/hierarchy_packet_traversal.inc"
 #undef PBGI_PACKET_TRAVERSAL
 #undef PBGI_PACKET_ISA
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx512f,avx512vl,avx512dq,avx512bw"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx512f,avx512vl,avx512dq,avx512bw")
-#endif
+PBGI_TARGET_END
+PBGI_TARGET_AVX512_BEGIN
 #define PBGI_PACKET_TRAVERSAL PacketTraversal512
 #define PBGI_PACKET_ISA 2
 #include "gi/hierarchy_packet_traversal.inc"
 #undef PBGI_PACKET_TRAVERSAL
 #undef PBGI_PACKET_ISA
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
+PBGI_TARGET_END
 #endif
 
 namespace {

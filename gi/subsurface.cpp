@@ -6,9 +6,74 @@
 #include <limits>
 
 #include "core/detmath.h"
+#include "core/detmath_lanes.h"
+#include "core/vector_targets.h"
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace pbgi::gi {
 namespace {
+
+// The profile's evaluations (12 exponentials per pair of samples, two thirds of the gather's
+// time when scalar) on four or eight lanes where the CPU has AVX2 or AVX-512: each lane the
+// bits of dipole_disk_integral and dipole_profile_derivatives (gi/subsurface_lanes.inc), so the
+// gather's result does not depend on the CPU.
+#pragma GCC diagnostic ignored "-Wpsabi"  // (vectors cross no call: the lanes' helpers are inlined)
+#if defined(__x86_64__) || defined(__i386__)
+PBGI_TARGET_AVX2_BEGIN
+#define PBGI_DETMATH_LANES DetmathLanes256
+#define PBGI_SUBSURFACE_LANES SubsurfaceLanes256
+#define PBGI_SUBSURFACE_ISA 1
+#include "core/detmath_lanes.inc"
+#include "gi/subsurface_lanes.inc"
+#undef PBGI_DETMATH_LANES
+#undef PBGI_SUBSURFACE_LANES
+#undef PBGI_SUBSURFACE_ISA
+PBGI_TARGET_END
+PBGI_TARGET_AVX512_BEGIN
+#define PBGI_DETMATH_LANES DetmathLanes512
+#define PBGI_SUBSURFACE_LANES SubsurfaceLanes512
+#define PBGI_SUBSURFACE_ISA 2
+#include "core/detmath_lanes.inc"
+#include "gi/subsurface_lanes.inc"
+#undef PBGI_DETMATH_LANES
+#undef PBGI_SUBSURFACE_LANES
+#undef PBGI_SUBSURFACE_ISA
+PBGI_TARGET_END
+#endif
+
+// The scalar evaluations, where neither is there (and the lanes' reference)
+void disk_integrals_scalar(const DipoleRgb& medium, std::size_t n, const double* h, const double* rho, double* w) {
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t k = 0; k < n; ++k) w[c * n + k] = dipole_disk_integral(medium.channel[c], h[k], rho[k]);
+}
+void profile_derivatives_scalar(const DipoleRgb& medium, double r, double* value, double* first, double* second) {
+  for (int c = 0; c < 3; ++c) dipole_profile_derivatives(medium.channel[c], r, value[c], first[c], second[c]);
+}
+
+// disk_integrals(medium, n, h, rho, w): w[c * n + k] = dipole_disk_integral(channel c, h[k],
+// rho[k]), n a multiple of `lanes`; profile_derivatives(medium, r, value, first, second): the
+// three channels' dipole_profile_derivatives
+struct ProfileKernels {
+  void (*disk_integrals)(const DipoleRgb&, std::size_t, const double*, const double*, double*);
+  void (*profile_derivatives)(const DipoleRgb&, double, double*, double*, double*);
+  std::size_t lanes;
+};
+ProfileKernels profile_kernels(SubsurfaceBuild build) {
+#if defined(__x86_64__) || defined(__i386__)
+  static const bool has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  static const bool has_avx512 = has_avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                                 __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+  if (has_avx512 && (build == SubsurfaceBuild::best || build == SubsurfaceBuild::avx512))
+    return {SubsurfaceLanes512<8>::disk_integrals, SubsurfaceLanes512<8>::profile_derivatives, 8};
+  if (has_avx2 && build != SubsurfaceBuild::scalar)
+    return {SubsurfaceLanes256<4>::disk_integrals, SubsurfaceLanes256<4>::profile_derivatives, 4};
+#else
+  (void)build;
+#endif
+  return {disk_integrals_scalar, profile_derivatives_scalar, 1};
+}
 
 constexpr std::size_t kReceiversPerTask = 32;
 constexpr double kCutoffExponent = 20.0;
@@ -159,8 +224,10 @@ std::vector<TranslucentSet> translucent_sets(const scenes::Scene& scene, const S
 }
 
 std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span<const SampleIrradiance> irradiance,
-                                      std::span<const TranslucentSet> sets, ThreadPool& pool, double error) {
+                                      std::span<const TranslucentSet> sets, ThreadPool& pool, double error,
+                                      SubsurfaceBuild build) {
   std::vector<vec3> exitance(samples.size(), vec3(0.0f));
+  const ProfileKernels kernels = profile_kernels(build);
   // Each set's lit sources, in set order, and (hierarchical) their tree, sorted along it
   std::vector<std::vector<Source>> sources(sets.size());
   std::vector<std::vector<SourceNode>> trees(sets.size());
@@ -180,10 +247,27 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
     for (std::size_t b = 0; b < sets[s].samples.size(); b += kReceiversPerTask)
       tasks.push_back({s, b, std::min(b + kReceiversPerTask, sets[s].samples.size())});
   }
-  // A source's exact term: its irradiance times the profile over its disk
-  auto add_source = [](const DipoleRgb& medium, const Source& src, double r, double weight, dvec3& sum) {
-    for (int c = 0; c < 3; ++c)
-      sum[c] += weight * (src.irradiance[c] * dipole_disk_integral(medium.channel[c], r, src.radius));
+  // Sources [first, last) of a set exactly, each within the cut-off: its irradiance times the
+  // profile over its disk, times `weight`, added in source order. Their distances first, then
+  // their disk integrals on the kernels' lanes, kChunk at a time.
+  constexpr std::size_t kChunk = 64;
+  auto add_sources = [&kernels](const DipoleRgb& medium, std::span<const Source> sources, std::size_t first,
+                                std::size_t last, const dvec3& x, double cutoff, double weight, dvec3& sum) {
+    double h[kChunk], rho[kChunk], w[3 * kChunk];
+    std::uint32_t which[kChunk];
+    for (std::size_t begin = first; begin < last; begin += kChunk) {
+      std::size_t n = 0;
+      for (std::size_t j = begin; j < std::min(last, begin + kChunk); ++j) {
+        const double r = glm::length(x - sources[j].position);
+        if (r > cutoff) continue;
+        h[n] = r, rho[n] = sources[j].radius, which[n] = static_cast<std::uint32_t>(j), ++n;
+      }
+      const std::size_t padded = (n + kernels.lanes - 1) / kernels.lanes * kernels.lanes;
+      for (std::size_t k = n; k < padded; ++k) h[k] = 1.0, rho[k] = 0.0;  // (any finite h > 0)
+      kernels.disk_integrals(medium, padded, h, rho, w);
+      for (std::size_t k = 0; k < n; ++k)
+        for (int c = 0; c < 3; ++c) sum[c] += weight * (sources[which[k]].irradiance[c] * w[c * padded + k]);
+    }
   };
   // Each receiver sums the dipole-weighted irradiance of its set's sources.
   pool.parallel_for(tasks.size(), [&](std::size_t t, unsigned) {
@@ -202,11 +286,7 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
       const dvec3 x = dvec3(samples[i].position);
       dvec3 sum(0.0);
       if (tree.empty()) {
-        for (const Source& src : set_sources) {
-          const double r = glm::length(x - src.position);
-          if (r > cutoff) continue;
-          add_source(set.medium, src, r, 1.0, sum);
-        }
+        add_sources(set.medium, set_sources, 0, set_sources.size(), x, cutoff, 1.0, sum);
       } else {
         // Depth first, first child first. A node stands for its members with weight t, a
         // smoothstep of r^2 from r_full^2 to (1 + kBlend) r_full^2 (r_full = radius / error, so the
@@ -238,21 +318,17 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
                                   u.y * (m[1] * u.x + m[3] * u.y + m[4] * u.z)) +
                                  u.z * (m[2] * u.x + m[4] * u.y + m[5] * u.z);  // u.Cu
             const double across = (m[0] + m[3] + m[5]) - along;
+            double value[3], first[3], second[3];
+            kernels.profile_derivatives(set.medium, r, value, first, second);
             for (int c = 0; c < 3; ++c) {
-              double value, first, second;
-              dipole_profile_derivatives(set.medium.channel[c], r, value, first, second);
-              const double profile = value + 0.5 * (second * along + first / r * across);
+              const double profile = value[c] + 0.5 * (second[c] * along + first[c] / r * across);
               sum[c] += (p.weight * use) * (node.power[c] * profile);
             }
           }
           if (use >= 1) continue;
           const double rest = p.weight * (1.0 - use);
           if (node.second_child == 0) {
-            for (std::uint32_t j = node.first; j < node.first + node.count; ++j) {
-              const double r = glm::length(x - set_sources[j].position);
-              if (r > cutoff) continue;
-              add_source(set.medium, set_sources[j], r, rest, sum);
-            }
+            add_sources(set.medium, set_sources, node.first, node.first + node.count, x, cutoff, rest, sum);
           } else {
             stack.push_back({node.second_child, rest});
             stack.push_back({p.node + 1, rest});
@@ -263,6 +339,23 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
     }
   });
   return exitance;
+}
+
+void subsurface_disk_integrals(SubsurfaceBuild build, const DipoleRgb& medium, std::span<const double> h,
+                               std::span<const double> rho, std::span<double> w) {
+  const ProfileKernels kernels = profile_kernels(build);
+  const std::size_t n = h.size(), padded = (n + kernels.lanes - 1) / kernels.lanes * kernels.lanes;
+  std::vector<double> hp(padded, 1.0), rhop(padded, 0.0), wp(3 * padded);
+  std::copy(h.begin(), h.end(), hp.begin());
+  std::copy(rho.begin(), rho.end(), rhop.begin());
+  kernels.disk_integrals(medium, padded, hp.data(), rhop.data(), wp.data());
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t k = 0; k < n; ++k) w[c * n + k] = wp[c * padded + k];
+}
+
+void subsurface_profile_derivatives(SubsurfaceBuild build, const DipoleRgb& medium, double r, double* value,
+                                    double* first, double* second) {
+  profile_kernels(build).profile_derivatives(medium, r, value, first, second);
 }
 
 }  // namespace pbgi::gi

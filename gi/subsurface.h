@@ -69,9 +69,22 @@ std::vector<TranslucentSet> translucent_sets(const scenes::Scene& scene, const S
 // stands for them); 0 is brute force.
 inline constexpr double kSubsurfaceError = 0.4;
 
+// Which code evaluates the profile: the widest vectors the CPU has (AVX-512, else AVX2, else
+// scalar), or one of them for tests and benchmarks (one the CPU lacks falls back to the next
+// below). Every one gives the same bits.
+enum class SubsurfaceBuild { best, avx512, avx2, scalar };
+
 // M_o per sample of `samples` (irradiance: one entry per sample).
 std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span<const SampleIrradiance> irradiance,
                                       std::span<const TranslucentSet> sets, ThreadPool& pool,
-                                      double error = kSubsurfaceError);
+                                      double error = kSubsurfaceError, SubsurfaceBuild build = SubsurfaceBuild::best);
+
+// The gather's two profile evaluations on `build`'s code, for tests: w[c * n + k] =
+// dipole_disk_integral(medium.channel[c], h[k], rho[k]) for the n = h.size() pairs (w holds
+// 3 n), and the three channels' dipole_profile_derivatives at r; every build gives their bits.
+void subsurface_disk_integrals(SubsurfaceBuild build, const DipoleRgb& medium, std::span<const double> h,
+                               std::span<const double> rho, std::span<double> w);
+void subsurface_profile_derivatives(SubsurfaceBuild build, const DipoleRgb& medium, double r, double* value,
+                                    double* first, double* second);
 
 }  // namespace pbgi::gi

@@ -141,6 +141,81 @@ LitSquare lit_square(int side) {
 
 }  // namespace
 
+TEST_CASE("Subsurface: the AVX-512 and AVX2 profile evaluations have the bits of the scalar dipole functions") {
+  // Three media (thin to dense), distances from 0 to far beyond the cut-off, disks from points to
+  // wider than their distance
+  std::vector<gi::DipoleRgb> media = {
+      gi::make_dipole(scenes::Subsurface{vec3(0.5f, 2.0f, 8.0f), vec3(50.0f), 1.3f}),
+      gi::make_dipole(scenes::Subsurface{vec3(0.002f, 0.01f, 0.05f), vec3(1.0f, 2.0f, 3.0f), 1.5f}),
+      gi::make_dipole(scenes::Subsurface{vec3(20.0f, 40.0f, 80.0f), vec3(500.0f), 1.0f})};
+  std::vector<double> h, rho;
+  for (int i = 0; i < 4001; ++i) {
+    h.push_back(i == 0 ? 0.0 : 1e-4 * std::pow(1.004, i) * (1.0 + 0.3 * gi::test::hash01(3, i)));
+    rho.push_back(i % 7 == 0 ? 0.0 : 0.05 * gi::test::hash01(4, i) * (i % 3 == 0 ? 10.0 : 1.0));
+  }
+  std::size_t compared = 0;
+  for (const gi::DipoleRgb& medium : media)
+    for (gi::SubsurfaceBuild build : {gi::SubsurfaceBuild::avx2, gi::SubsurfaceBuild::avx512}) {
+      CAPTURE(static_cast<int>(build));
+      std::vector<double> w(3 * h.size());
+      gi::subsurface_disk_integrals(build, medium, h, rho, w);
+      std::size_t differ = 0;
+      for (int c = 0; c < 3; ++c)
+        for (std::size_t k = 0; k < h.size(); ++k) {
+          const double scalar = gi::dipole_disk_integral(medium.channel[c], h[k], rho[k]);
+          differ += std::memcmp(&scalar, &w[c * h.size() + k], sizeof scalar) != 0;
+          ++compared;
+        }
+      CHECK(differ == 0);
+      differ = 0;
+      for (std::size_t k = 1; k < h.size(); k += 3) {
+        double value[3], first[3], second[3];
+        gi::subsurface_profile_derivatives(build, medium, h[k], value, first, second);
+        for (int c = 0; c < 3; ++c) {
+          double v, f, s2;
+          gi::dipole_profile_derivatives(medium.channel[c], h[k], v, f, s2);
+          differ += std::memcmp(&v, &value[c], sizeof v) != 0;
+          differ += std::memcmp(&f, &first[c], sizeof f) != 0;
+          differ += std::memcmp(&s2, &second[c], sizeof s2) != 0;
+          compared += 3;
+        }
+      }
+      CHECK(differ == 0);
+    }
+  MESSAGE(compared << " values compared");
+}
+
+TEST_CASE("Subsurface: the AVX-512, AVX2 and scalar profile code give the same bits, brute force and hierarchy") {
+  // (Each build the CPU lacks falls back to the next below; this machine's builds are compared.)
+  ThreadPool pool(2);
+  const LitSquare square = lit_square(24);
+  const std::vector<gi::Sample> scattered = gi::test::random_scene(700, 5);
+  std::vector<gi::SampleIrradiance> scattered_irradiance(scattered.size());
+  for (std::size_t i = 0; i < scattered.size(); ++i)
+    scattered_irradiance[i] =
+        uniform_irradiance(vec3(gi::test::hash01(9, i), gi::test::hash01(10, i), gi::test::hash01(11, i)));
+  std::vector<gi::TranslucentSet> scattered_sets(1);
+  // (A medium whose cut-off, 20 / sigma_tr beyond z_v, leaves some pairs of this scene out)
+  scattered_sets[0].medium = gi::make_dipole(scenes::Subsurface{vec3(2.0f, 5.0f, 10.0f), vec3(40.0f), 1.3f});
+  scattered_sets[0].samples = all_indices(600);
+  for (double error : {0.0, gi::kSubsurfaceError}) {
+    const std::vector<vec3> reference =
+        gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool, error, gi::SubsurfaceBuild::scalar);
+    const std::vector<vec3> scattered_reference = gi::subsurface_exitance(
+        scattered, scattered_irradiance, scattered_sets, pool, error, gi::SubsurfaceBuild::scalar);
+    for (gi::SubsurfaceBuild build : {gi::SubsurfaceBuild::avx2, gi::SubsurfaceBuild::avx512, gi::SubsurfaceBuild::best}) {
+      CAPTURE(error);
+      CAPTURE(static_cast<int>(build));
+      const std::vector<vec3> out =
+          gi::subsurface_exitance(square.samples, square.irradiance, square.sets, pool, error, build);
+      CHECK(std::memcmp(out.data(), reference.data(), out.size() * sizeof(vec3)) == 0);
+      const std::vector<vec3> scattered_out =
+          gi::subsurface_exitance(scattered, scattered_irradiance, scattered_sets, pool, error, build);
+      CHECK(std::memcmp(scattered_out.data(), scattered_reference.data(), scattered_out.size() * sizeof(vec3)) == 0);
+    }
+  }
+}
+
 TEST_CASE("Subsurface: the hierarchical gather is within its error of brute force") {
   const LitSquare square = lit_square(48);
   ThreadPool pool(2);

@@ -48,17 +48,21 @@ void disk_integrals_scalar(const DipoleRgb& medium, std::size_t n, const double*
   for (int c = 0; c < 3; ++c)
     for (std::size_t k = 0; k < n; ++k) w[c * n + k] = dipole_disk_integral(medium.channel[c], h[k], rho[k]);
 }
-void profile_derivatives_scalar(const DipoleRgb& medium, double r, double* value, double* first, double* second) {
-  for (int c = 0; c < 3; ++c) dipole_profile_derivatives(medium.channel[c], r, value[c], first[c], second[c]);
+void profile_derivatives_scalar(const DipoleRgb& medium, std::size_t n, const double* r, double* value,
+                                double* first, double* second) {
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t k = 0; k < n; ++k)
+      dipole_profile_derivatives(medium.channel[c], r[k], value[c * n + k], first[c * n + k], second[c * n + k]);
 }
 
-// disk_integrals(medium, n, h, rho, w): w[c * n + k] = dipole_disk_integral(channel c, h[k],
-// rho[k]), n a multiple of `lanes`; profile_derivatives(medium, r, value, first, second): the
-// three channels' dipole_profile_derivatives
+// For n (a multiple of `lanes`) distances h or r: disk_integrals(medium, n, h, rho, w) sets
+// w[c * n + k] = dipole_disk_integral(channel c, h[k], rho[k]); profile_derivatives(medium, n,
+// r, value, first, second) the channels' dipole_profile_derivatives at r[k], in the same layout
 struct ProfileKernels {
   void (*disk_integrals)(const DipoleRgb&, std::size_t, const double*, const double*, double*);
-  void (*profile_derivatives)(const DipoleRgb&, double, double*, double*, double*);
+  void (*profile_derivatives)(const DipoleRgb&, std::size_t, const double*, double*, double*, double*);
   std::size_t lanes;
+  std::size_t padded(std::size_t n) const { return (n + lanes - 1) / lanes * lanes; }
 };
 ProfileKernels profile_kernels(SubsurfaceBuild build) {
 #if defined(__x86_64__) || defined(__i386__)
@@ -247,29 +251,72 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
     for (std::size_t b = 0; b < sets[s].samples.size(); b += kReceiversPerTask)
       tasks.push_back({s, b, std::min(b + kReceiversPerTask, sets[s].samples.size())});
   }
-  // Sources [first, last) of a set exactly, each within the cut-off: its irradiance times the
-  // profile over its disk, times `weight`, added in source order. Their distances first, then
-  // their disk integrals on the kernels' lanes, kChunk at a time.
-  constexpr std::size_t kChunk = 64;
-  auto add_sources = [&kernels](const DipoleRgb& medium, std::span<const Source> sources, std::size_t first,
-                                std::size_t last, const dvec3& x, double cutoff, double weight, dvec3& sum) {
-    double h[kChunk], rho[kChunk], w[3 * kChunk];
-    std::uint32_t which[kChunk];
-    for (std::size_t begin = first; begin < last; begin += kChunk) {
-      std::size_t n = 0;
-      for (std::size_t j = begin; j < std::min(last, begin + kChunk); ++j) {
-        const double r = glm::length(x - sources[j].position);
-        if (r > cutoff) continue;
-        h[n] = r, rho[n] = sources[j].radius, which[n] = static_cast<std::uint32_t>(j), ++n;
-      }
-      const std::size_t padded = (n + kernels.lanes - 1) / kernels.lanes * kernels.lanes;
-      for (std::size_t k = n; k < padded; ++k) h[k] = 1.0, rho[k] = 0.0;  // (any finite h > 0)
-      kernels.disk_integrals(medium, padded, h, rho, w);
-      for (std::size_t k = 0; k < n; ++k)
-        for (int c = 0; c < 3; ++c) sum[c] += weight * (sources[which[k]].irradiance[c] * w[c * padded + k]);
+  // Each receiver sums the dipole-weighted irradiance of its set's sources. It first lists its
+  // terms in the order it adds them (Terms), then evaluates the profile for all of them on the
+  // kernels' lanes, then adds them in that order: the bits of adding each as it is reached.
+  struct Terms {
+    // Source pairs: the source, its distance, its disk's radius, its weight
+    std::vector<std::uint32_t> pair_source;
+    std::vector<double> pair_h, pair_rho, pair_weight;
+    // Clusters: the node, its distance, u.Cu and tr C - u.Cu (below), its weight
+    std::vector<std::uint32_t> cluster_node;
+    std::vector<double> cluster_r, cluster_along, cluster_across, cluster_weight;
+    // The order: a pair's index, or ~ a cluster's
+    std::vector<std::int64_t> order;
+    std::vector<double> w, value, first, second;  // the profile's evaluations
+    void clear() {
+      pair_source.clear(), pair_h.clear(), pair_rho.clear(), pair_weight.clear();
+      cluster_node.clear(), cluster_r.clear(), cluster_along.clear(), cluster_across.clear(), cluster_weight.clear();
+      order.clear();
     }
   };
-  // Each receiver sums the dipole-weighted irradiance of its set's sources.
+  // Sources [first, last) of a set within the cut-off, exactly: each its irradiance times the
+  // profile over its disk, times `weight`
+  auto list_sources = [](std::span<const Source> sources, std::size_t first, std::size_t last, const dvec3& x,
+                         double cutoff, double weight, Terms& terms) {
+    for (std::size_t j = first; j < last; ++j) {
+      const double r = glm::length(x - sources[j].position);
+      if (r > cutoff) continue;
+      terms.order.push_back(static_cast<std::int64_t>(terms.pair_h.size()));
+      terms.pair_source.push_back(static_cast<std::uint32_t>(j));
+      terms.pair_h.push_back(r), terms.pair_rho.push_back(sources[j].radius), terms.pair_weight.push_back(weight);
+    }
+  };
+  // The listed terms' sum
+  auto add_terms = [&kernels](const DipoleRgb& medium, std::span<const Source> sources,
+                              std::span<const SourceNode> tree, Terms& terms) {
+    const std::size_t pairs = kernels.padded(terms.pair_h.size());
+    terms.pair_h.resize(pairs, 1.0), terms.pair_rho.resize(pairs, 0.0);  // (the padding: any finite h > 0)
+    terms.w.resize(3 * pairs);
+    kernels.disk_integrals(medium, pairs, terms.pair_h.data(), terms.pair_rho.data(), terms.w.data());
+    const std::size_t clusters = kernels.padded(terms.cluster_r.size());
+    terms.cluster_r.resize(clusters, 1.0);
+    terms.value.resize(3 * clusters), terms.first.resize(3 * clusters), terms.second.resize(3 * clusters);
+    kernels.profile_derivatives(medium, clusters, terms.cluster_r.data(), terms.value.data(), terms.first.data(),
+                                terms.second.data());
+    dvec3 sum(0.0);
+    for (const std::int64_t e : terms.order) {
+      if (e >= 0) {
+        const Source& src = sources[terms.pair_source[e]];
+        for (int c = 0; c < 3; ++c)
+          sum[c] += terms.pair_weight[e] * (src.irradiance[c] * terms.w[c * pairs + static_cast<std::size_t>(e)]);
+      } else {
+        // The members' sum to second order about the centre: P_c (R_d(r) + 1/2 tr(H C)), H the
+        // Hessian of R_d(|x - y|) in y: R_d'' along u = (x - c) / r, R_d' / r across it, so
+        // 1/2 (R_d'' u.Cu + R_d' / r (tr C - u.Cu)). (The first order vanishes about the
+        // power-weighted centre.)
+        const auto k = static_cast<std::size_t>(~e);
+        const SourceNode& node = tree[terms.cluster_node[k]];
+        const double r = terms.cluster_r[k], along = terms.cluster_along[k], across = terms.cluster_across[k];
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t at = c * clusters + k;
+          const double profile = terms.value[at] + 0.5 * (terms.second[at] * along + terms.first[at] / r * across);
+          sum[c] += terms.cluster_weight[k] * (node.power[c] * profile);
+        }
+      }
+    }
+    return sum;
+  };
   pool.parallel_for(tasks.size(), [&](std::size_t t, unsigned) {
     const Task& task = tasks[t];
     const TranslucentSet& set = sets[task.set];
@@ -281,12 +328,13 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
       double weight;
     };
     std::vector<Pending> stack;
+    thread_local Terms terms;
     for (std::size_t k = task.begin; k < task.end; ++k) {
       const std::uint32_t i = set.samples[k];
       const dvec3 x = dvec3(samples[i].position);
-      dvec3 sum(0.0);
+      terms.clear();
       if (tree.empty()) {
-        add_sources(set.medium, set_sources, 0, set_sources.size(), x, cutoff, 1.0, sum);
+        list_sources(set_sources, 0, set_sources.size(), x, cutoff, 1.0, terms);
       } else {
         // Depth first, first child first. A node stands for its members with weight t, a
         // smoothstep of r^2 from r_full^2 to (1 + kBlend) r_full^2 (r_full = radius / error, so the
@@ -307,35 +355,29 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
           const double ramp = r2 > r_full2 ? std::min(1.0, (r2 - r_full2) / (kBlend * r_full2)) : 0.0;
           const double use = ramp * ramp * (3.0 - 2.0 * ramp);
           if (use > 0) {
-            // The members' sum to second order about the centre: P_c (R_d(r) + 1/2 tr(H C)), H
-            // the Hessian of R_d(|x - y|) in y: R_d'' along u = (x - c) / r, R_d' / r across
-            // it, so 1/2 (R_d'' u.Cu + R_d' / r (tr C - u.Cu)). (The first order vanishes about
-            // the power-weighted centre.)
+            // (add_terms' second-order term: u.Cu and tr C - u.Cu)
             const double r = std::sqrt(r2);
             const dvec3 u = (x - node.centre) / r;
             const double* m = node.moment;
             const double along = (u.x * (m[0] * u.x + m[1] * u.y + m[2] * u.z) +
                                   u.y * (m[1] * u.x + m[3] * u.y + m[4] * u.z)) +
                                  u.z * (m[2] * u.x + m[4] * u.y + m[5] * u.z);  // u.Cu
-            const double across = (m[0] + m[3] + m[5]) - along;
-            double value[3], first[3], second[3];
-            kernels.profile_derivatives(set.medium, r, value, first, second);
-            for (int c = 0; c < 3; ++c) {
-              const double profile = value[c] + 0.5 * (second[c] * along + first[c] / r * across);
-              sum[c] += (p.weight * use) * (node.power[c] * profile);
-            }
+            terms.order.push_back(~static_cast<std::int64_t>(terms.cluster_r.size()));
+            terms.cluster_node.push_back(p.node);
+            terms.cluster_r.push_back(r), terms.cluster_along.push_back(along);
+            terms.cluster_across.push_back((m[0] + m[3] + m[5]) - along), terms.cluster_weight.push_back(p.weight * use);
           }
           if (use >= 1) continue;
           const double rest = p.weight * (1.0 - use);
           if (node.second_child == 0) {
-            add_sources(set.medium, set_sources, node.first, node.first + node.count, x, cutoff, rest, sum);
+            list_sources(set_sources, node.first, node.first + node.count, x, cutoff, rest, terms);
           } else {
             stack.push_back({node.second_child, rest});
             stack.push_back({p.node + 1, rest});
           }
         }
       }
-      exitance[i] = vec3(sum);
+      exitance[i] = vec3(add_terms(set.medium, set_sources, tree, terms));
     }
   });
   return exitance;
@@ -344,7 +386,7 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
 void subsurface_disk_integrals(SubsurfaceBuild build, const DipoleRgb& medium, std::span<const double> h,
                                std::span<const double> rho, std::span<double> w) {
   const ProfileKernels kernels = profile_kernels(build);
-  const std::size_t n = h.size(), padded = (n + kernels.lanes - 1) / kernels.lanes * kernels.lanes;
+  const std::size_t n = h.size(), padded = kernels.padded(n);
   std::vector<double> hp(padded, 1.0), rhop(padded, 0.0), wp(3 * padded);
   std::copy(h.begin(), h.end(), hp.begin());
   std::copy(rho.begin(), rho.end(), rhop.begin());
@@ -353,9 +395,16 @@ void subsurface_disk_integrals(SubsurfaceBuild build, const DipoleRgb& medium, s
     for (std::size_t k = 0; k < n; ++k) w[c * n + k] = wp[c * padded + k];
 }
 
-void subsurface_profile_derivatives(SubsurfaceBuild build, const DipoleRgb& medium, double r, double* value,
-                                    double* first, double* second) {
-  profile_kernels(build).profile_derivatives(medium, r, value, first, second);
+void subsurface_profile_derivatives(SubsurfaceBuild build, const DipoleRgb& medium, std::span<const double> r,
+                                    std::span<double> value, std::span<double> first, std::span<double> second) {
+  const ProfileKernels kernels = profile_kernels(build);
+  const std::size_t n = r.size(), padded = kernels.padded(n);
+  std::vector<double> rp(padded, 1.0), vp(3 * padded), fp(3 * padded), sp(3 * padded);
+  std::copy(r.begin(), r.end(), rp.begin());
+  kernels.profile_derivatives(medium, padded, rp.data(), vp.data(), fp.data(), sp.data());
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t k = 0; k < n; ++k)
+      value[c * n + k] = vp[c * padded + k], first[c * n + k] = fp[c * padded + k], second[c * n + k] = sp[c * padded + k];
 }
 
 }  // namespace pbgi::gi

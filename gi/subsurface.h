@@ -79,12 +79,13 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
                                       std::span<const TranslucentSet> sets, ThreadPool& pool,
                                       double error = kSubsurfaceError, SubsurfaceBuild build = SubsurfaceBuild::best);
 
-// The gather's two profile evaluations on `build`'s code, for tests: w[c * n + k] =
-// dipole_disk_integral(medium.channel[c], h[k], rho[k]) for the n = h.size() pairs (w holds
-// 3 n), and the three channels' dipole_profile_derivatives at r; every build gives their bits.
+// The gather's two profile evaluations on `build`'s code, for tests: for the n = h.size() pairs,
+// w[c * n + k] = dipole_disk_integral(medium.channel[c], h[k], rho[k]); for the n = r.size()
+// distances, the three channels' dipole_profile_derivatives at r[k] into value, first and
+// second [c * n + k]. Every build gives those functions' bits.
 void subsurface_disk_integrals(SubsurfaceBuild build, const DipoleRgb& medium, std::span<const double> h,
                                std::span<const double> rho, std::span<double> w);
-void subsurface_profile_derivatives(SubsurfaceBuild build, const DipoleRgb& medium, double r, double* value,
-                                    double* first, double* second);
+void subsurface_profile_derivatives(SubsurfaceBuild build, const DipoleRgb& medium, std::span<const double> r,
+                                    std::span<double> value, std::span<double> first, std::span<double> second);
 
 }  // namespace pbgi::gi

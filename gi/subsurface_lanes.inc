@@ -52,36 +52,36 @@ struct PBGI_SUBSURFACE_LANES {
     }
   }
 
-  // dipole_profile_derivatives(medium.channel[c], r, value[c], first[c], second[c]) for the
-  // three channels: their six sources (real, virtual) in six lanes
-  static void profile_derivatives(const DipoleRgb& medium, double r, double* value, double* first, double* second) {
-    constexpr int kPadded = (6 + W - 1) / W * W;
-    alignas(64) double sigma[kPadded], z[kPadded], v[kPadded], f[kPadded], s2[kPadded];
-    for (int l = 0; l < kPadded; ++l) {
-      const Dipole& d = medium.channel[l < 6 ? l / 2 : 0];
-      sigma[l] = d.sigma_tr, z[l] = l % 2 == 0 ? d.z_r : d.z_v;
-    }
-    const D rv = Math::splat(r);
-    for (int l = 0; l < kPadded; l += W) {
-      // dipole.cpp's source_term_derivatives
-      const D sg = load(sigma + l), zv = load(z + l);
-      const D d = vsqrt(rv * rv + zv * zv);
-      const D e = Math::exp(-sg * d);
-      const D s = sg * d;
-      const D d2 = d * d, d3 = d2 * d;
-      const D three = Math::splat(3.0), twelve = Math::splat(12.0);
-      const D g1 = -((s * s + three * s) + three) * e / (d3 * d);
-      const D g2 = (((s * s * s + Math::splat(5.0) * s * s) + twelve * s) + twelve) * e / (d3 * d2);
-      store(v + l, zv * (Math::splat(1.0) + s) * e / (d * d * d));
-      store(f + l, zv * (g1 * rv / d));
-      store(s2 + l, zv * (g2 * (rv * rv) / d2 + g1 * (zv * zv) / d3));
-    }
+  // value[c * n + k], first[c * n + k], second[c * n + k] = dipole_profile_derivatives(
+  // medium.channel[c], r[k]) for k < n, a multiple of W (the padding any finite r > 0)
+  static void profile_derivatives(const DipoleRgb& medium, std::size_t n, const double* r, double* value,
+                                  double* first, double* second) {
     constexpr double kInv4Pi = 1.0 / (4.0 * detmath::kPi);
-    for (int c = 0; c < 3; ++c) {
-      const double scale = medium.channel[c].alpha_prime * kInv4Pi;
-      value[c] = scale * (v[2 * c] + v[2 * c + 1]);
-      first[c] = scale * (f[2 * c] + f[2 * c + 1]);
-      second[c] = scale * (s2[2 * c] + s2[2 * c + 1]);
+    const D three = Math::splat(3.0), twelve = Math::splat(12.0);
+    for (std::size_t k = 0; k < n; k += W) {
+      const D rv = load(r + k);
+      for (int c = 0; c < 3; ++c) {
+        const Dipole& dipole = medium.channel[c];
+        D v[2], f[2], s2[2];
+        for (int source = 0; source < 2; ++source) {
+          // dipole.cpp's source_term_derivatives
+          const double z = source == 0 ? dipole.z_r : dipole.z_v;
+          const D zv = Math::splat(z);
+          const D d = vsqrt(rv * rv + Math::splat(z * z));
+          const D e = Math::exp(Math::splat(-dipole.sigma_tr) * d);
+          const D s = Math::splat(dipole.sigma_tr) * d;
+          const D d2 = d * d, d3 = d2 * d;
+          const D g1 = -((s * s + three * s) + three) * e / (d3 * d);
+          const D g2 = (((s * s * s + Math::splat(5.0) * s * s) + twelve * s) + twelve) * e / (d3 * d2);
+          v[source] = zv * (Math::splat(1.0) + s) * e / (d * d * d);
+          f[source] = zv * (g1 * rv / d);
+          s2[source] = zv * (g2 * (rv * rv) / d2 + g1 * Math::splat(z * z) / d3);
+        }
+        const D scale = Math::splat(dipole.alpha_prime * kInv4Pi);
+        store(value + c * n + k, scale * (v[0] + v[1]));
+        store(first + c * n + k, scale * (f[0] + f[1]));
+        store(second + c * n + k, scale * (s2[0] + s2[1]));
+      }
     }
   }
 };

@@ -168,18 +168,19 @@ TEST_CASE("Subsurface: the AVX-512 and AVX2 profile evaluations have the bits of
         }
       CHECK(differ == 0);
       differ = 0;
-      for (std::size_t k = 1; k < h.size(); k += 3) {
-        double value[3], first[3], second[3];
-        gi::subsurface_profile_derivatives(build, medium, h[k], value, first, second);
-        for (int c = 0; c < 3; ++c) {
+      const std::vector<double> r(h.begin() + 1, h.end());  // (r > 0)
+      std::vector<double> value(3 * r.size()), first(3 * r.size()), second(3 * r.size());
+      gi::subsurface_profile_derivatives(build, medium, r, value, first, second);
+      for (int c = 0; c < 3; ++c)
+        for (std::size_t k = 0; k < r.size(); ++k) {
           double v, f, s2;
-          gi::dipole_profile_derivatives(medium.channel[c], h[k], v, f, s2);
-          differ += std::memcmp(&v, &value[c], sizeof v) != 0;
-          differ += std::memcmp(&f, &first[c], sizeof f) != 0;
-          differ += std::memcmp(&s2, &second[c], sizeof s2) != 0;
+          gi::dipole_profile_derivatives(medium.channel[c], r[k], v, f, s2);
+          const std::size_t at = c * r.size() + k;
+          differ += std::memcmp(&v, &value[at], sizeof v) != 0;
+          differ += std::memcmp(&f, &first[at], sizeof f) != 0;
+          differ += std::memcmp(&s2, &second[at], sizeof s2) != 0;
           compared += 3;
         }
-      }
       CHECK(differ == 0);
     }
   MESSAGE(compared << " values compared");

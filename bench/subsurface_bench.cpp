@@ -4,13 +4,16 @@
 // cut-off (z_v + 20 / sigma_tr) covers the whole square, so brute force evaluates every pair
 // (its worst case). The left half of the square is lit, the right half not, so that light
 // diffuses across an edge; the lit half's irradiance varies smoothly.
-// Usage: subsurface_bench [ROUNDS] [MAX_SIDE] [ERROR]; prints the median of ROUNDS runs per row.
+// Usage: subsurface_bench [ROUNDS] [MAX_SIDE] [ERROR] [BUILD]; prints the median of ROUNDS runs
+// per row. BUILD (best, avx512, avx2 or scalar: gi::SubsurfaceBuild) picks the profile's code,
+// the same bits in each.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "core/thread_pool.h"
@@ -23,6 +26,11 @@ int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const int max_side = argc > 2 ? std::atoi(argv[2]) : 128;
   const double error = argc > 3 ? std::atof(argv[3]) : gi::kSubsurfaceError;
+  const std::string build_name = argc > 4 ? argv[4] : "best";
+  const gi::SubsurfaceBuild build = build_name == "avx512" ? gi::SubsurfaceBuild::avx512
+                                    : build_name == "avx2"   ? gi::SubsurfaceBuild::avx2
+                                    : build_name == "scalar" ? gi::SubsurfaceBuild::scalar
+                                                             : gi::SubsurfaceBuild::best;
   const gi::DipoleRgb medium = gi::make_dipole(scenes::Subsurface{vec3(0.5f, 2.0f, 8.0f), vec3(50.0f), 1.3f});
   std::printf("%8s %8s %13s %13s %9s %10s %10s\n", "samples", "threads", "brute_ms", "hierarchy_ms", "speed-up",
               "rms_error", "max_error");
@@ -48,7 +56,7 @@ int main(int argc, char** argv) {
         std::vector<double> ms;
         for (int r = 0; r < rounds; ++r) {
           const auto start = std::chrono::steady_clock::now();
-          out = gi::subsurface_exitance(samples, irradiance, sets, pool, error);
+          out = gi::subsurface_exitance(samples, irradiance, sets, pool, error, build);
           ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         }
         std::sort(ms.begin(), ms.end());

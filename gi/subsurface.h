@@ -30,9 +30,14 @@
 //    the same cut, so twice the angle for the same error. Leaves' members are summed exactly.
 //    Error 0 is brute force, the oracle: every pair, in set order.
 //  - Cost: brute force is O(n^2) pairs per set, 12 exponentials per pair within the cut-off;
-//    the hierarchy at the default error 0.4 is 18-20x faster at 4 096 samples and 65-74x at
+//    the hierarchy at the default error 0.4 is 17x faster at 4 096 samples and 50x at
 //    16 384 (bench/subsurface_bench), with errors against brute force of 0.17 % and 0.18 % RMS
 //    there (of the mean exitance; max 0.84 % at both).
+//  - Lanes: each receiver lists its terms (clusters and exact pairs) in the order it adds them,
+//    evaluates the profile for all of them at once, 8 lanes with AVX-512 or 4 with AVX2
+//    (gi/subsurface_lanes.inc, core/detmath_lanes.inc), each lane the bits of the scalar
+//    dipole functions, then adds them in that order: the same result on every CPU (tested),
+//    2.9x faster than the scalar code at 4 096 samples with AVX-512, 2.2x with AVX2.
 //  - Sources with E_j = 0 (unlit samples) are left out at no change in the result (brute force),
 //    and so are not in the tree: which clusters stand for which sources depends on what is lit,
 //    and the tree is built again on every call (no state): a source that moves or is lit anew can

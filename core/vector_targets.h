@@ -7,7 +7,8 @@
 //
 // GCC takes `#pragma GCC target`, Clang ignores it and has its own attribute pragma: these
 // macros give each compiler its own. x86 only. AVX2 comes with FMA (only where code asks for
-// it: the project builds with -ffp-contract=off), AVX-512 with the VL, DQ and BW extensions.
+// it: the project builds with -ffp-contract=off), AVX-512 with the VL, DQ and BW extensions;
+// cpu_has_avx2() and cpu_has_avx512() say whether the CPU runs them (false elsewhere).
 #pragma once
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -22,3 +23,25 @@
 #define PBGI_TARGET_END _Pragma("GCC pop_options")
 #endif
 #endif
+
+namespace pbgi {
+
+inline bool cpu_has_avx2() {
+#if defined(__x86_64__) || defined(__i386__)
+  static const bool has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return has;
+#else
+  return false;
+#endif
+}
+inline bool cpu_has_avx512() {
+#if defined(__x86_64__) || defined(__i386__)
+  static const bool has = cpu_has_avx2() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+  return has;
+#else
+  return false;
+#endif
+}
+
+}  // namespace pbgi

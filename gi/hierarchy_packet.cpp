@@ -158,11 +158,8 @@ template <bool kEmittingOnly, int kChannels, bool kRows, class Tables>
 
 HierarchicalEmitters::Build HierarchicalEmitters::pick_build(int vector_width) {
 #if defined(__x86_64__) || defined(__i386__)
-  static const bool has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  static const bool has_avx512 = has_avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                                 __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
-  if (has_avx512 && (vector_width == 0 || vector_width == 16)) return Build::avx512;
-  if (has_avx2 && (vector_width == 0 || vector_width == 8 || vector_width == 16)) return Build::avx2;
+  if (cpu_has_avx512() && (vector_width == 0 || vector_width == 16)) return Build::avx512;
+  if (cpu_has_avx2() && (vector_width == 0 || vector_width == 8 || vector_width == 16)) return Build::avx2;
 #else
   (void)vector_width;
 #endif

@@ -66,12 +66,9 @@ struct ProfileKernels {
 };
 ProfileKernels profile_kernels(SubsurfaceBuild build) {
 #if defined(__x86_64__) || defined(__i386__)
-  static const bool has_avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  static const bool has_avx512 = has_avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                                 __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
-  if (has_avx512 && (build == SubsurfaceBuild::best || build == SubsurfaceBuild::avx512))
+  if (cpu_has_avx512() && (build == SubsurfaceBuild::best || build == SubsurfaceBuild::avx512))
     return {SubsurfaceLanes512<8>::disk_integrals, SubsurfaceLanes512<8>::profile_derivatives, 8};
-  if (has_avx2 && build != SubsurfaceBuild::scalar)
+  if (cpu_has_avx2() && build != SubsurfaceBuild::scalar)
     return {SubsurfaceLanes256<4>::disk_integrals, SubsurfaceLanes256<4>::profile_derivatives, 4};
 #else
   (void)build;

@@ -71,13 +71,12 @@ TEST_CASE("detmath lanes: exp is detmath::exp bit for bit in every lane, special
   const std::vector<double> x = arguments();
   std::vector<double> out(x.size());
   int builds = 0;
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+  if (pbgi::cpu_has_avx2()) {
     Lanes256<4>::exp_array(x.data(), out.data(), x.size());
     CHECK(differences("avx2", x, out) == 0);
     ++builds;
   }
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq") &&
-      __builtin_cpu_supports("avx512bw")) {
+  if (pbgi::cpu_has_avx512()) {
     Lanes512<8>::exp_array(x.data(), out.data(), x.size());
     CHECK(differences("avx512", x, out) == 0);
     ++builds;

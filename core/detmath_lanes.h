@@ -1,14 +1,16 @@
-// detmath::exp on four or eight doubles at once, the same bits as detmath::exp in every lane: the types
-// here, the functions in core/detmath_lanes.inc.
+// detmath::exp on four or eight doubles at once, the same bits as detmath::exp in every lane:
+// the types here, the functions in core/detmath_lanes.inc.
 //
 // The subsurface gather (gi/subsurface.h) takes a dozen exponentials per pair of samples, and
 // scalar calls were two thirds of its time. The lanes run detmath.cpp's exp step for step: the
 // same range reduction, the same 14-term Horner series, the same exact scaling by 2^k (each
 // multiplication and addition separate, as the project builds with -ffp-contract=off), and the
 // same answers for NaN, overflow and underflow; only the branches became selects. So a lane's
-// result does not depend on the other lanes, nor on the vector width: tests/core/detmath_lanes_test.cpp checks it lane by
-// lane against the scalar function, specials, subnormal results and both ends of the range
-// included, for AVX2 (4 lanes) and AVX-512 (8 lanes).
+// result depends neither on the other lanes nor on the vector width:
+// tests/core/detmath_lanes_test.cpp checks it lane by lane against the scalar function,
+// specials, subnormal results and both ends of the range included, for AVX2 (4 lanes) and
+// AVX-512 (8 lanes). On this machine a lane exp costs 3.0 ns with AVX-512, 4.9 with AVX2,
+// against 12.8 ns for the scalar call (bench/README.md, "Subsurface gather").
 //
 // Why an .inc: the functions are plain GCC vector extensions (Clang has them too), no
 // intrinsics, but Clang refuses to inline a function that takes a 32- or 64-byte vector into one

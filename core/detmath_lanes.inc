@@ -1,6 +1,6 @@
-// core/detmath_lanes.h's functions on W lanes, for one target: included by a file once per target (inside
-// its pragma), with PBGI_DETMATH_LANES the name of this copy's struct. No include guard.
-// Expects core/detmath_lanes.h and <limits> included before.
+// core/detmath_lanes.h's functions on W lanes, for one target: included by a file once per
+// target (inside its pragma), with PBGI_DETMATH_LANES the name of this copy's struct. No include
+// guard. Expects core/detmath_lanes.h, <cstddef> and <limits> included before.
 
 template <int W>
 struct PBGI_DETMATH_LANES {

@@ -64,7 +64,10 @@ const std::pair<std::string, Solver> kSolvers[] = {{"brute force", brute}, {"hie
 TEST_CASE("Row-sum bound: a thin slab between two walls diverged without the bound and converges with it") {
   const std::vector<Sample> samples = sandwich();
   ThreadPool pool(2);
-  for (const auto& [name, solver] : kSolvers) {
+  for (const auto& entry : kSolvers) {
+    // (Not a structured binding: CAPTURE's lambda cannot capture one before Clang 16)
+    const std::string& name = entry.first;
+    const Solver solver = entry.second;
     CAPTURE(name);
     // Without the bound: the largest value grows by about 1.67 per iteration
     SolveOptions unbounded;
@@ -97,7 +100,10 @@ TEST_CASE("Row-sum bound: direct light is not scaled") {
   // rounding of bounce G + (scale - bounce) D, with G = D), while iteration 2 differs
   const std::vector<Sample> samples = sandwich();
   ThreadPool pool(2);
-  for (const auto& [name, solver] : kSolvers) {
+  for (const auto& entry : kSolvers) {
+    // (Not a structured binding: CAPTURE's lambda cannot capture one before Clang 16)
+    const std::string& name = entry.first;
+    const Solver solver = entry.second;
     CAPTURE(name);
     SolveOptions bounded, unbounded;
     bounded.fixed_iterations = unbounded.fixed_iterations = 1;

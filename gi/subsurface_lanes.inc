@@ -32,9 +32,9 @@ struct PBGI_SUBSURFACE_LANES {
   // dipole.cpp's source_disk_term: z [e^{-sigma e}/e - e^{-sigma f}/f], e = sqrt(z^2 + h^2),
   // f = sqrt(z^2 + h^2 + rho^2)
   [[gnu::always_inline]] static D source_disk_term(double sigma_tr, double z, D h, D rho) {
-    const D zz = Math::splat(z * z);
-    const D e = vsqrt(zz + h * h);
-    const D f = vsqrt((zz + h * h) + rho * rho);
+    const D zh = Math::splat(z * z) + h * h;  // z^2 + h^2
+    const D e = vsqrt(zh);
+    const D f = vsqrt(zh + rho * rho);
     const D minus_sigma = Math::splat(-sigma_tr);
     return Math::splat(z) * (Math::exp(minus_sigma * e) / e - Math::exp(minus_sigma * f) / f);
   }
@@ -66,8 +66,8 @@ struct PBGI_SUBSURFACE_LANES {
         for (int source = 0; source < 2; ++source) {
           // dipole.cpp's source_term_derivatives
           const double z = source == 0 ? dipole.z_r : dipole.z_v;
-          const D zv = Math::splat(z);
-          const D d = vsqrt(rv * rv + Math::splat(z * z));
+          const D zv = Math::splat(z), zz = Math::splat(z * z);
+          const D d = vsqrt(rv * rv + zz);
           const D e = Math::exp(Math::splat(-dipole.sigma_tr) * d);
           const D s = Math::splat(dipole.sigma_tr) * d;
           const D d2 = d * d, d3 = d2 * d;
@@ -75,7 +75,7 @@ struct PBGI_SUBSURFACE_LANES {
           const D g2 = (((s * s * s + Math::splat(5.0) * s * s) + twelve * s) + twelve) * e / (d3 * d2);
           v[source] = zv * (Math::splat(1.0) + s) * e / (d * d * d);
           f[source] = zv * (g1 * rv / d);
-          s2[source] = zv * (g2 * (rv * rv) / d2 + g1 * Math::splat(z * z) / d3);
+          s2[source] = zv * (g2 * (rv * rv) / d2 + g1 * zz / d3);
         }
         const D scale = Math::splat(dipole.alpha_prime * kInv4Pi);
         store(value + c * n + k, scale * (v[0] + v[1]));

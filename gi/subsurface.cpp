@@ -204,6 +204,79 @@ std::vector<SourceNode> build_source_tree(std::vector<Source>& sources) {
   return nodes;
 }
 
+// A receiver's terms, listed in the order it adds them, then evaluated on the kernels' lanes
+// all at once and added in that order: the bits of adding each as it is reached.
+struct Terms {
+  // Source pairs: the source, its distance, its disk's radius, its weight
+  std::vector<std::uint32_t> pair_source;
+  std::vector<double> pair_h, pair_rho, pair_weight;
+  // Clusters: the node, its distance, u.Cu and tr C - u.Cu (sum's second-order term), its weight
+  std::vector<std::uint32_t> cluster_node;
+  std::vector<double> cluster_r, cluster_along, cluster_across, cluster_weight;
+  // The order: a pair's index, or ~ a cluster's
+  std::vector<std::int64_t> order;
+  std::vector<double> w, value, first, second;  // the profile's evaluations
+
+  void clear() {
+    pair_source.clear(), pair_h.clear(), pair_rho.clear(), pair_weight.clear();
+    cluster_node.clear(), cluster_r.clear(), cluster_along.clear(), cluster_across.clear(), cluster_weight.clear();
+    order.clear();
+  }
+  // Sources [first, last) of a set within the cut-off, exactly: each its irradiance times the
+  // profile over its disk, times `weight`
+  void add_sources(std::span<const Source> sources, std::size_t first, std::size_t last, const dvec3& x,
+                   double cutoff, double weight) {
+    for (std::size_t j = first; j < last; ++j) {
+      const double r = glm::length(x - sources[j].position);
+      if (r > cutoff) continue;
+      order.push_back(static_cast<std::int64_t>(pair_h.size()));
+      pair_source.push_back(static_cast<std::uint32_t>(j));
+      pair_h.push_back(r), pair_rho.push_back(sources[j].radius), pair_weight.push_back(weight);
+    }
+  }
+  // Node `node` standing for its members with `weight`, at distance r, with u.Cu = along
+  void add_cluster(std::uint32_t node, const double* moment, double r, double along, double weight) {
+    order.push_back(~static_cast<std::int64_t>(cluster_r.size()));
+    cluster_node.push_back(node);
+    cluster_r.push_back(r), cluster_along.push_back(along);
+    cluster_across.push_back((moment[0] + moment[3] + moment[5]) - along), cluster_weight.push_back(weight);
+  }
+  // The listed terms' sum
+  dvec3 sum(const ProfileKernels& kernels, const DipoleRgb& medium, std::span<const Source> sources,
+            std::span<const SourceNode> tree) {
+    const std::size_t pairs = kernels.padded(pair_h.size());
+    pair_h.resize(pairs, 1.0), pair_rho.resize(pairs, 0.0);  // (the padding: any finite h > 0)
+    w.resize(3 * pairs);
+    kernels.disk_integrals(medium, pairs, pair_h.data(), pair_rho.data(), w.data());
+    const std::size_t clusters = kernels.padded(cluster_r.size());
+    cluster_r.resize(clusters, 1.0);
+    value.resize(3 * clusters), first.resize(3 * clusters), second.resize(3 * clusters);
+    kernels.profile_derivatives(medium, clusters, cluster_r.data(), value.data(), first.data(), second.data());
+    dvec3 out(0.0);
+    for (const std::int64_t e : order) {
+      if (e >= 0) {
+        const Source& src = sources[pair_source[e]];
+        for (int c = 0; c < 3; ++c)
+          out[c] += pair_weight[e] * (src.irradiance[c] * w[c * pairs + static_cast<std::size_t>(e)]);
+      } else {
+        // The members' sum to second order about the centre: P_c (R_d(r) + 1/2 tr(H C)), H the
+        // Hessian of R_d(|x - y|) in y: R_d'' along u = (x - c) / r, R_d' / r across it, so
+        // 1/2 (R_d'' u.Cu + R_d' / r (tr C - u.Cu)). (The first order vanishes about the
+        // power-weighted centre.)
+        const auto k = static_cast<std::size_t>(~e);
+        const SourceNode& node = tree[cluster_node[k]];
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t at = c * clusters + k;
+          const double profile =
+              value[at] + 0.5 * (second[at] * cluster_along[k] + first[at] / cluster_r[k] * cluster_across[k]);
+          out[c] += cluster_weight[k] * (node.power[c] * profile);
+        }
+      }
+    }
+    return out;
+  }
+};
+
 }  // namespace
 
 std::vector<TranslucentSet> translucent_sets(const scenes::Scene& scene, const SampledScene& sampled) {
@@ -249,72 +322,7 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
     for (std::size_t b = 0; b < sets[s].samples.size(); b += kReceiversPerTask)
       tasks.push_back({s, b, std::min(b + kReceiversPerTask, sets[s].samples.size())});
   }
-  // Each receiver sums the dipole-weighted irradiance of its set's sources. It first lists its
-  // terms in the order it adds them (Terms), then evaluates the profile for all of them on the
-  // kernels' lanes, then adds them in that order: the bits of adding each as it is reached.
-  struct Terms {
-    // Source pairs: the source, its distance, its disk's radius, its weight
-    std::vector<std::uint32_t> pair_source;
-    std::vector<double> pair_h, pair_rho, pair_weight;
-    // Clusters: the node, its distance, u.Cu and tr C - u.Cu (below), its weight
-    std::vector<std::uint32_t> cluster_node;
-    std::vector<double> cluster_r, cluster_along, cluster_across, cluster_weight;
-    // The order: a pair's index, or ~ a cluster's
-    std::vector<std::int64_t> order;
-    std::vector<double> w, value, first, second;  // the profile's evaluations
-    void clear() {
-      pair_source.clear(), pair_h.clear(), pair_rho.clear(), pair_weight.clear();
-      cluster_node.clear(), cluster_r.clear(), cluster_along.clear(), cluster_across.clear(), cluster_weight.clear();
-      order.clear();
-    }
-  };
-  // Sources [first, last) of a set within the cut-off, exactly: each its irradiance times the
-  // profile over its disk, times `weight`
-  auto list_sources = [](std::span<const Source> sources, std::size_t first, std::size_t last, const dvec3& x,
-                         double cutoff, double weight, Terms& terms) {
-    for (std::size_t j = first; j < last; ++j) {
-      const double r = glm::length(x - sources[j].position);
-      if (r > cutoff) continue;
-      terms.order.push_back(static_cast<std::int64_t>(terms.pair_h.size()));
-      terms.pair_source.push_back(static_cast<std::uint32_t>(j));
-      terms.pair_h.push_back(r), terms.pair_rho.push_back(sources[j].radius), terms.pair_weight.push_back(weight);
-    }
-  };
-  // The listed terms' sum
-  auto add_terms = [&kernels](const DipoleRgb& medium, std::span<const Source> sources,
-                              std::span<const SourceNode> tree, Terms& terms) {
-    const std::size_t pairs = kernels.padded(terms.pair_h.size());
-    terms.pair_h.resize(pairs, 1.0), terms.pair_rho.resize(pairs, 0.0);  // (the padding: any finite h > 0)
-    terms.w.resize(3 * pairs);
-    kernels.disk_integrals(medium, pairs, terms.pair_h.data(), terms.pair_rho.data(), terms.w.data());
-    const std::size_t clusters = kernels.padded(terms.cluster_r.size());
-    terms.cluster_r.resize(clusters, 1.0);
-    terms.value.resize(3 * clusters), terms.first.resize(3 * clusters), terms.second.resize(3 * clusters);
-    kernels.profile_derivatives(medium, clusters, terms.cluster_r.data(), terms.value.data(), terms.first.data(),
-                                terms.second.data());
-    dvec3 sum(0.0);
-    for (const std::int64_t e : terms.order) {
-      if (e >= 0) {
-        const Source& src = sources[terms.pair_source[e]];
-        for (int c = 0; c < 3; ++c)
-          sum[c] += terms.pair_weight[e] * (src.irradiance[c] * terms.w[c * pairs + static_cast<std::size_t>(e)]);
-      } else {
-        // The members' sum to second order about the centre: P_c (R_d(r) + 1/2 tr(H C)), H the
-        // Hessian of R_d(|x - y|) in y: R_d'' along u = (x - c) / r, R_d' / r across it, so
-        // 1/2 (R_d'' u.Cu + R_d' / r (tr C - u.Cu)). (The first order vanishes about the
-        // power-weighted centre.)
-        const auto k = static_cast<std::size_t>(~e);
-        const SourceNode& node = tree[terms.cluster_node[k]];
-        const double r = terms.cluster_r[k], along = terms.cluster_along[k], across = terms.cluster_across[k];
-        for (int c = 0; c < 3; ++c) {
-          const std::size_t at = c * clusters + k;
-          const double profile = terms.value[at] + 0.5 * (terms.second[at] * along + terms.first[at] / r * across);
-          sum[c] += terms.cluster_weight[k] * (node.power[c] * profile);
-        }
-      }
-    }
-    return sum;
-  };
+  // Each receiver sums the dipole-weighted irradiance of its set's sources (Terms).
   pool.parallel_for(tasks.size(), [&](std::size_t t, unsigned) {
     const Task& task = tasks[t];
     const TranslucentSet& set = sets[task.set];
@@ -326,13 +334,13 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
       double weight;
     };
     std::vector<Pending> stack;
-    thread_local Terms terms;
+    thread_local Terms terms;  // (one per thread, its vectors kept from receiver to receiver)
     for (std::size_t k = task.begin; k < task.end; ++k) {
       const std::uint32_t i = set.samples[k];
       const dvec3 x = dvec3(samples[i].position);
       terms.clear();
       if (tree.empty()) {
-        list_sources(set_sources, 0, set_sources.size(), x, cutoff, 1.0, terms);
+        terms.add_sources(set_sources, 0, set_sources.size(), x, cutoff, 1.0);
       } else {
         // Depth first, first child first. A node stands for its members with weight t, a
         // smoothstep of r^2 from r_full^2 to (1 + kBlend) r_full^2 (r_full = radius / error, so the
@@ -353,29 +361,26 @@ std::vector<vec3> subsurface_exitance(std::span<const Sample> samples, std::span
           const double ramp = r2 > r_full2 ? std::min(1.0, (r2 - r_full2) / (kBlend * r_full2)) : 0.0;
           const double use = ramp * ramp * (3.0 - 2.0 * ramp);
           if (use > 0) {
-            // (add_terms' second-order term: u.Cu and tr C - u.Cu)
+            // (Terms::sum's second-order term needs u.Cu)
             const double r = std::sqrt(r2);
             const dvec3 u = (x - node.centre) / r;
             const double* m = node.moment;
             const double along = (u.x * (m[0] * u.x + m[1] * u.y + m[2] * u.z) +
                                   u.y * (m[1] * u.x + m[3] * u.y + m[4] * u.z)) +
                                  u.z * (m[2] * u.x + m[4] * u.y + m[5] * u.z);  // u.Cu
-            terms.order.push_back(~static_cast<std::int64_t>(terms.cluster_r.size()));
-            terms.cluster_node.push_back(p.node);
-            terms.cluster_r.push_back(r), terms.cluster_along.push_back(along);
-            terms.cluster_across.push_back((m[0] + m[3] + m[5]) - along), terms.cluster_weight.push_back(p.weight * use);
+            terms.add_cluster(p.node, m, r, along, p.weight * use);
           }
           if (use >= 1) continue;
           const double rest = p.weight * (1.0 - use);
           if (node.second_child == 0) {
-            list_sources(set_sources, node.first, node.first + node.count, x, cutoff, rest, terms);
+            terms.add_sources(set_sources, node.first, node.first + node.count, x, cutoff, rest);
           } else {
             stack.push_back({node.second_child, rest});
             stack.push_back({p.node + 1, rest});
           }
         }
       }
-      exitance[i] = vec3(add_terms(set.medium, set_sources, tree, terms));
+      exitance[i] = vec3(terms.sum(kernels, set.medium, set_sources, tree));
     }
   });
   return exitance;

@@ -72,7 +72,7 @@ std::string usage_text() {
          "                        every other, O(N^2), the reference (exact); auto: brute below 8192\n"
          "                        solve samples, else hierarchy [auto]\n"
          "  --hierarchy-error A   largest angle (radians) a cluster may subtend and stand for its\n"
-         "                        samples; smaller is slower and closer to brute force [0.36]\n"
+         "                        samples; smaller is slower and closer to brute force [0.45]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
          "  --view shaded|samples|irradiance  what the image shows: the shaded scene; every sample as\n"
          "                        a disk coloured by the irradiance it received; or the scene in white\n"

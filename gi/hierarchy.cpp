@@ -15,6 +15,7 @@ namespace {
 // 0 + x, which turns -0 into +0, so the tables store 0 + x and a plain broadcast keeps those bits.
 // (The node radiance sums need nothing: sums that start from +0 never give -0.)
 float plus_zero(float x) { return x + 0.0f; }
+vec3 plus_zero(vec3 x) { return x + vec3(0.0f); }
 
 }  // namespace
 
@@ -109,6 +110,7 @@ std::vector<std::uint8_t> HierarchicalEmitters::take_stale_parts(Radiance set) {
   stale.parts.assign(tree_.parts().size(), 0);
   members_[static_cast<int>(set)].resize(geometry().size());
   node_radiance_[static_cast<int>(set)].resize(tree_.nodes().size());
+  node_moments_[static_cast<int>(set)].resize(tree_.nodes().size());
   return parts;
 }
 
@@ -131,6 +133,7 @@ void HierarchicalEmitters::set_radiance(std::span<const SampleIrradiance> curren
   std::vector<Member>& members = members_[static_cast<int>(Radiance::solve)];
   PBGI_ASSERT(current.size() == members.size());
   node_radiance_[static_cast<int>(Radiance::solve)].resize(tree_.nodes().size());
+  node_moments_[static_cast<int>(Radiance::solve)].resize(tree_.nodes().size());
   auto member = [&](std::size_t k) {
     Member& m = members[k];
     const Sample& s = samples_[tree_.order()[k]];
@@ -168,6 +171,9 @@ void HierarchicalEmitters::node_radiance(Radiance set, std::size_t i) {
   const std::vector<Member>& members = members_[static_cast<int>(set)];
   std::vector<NodeRadiance>& sums = node_radiance_[static_cast<int>(set)];
   NodeRadiance& r = sums[i];
+  std::vector<NodeMoments>& all_moments = node_moments_[static_cast<int>(set)];
+  NodeMoments& moments = all_moments[i];
+  moments = {vec3(0.0f), 0.0f, 0.0f};
   if (node.leaf()) {
     for (int c = 0; c < 3; ++c) r.neg_front[c] = r.back[c] = vec3(0.0f);
     for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
@@ -177,6 +183,11 @@ void HierarchicalEmitters::node_radiance(Radiance set, std::size_t i) {
         r.neg_front[c] += -m.front[c] * n;
         r.back[c] += m.back[c] * n;
       }
+      const vec3 d = vec3(m.px, m.py, m.pz) - node.centre;
+      const float w = (std::abs(m.front[0]) + std::abs(m.front[1])) + std::abs(m.front[2]);
+      moments.w += w;
+      moments.wd += w * d;
+      moments.wdd += w * dot(d, d);
     }
   } else {
     const NodeRadiance& r0 = sums[node.child[0]];
@@ -185,13 +196,31 @@ void HierarchicalEmitters::node_radiance(Radiance set, std::size_t i) {
       r.neg_front[c] = r0.neg_front[c] + r1.neg_front[c];
       r.back[c] = r0.back[c] + r1.back[c];
     }
+    // The children's moments about their centres, moved to this node's: with o the offset of a
+    // child's centre, sum w |d + o|^2 = Wdd + 2 o . Wd + W |o|^2 (no cancellation of large
+    // terms, as sums of w |p|^2 would have)
+    for (const std::uint32_t child : node.child) {
+      const NodeMoments& from = all_moments[child];
+      const vec3 o = tree_.nodes()[child].centre - node.centre;
+      moments.w += from.w;
+      moments.wd += from.wd + from.w * o;
+      moments.wdd += (from.wdd + 2.0f * dot(o, from.wd)) + from.w * dot(o, o);
+    }
   }
+  // (No radiance, no moments: the terms they scale are zero then. A curved cluster keeps the
+  // plain far field: gi/hierarchy.h)
+  const bool weighted = moments.w > 0.0f && node.cone_sin <= kSecondOrderConeSin;
+  r.mu = weighted ? plus_zero(moments.wd / moments.w) : vec3(0.0f);
+  const float sigma = weighted ? std::max(0.0f, moments.wdd) / (2.0f * moments.w) : 0.0f;
+  r.sigma4 = plus_zero(4.0f * sigma);
+  r.sigma12 = plus_zero(12.0f * sigma);
 }
 
 std::size_t HierarchicalEmitters::memory_bytes() const {
   std::size_t bytes = visit_.capacity() * sizeof(NodeVisit) + shape_.capacity() * sizeof(NodeShape);
   for (int set = 0; set < kRadianceSets; ++set)
-    bytes += members_[set].capacity() * sizeof(Member) + node_radiance_[set].capacity() * sizeof(NodeRadiance);
+    bytes += members_[set].capacity() * sizeof(Member) + node_radiance_[set].capacity() * sizeof(NodeRadiance) +
+             node_moments_[set].capacity() * sizeof(NodeMoments);
   bytes += sum_a2_.capacity() * sizeof(float);
   return bytes;
 }

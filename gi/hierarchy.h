@@ -16,6 +16,29 @@
 // error^2 (4 % at the default), which was most of the hierarchy's error (RMS 0.61 % -> 0.26 %
 // on the default scene at error 0.2, bench/hierarchy_bench).
 //
+// Second order. With d_j = p_j - centre_C, each member's term is the kernel
+// g(v) = (S . v) v phi(|v|^2), phi(q) = 1 / (q (q + a_m)), at v + d_j. The plain term above is g(v)
+// for the sum S; the next two orders of the expansion are the first moment (the members off the
+// centre, weighted by what they send) and the second (their spread, which raises the mean of
+// 1/r^4 over the cluster). Each alone made the error worse (session 9: they cancel in part);
+// together they halve it. The form kept costs about a third of a cluster term more, because it
+// folds into the vector each channel's x multiplies:
+//   - the moments are one set per node for all channels and both sides, weighted by the members'
+//     w_j = sum_c |a_j B+_j,c| (the sides send in proportion where a cluster's reflectance and
+//     shadow are uniform, and a separate set per side measured the same to three digits): mu =
+//     sum w_j d_j / W and sigma = sum w_j |d_j|^2 / (2 W), bottom-up by parallel axes;
+//   - the spread is taken as isotropic in the cluster's plane, C = sigma (I - n_C n_C^T), and the
+//     first moment as S mu^T (the members' S along their common normal), so S . mu and C S vanish;
+//   - a_m is neglected beside q in the derivatives of phi (q >= r_full^2 where a cluster is used).
+// Then G_c += x_c fm (c1 v + c2 n_C + mu) with iq = 1/q, c = n_C . v:
+//   c1 = 1 + iq (4 sigma - 4 mu . v) - 12 sigma (c iq)^2,   c2 = 4 sigma c iq.
+// Clusters whose normals spread beyond kSecondOrderConeSin keep the plain term: the planar model
+// misjudges them (CesiumMan's worst sample 4.2 % with it at error 0.45, 2.0 % without). The row
+// sums (gi/gather_scaling.h) keep the plain term too: with it the bounded receivers' scaling
+// came out worse (session 9: max 10-11 % on the short block's top). On the default scene at the
+// same setting the RMS error halves (error 0.4: 0.91 % -> 0.47 %; 0.36: 0.75 % -> 0.31 %), which
+// is what lets the default be 0.45 (bench/README.md).
+//
 // Cut. A cluster is used with a weight t = t_distance t_receiver t_emitter in [0, 1], and its
 // children (for a leaf: its members, exactly) with 1 - t, recursively. Each factor is a
 // smoothstep of a ramp, so t is a continuous function of the geometry and nothing pops when
@@ -77,11 +100,14 @@ struct SampleIrradiance;
 
 // t_distance's ramp in r2, as a fraction of r_full^2 (above)
 inline constexpr float kDistanceRamp = 0.3f;
+// The sine of the widest normal cone (ClusterNode::cone_sin) of a cluster that takes the far
+// field's second-order term (above)
+inline constexpr float kSecondOrderConeSin = 0.5f;
 
 struct HierarchyOptions {
   // The angle, in radians, below which a cluster's bounding sphere (seen from the receiver) lets
   // the cluster stand for its members. Smaller is more accurate and slower; 0 is brute force.
-  float error = 0.36f;
+  float error = 0.45f;
   // Clusters of emitters (area lights: Sample::emission > 0) use error * emitter_error_scale:
   // direct light is the brightest and sharpest part of the result.
   float emitter_error_scale = 0.25f;
@@ -284,11 +310,23 @@ class HierarchicalEmitters {
   std::vector<NodeVisit> visit_;
   std::vector<NodeShape> shape_;
   std::vector<float> sum_a2_;  // per node, the sum of its members' a^2
-  // Per node: -F_c and K_c (see above), 3 channels each
+  // Per node: -F_c and K_c (see above), 3 channels each, and the second-order term's moments
+  // (see above): mu, the members' radiance-weighted mean offset from the node's centre, and
+  // sigma, half their radiance-weighted mean squared distance from it
   struct NodeRadiance {
     vec3 neg_front[3], back[3];
+    vec3 mu;
+    float sigma4, sigma12;  // 4 sigma, 12 sigma
   };
   std::vector<NodeRadiance> node_radiance_[kRadianceSets];
+  // Per node, the sums mu and sigma come from, about the node's centre: W = sum w_j, Wd = sum
+  // w_j d_j, Wdd = sum w_j |d_j|^2 (d_j = p_j - centre, w_j = sum_c |a_j B+_j,c|), bottom-up by
+  // parallel axes
+  struct NodeMoments {
+    vec3 wd;
+    float w, wdd;
+  };
+  std::vector<NodeMoments> node_moments_[kRadianceSets];
   bool counting_ = false;
   mutable Counters counters_;
 };

@@ -114,11 +114,11 @@ void find_cut_generic(const Tables& tables, bool use_clusters, std::uint32_t roo
                       std::span<const Sample> receivers, PacketCut& cut, std::size_t* counters) {
   PacketTraversal<8>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
-template <bool kEmittingOnly, int kChannels, bool kRows, class Tables>
+template <bool kEmittingOnly, int kChannels, bool kRows, bool kSecondOrder, class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
                           const float* part_weight, PartSums* part_sums, const std::uint8_t* keep, PacketSums& out,
                           const Tables* rows, PacketSums* row_out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight,
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight,
                                                                            part_sums, keep, out, rows, row_out);
 }
 
@@ -129,12 +129,12 @@ template <class Tables>
                                                PacketCut& cut, std::size_t* counters) {
   PacketTraversal256<8>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
-template <bool kEmittingOnly, int kChannels, bool kRows, class Tables>
+template <bool kEmittingOnly, int kChannels, bool kRows, bool kSecondOrder, class Tables>
 [[gnu::target("avx2,fma")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
                                                    const PacketCut& cut, const float* part_weight,
                                                    PartSums* part_sums, const std::uint8_t* keep, PacketSums& out,
                                                    const Tables* rows, PacketSums* row_out) {
-  PacketTraversal256<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight,
+  PacketTraversal256<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight,
                                                                               part_sums, keep, out, rows, row_out);
 }
 template <class Tables>
@@ -144,12 +144,12 @@ template <class Tables>
                                                          std::size_t* counters) {
   PacketTraversal512<16>::find_cut_packet(tables, use_clusters, root, root_weight, receivers, cut, counters);
 }
-template <bool kEmittingOnly, int kChannels, bool kRows, class Tables>
+template <bool kEmittingOnly, int kChannels, bool kRows, bool kSecondOrder, class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
                                                              const PacketCut& cut, const float* part_weight,
                                                              PartSums* part_sums, const std::uint8_t* keep,
                                                              PacketSums& out, const Tables* rows, PacketSums* row_out) {
-  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight,
+  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight,
                                                                                 part_sums, keep, out, rows, row_out);
 }
 #endif
@@ -284,18 +284,26 @@ void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> re
   const Tables tables = tables_of(set);
   PacketSums sums, rows;
   // The build's traversal, with or without the row sums' tables
-  auto evaluate = [&](auto with_rows, const Tables* row_tables) {
+  auto evaluate_with = [&](auto with_rows, auto second_order, const Tables* row_tables) {
     constexpr bool kRows = decltype(with_rows)::value;
+    constexpr bool kSecondOrder = decltype(second_order)::value;
 #if defined(__x86_64__) || defined(__i386__)
     if (build_ == Build::avx512)
-      return evaluate_cut_avx512<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight.data(), part_sums,
+      return evaluate_cut_avx512<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight.data(), part_sums,
                                                                    keep, sums, row_tables, &rows);
     if (build_ == Build::avx2)
-      return evaluate_cut_avx2<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight.data(), part_sums,
+      return evaluate_cut_avx2<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight.data(), part_sums,
                                                                 keep, sums, row_tables, &rows);
 #endif
-    evaluate_cut_generic<kEmittingOnly, kChannels, kRows>(tables, receivers, cut, part_weight.data(), part_sums, keep,
+    evaluate_cut_generic<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight.data(), part_sums, keep,
                                                           sums, row_tables, &rows);
+  };
+  // (The far field's second-order term for every set but the row sums', gi/hierarchy.h)
+  auto evaluate = [&](auto with_rows, const Tables* row_tables) {
+    if constexpr (kChannels == 3) {
+      if (set != Radiance::row_sums) return evaluate_with(with_rows, std::true_type{}, row_tables);
+    }
+    evaluate_with(with_rows, std::false_type{}, row_tables);
   };
   if (row_sums) {
     const Tables row_tables = tables_of(Radiance::row_sums);

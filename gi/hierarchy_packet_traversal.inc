@@ -116,9 +116,10 @@ struct PBGI_PACKET_TRAVERSAL {
     V gx[3] = {}, gy[3] = {}, gz[3] = {}, hx[3] = {}, hy[3] = {}, hz[3] = {};
   };
   // A cluster's far field with lane weights w, in the first kChannels colour channels of
-  // `tables`' radiance, and with `rows` (the row-sum radiance's tables) in the first two of
-  // theirs too, into `row_sums`: the geometry once, each set's terms the bits they have alone
-  template <int kChannels, bool kRows = false, class Tables>
+  // `tables`' radiance (to second order with kSecondOrder), and with `rows` (the row-sum
+  // radiance's tables) in the first two of theirs too, into `row_sums`, always the plain term:
+  // the geometry once, each set's terms the bits they have alone
+  template <int kChannels, bool kRows = false, bool kSecondOrder = false, class Tables>
   [[gnu::always_inline]] static void add_cluster_terms(const Tables& tables, const Lanes& lanes, std::uint32_t index,
                                                        V w, Sums& sums, const Tables* rows = nullptr,
                                                        Sums* row_sums = nullptr) {
@@ -130,8 +131,45 @@ struct PBGI_PACKET_TRAVERSAL {
     const V ci = dot(lanes.nx, lanes.ny, lanes.nz, vx, vy, vz);
     const V cj = dot(splat(shape.nx), splat(shape.ny), splat(shape.nz), vx, vy, vz);
     const M in_front = cj < zero;
-    const V f = w / (r2 * (r2 + splat(shape.a)));
-    const V fm = (V)((ci > zero) & (M)f);
+    // f = w phi, phi = 1 / (q (q + a_m)), q = r2
+    const V q_a = r2 + splat(shape.a);
+    const V phi = splat(1.0f) / (r2 * q_a);
+    const V f = w * phi;
+    const M facing = ci > zero;
+    const V fm = (V)(facing & (M)f);
+    const auto& radiance = tables.radiance[index];
+    if constexpr (kSecondOrder) {
+      static_assert(kChannels == 3);
+      // The second-order term (gi/hierarchy.h): each channel's x = S . v times the vector
+      // fm (c1 v + c2 n_C + mu) instead of fm v, where with iq = 1 / q and c = n_C . v
+      //   c1 = 1 + iq (4 sigma - 4 mu . v) - 12 sigma (c iq)^2,   c2 = 4 sigma c iq
+      // (the members' disk size a_m neglected in the term, beside q >= r_full^2; iq is 0 where fm
+      // is, so that lanes which do not use the cluster, however close, add exact zeros)
+      const M live = (M)fm != 0;
+      const V iq = (V)(live & (M)(phi * q_a));
+      const V mux = splat(radiance.mu.x), muy = splat(radiance.mu.y), muz = splat(radiance.mu.z);
+      const V mu_v = dot(mux, muy, muz, vx, vy, vz);
+      const V c1_linear = fmadd(iq, fmadd(splat(-4.0f), mu_v, splat(radiance.sigma4)), splat(1.0f));
+      const V c_iq = cj * iq;
+      const V c2 = splat(radiance.sigma4) * c_iq;
+      const V c1 = fmadd(-(splat(radiance.sigma12) * c_iq), c_iq, c1_linear);
+      const V ex = fm * fmadd(c1, vx, fmadd(c2, splat(shape.nx), mux));
+      const V ey = fm * fmadd(c1, vy, fmadd(c2, splat(shape.ny), muy));
+      const V ez = fm * fmadd(c1, vz, fmadd(c2, splat(shape.nz), muz));
+      for (int c = 0; c < 3; ++c) {
+        // In front of the cluster it sends -F . v, behind it K . v (both sides' products, then
+        // the select, as below)
+        const vec3& fr = radiance.neg_front[c];
+        const vec3& bk = radiance.back[c];
+        const V x_front = dot(splat(fr.x), splat(fr.y), splat(fr.z), vx, vy, vz);
+        const V x_back = dot(splat(bk.x), splat(bk.y), splat(bk.z), vx, vy, vz);
+        const V x = select(in_front, x_front, x_back);
+        sums.gx[c] = fmadd(x, ex, sums.gx[c]);
+        sums.gy[c] = fmadd(x, ey, sums.gy[c]);
+        sums.gz[c] = fmadd(x, ez, sums.gz[c]);
+      }
+    }
+    // The plain far field (the row sums')
     auto add = [&](const auto& rad, int channels, Sums& to) {
       for (int c = 0; c < channels; ++c) {
         // In front of the cluster it sends -F . v, behind it K . v
@@ -148,7 +186,7 @@ struct PBGI_PACKET_TRAVERSAL {
         to.gz[c] = fmadd(x, vz, to.gz[c]);
       }
     };
-    add(tables.radiance[index], kChannels, sums);
+    if constexpr (!kSecondOrder) add(radiance, kChannels, sums);
     if constexpr (kRows) add(rows->radiance[index], 2, *row_sums);
   }
   // An open leaf: its members exactly, as the brute-force kernel does, times the open weight
@@ -379,8 +417,10 @@ struct PBGI_PACKET_TRAVERSAL {
   // With kRows, also the row sums of `rows` (the row-sum radiance's tables, two channels) into
   // `row_out`, in the same pass (each entry's geometry once, the bits of two passes); the part
   // sums are then the row sums', and `tables`' sums are summed for every part.
-  template <bool kEmittingOnly, int kChannels, bool kRows = false, class Visit, class Shape, class Member,
-            class Radiance>
+  // With kSecondOrder (three channels), `tables`' clusters take the far field's second-order term
+  // (gi/hierarchy.h); the row sums' never do.
+  template <bool kEmittingOnly, int kChannels, bool kRows = false, bool kSecondOrder = false, class Visit,
+            class Shape, class Member, class Radiance>
   [[gnu::always_inline]] static void evaluate_cut_packet(const TraversalTables<Visit, Shape, Member, Radiance>& tables,
                                                          std::span<const Sample> receivers, const PacketCut& cut,
                                                          const float* part_weight, PartSums* part_sums,
@@ -410,7 +450,7 @@ struct PBGI_PACKET_TRAVERSAL {
         const std::uint32_t entry = cut.clusters[k];
         const V w = next_weights(entry, weights);
         const std::uint32_t node = entry & ~PacketCut::kWeighted;
-        if (!skipped(node)) add_cluster_terms<kChannels, kWithRows>(tables, lanes, node, w, sums, rows, row_sums);
+        if (!skipped(node)) add_cluster_terms<kChannels, kWithRows, kSecondOrder>(tables, lanes, node, w, sums, rows, row_sums);
       }
       weights = cut.leaf_weights.data() + begin.leaf_weights;
       for (std::uint32_t k = begin.leaves; k < end.leaves; ++k) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,80 @@ TEST_CASE("Hierarchy: the same bits for any thread count and either kernel build
       CHECK(same_bits(a.irradiance, c.irradiance));
     }
   }
+}
+
+TEST_CASE("Hierarchy: a far cluster's term is exact to second order (its error falls as the cube of the distance)") {
+  // A flat square of 16 x 16 small disks whose radiance grows across it (a first moment) and
+  // which spreads over its area (a second): seen from far enough that the root alone stands for
+  // them, the plain far field is off by the first order in size / distance, the second-order term
+  // (gi/hierarchy.h) by the third, so each doubling of the distance divides its error by about 8
+  // (the plain term's by 2, without the spread's part by 4). The square's moments are exactly
+  // what the term assumes (one normal, an isotropic spread in its plane, one radiance weight).
+  constexpr int kSide = 16;
+  constexpr float kHalf = 0.5f;  // the square spans [-kHalf, kHalf]^2
+  const float spacing = 2.0f * kHalf / kSide;
+  std::vector<Sample> samples;
+  std::vector<SampleIrradiance> irradiance;
+  for (int i = 0; i < kSide; ++i)
+    for (int j = 0; j < kSide; ++j) {
+      Sample s;
+      s.position = vec3(-kHalf + spacing * (static_cast<float>(i) + 0.5f), -kHalf + spacing * (static_cast<float>(j) + 0.5f), 0.0f);
+      s.area = 0.5f * spacing * spacing;
+      s.reflectance = vec3(0.5f);
+      samples.push_back(s);
+      // B+ = rho R: the radiance grows along x from 0.2 to 1.8 (about 1)
+      SampleIrradiance r;
+      r.ir[0] = r.ir[1] = r.ir[2] = vec3(2.0f + 1.6f * s.position.x / kHalf);
+      irradiance.push_back(r);
+    }
+  ClusterTree tree;
+  tree.build(samples, 1);
+  const GroupDependencies dependencies;
+  HierarchyOptions exact_options;
+  exact_options.error = 0.0f;
+  HierarchicalEmitters far(tree, samples, HierarchyOptions{}, dependencies);
+  HierarchicalEmitters exact(tree, samples, exact_options, dependencies);
+  far.set_radiance(irradiance);
+  exact.set_radiance(irradiance);
+  // Receivers facing the square's centre from directions up to 50 degrees off its normal, and
+  // their error relative to the exact gather, at distances of 3, 6 and 12 times its half-diagonal
+  const float radius = tree.nodes()[0].radius;
+  double error[3] = {0, 0, 0};
+  for (int d = 0; d < 3; ++d) {
+    const float distance = 3.0f * radius * static_cast<float>(1 << d);
+    std::vector<Sample> receivers;
+    for (const float tilt : {0.0f, 0.5f, 0.9f})
+      for (const float turn : {0.0f, 1.3f, 2.6f, 4.0f, 5.2f}) {
+        const vec3 direction(std::sin(tilt) * std::cos(turn), std::sin(tilt) * std::sin(turn), std::cos(tilt));
+        Sample s;
+        s.position = distance * direction;
+        s.normal = -direction;
+        s.tangent = glm::normalize(glm::cross(vec3(0.3f, 0.7f, 0.2f), s.normal));
+        s.bitangent = glm::cross(s.normal, s.tangent);
+        receivers.push_back(s);
+      }
+    for (std::size_t first = 0; first < receivers.size(); first += far.packet_size()) {
+      const std::span<const Sample> packet =
+          std::span<const Sample>(receivers).subspan(first, std::min(far.packet_size(), receivers.size() - first));
+      SampleIrradiance approximate[kPacketSize], reference[kPacketSize];
+      far.gather_packet(packet, approximate);
+      exact.gather_packet(packet, reference);
+      // (Used whole: the root's cut is itself alone)
+      PacketCut cut;
+      far.find_cut(packet, cut);
+      CHECK(cut.clusters.size() == 1);
+      CHECK(cut.leaves.empty());
+      for (std::size_t l = 0; l < packet.size(); ++l)
+        for (int k = 0; k < 3; ++k) {
+          const double e = std::fabs(approximate[l].ir[k].x / reference[l].ir[k].x - 1.0);
+          error[d] = std::max(error[d], e);
+        }
+    }
+  }
+  MESSAGE("largest relative error at 3, 6, 12 half-diagonals: " << error[0] << ", " << error[1] << ", " << error[2]);
+  CHECK(error[0] < 0.01);
+  CHECK(error[0] > 6.0 * error[1]);
+  CHECK(error[1] > 6.0 * error[2]);
 }
 
 TEST_CASE("Hierarchy: a receiver at a cluster's centre uses its children, and gets brute force's gather") {

@@ -117,15 +117,22 @@ TEST_CASE("Two rooms: colour shift -- the red room's light leaks with another co
   // Room A's far wall and floor are red. The shared wall's room-A face is lit by white light and
   // red bounce light; its negative light (cast into room B) has that mixed colour, while what it
   // should cancel has a different one, so room B's leak is coloured differently from room A.
+  const RoomLight exact = room_light("two_rooms_colour.gltf", 2.0f, false, true);
   const RoomLight leaky = room_light("two_rooms_colour.gltf", 2.0f, false);
   const RoomLight fixed = room_light("two_rooms_colour.gltf", 2.0f, true);
   const auto red_to_green = [](const dvec3& c) { return c.x / c.y; };
-  MESSAGE("door closed, --no-groups: room A " << leaky.a.x << " " << leaky.a.y << " " << leaky.a.z << " (red / green "
-          << red_to_green(leaky.a) << "), room B " << leaky.b.x << " " << leaky.b.y << " " << leaky.b.z
-          << " (red / green " << red_to_green(leaky.b) << ")");
-  // Measured 1.95 against 1.83 (+6.6 %); before the row-sum bound of gi/solver.h, which scales
-  // down the bounce of the shared wall's receivers, it was 2.60 against 2.07.
-  CHECK(red_to_green(leaky.b) > 1.04 * red_to_green(leaky.a));
+  for (const auto& [name, light] : {std::pair{std::string("brute force"), exact}, std::pair{std::string("hierarchy"), leaky}})
+    MESSAGE("door closed, --no-groups, " << name << ": room A " << light.a.x << " " << light.a.y << " " << light.a.z
+            << " (red / green " << red_to_green(light.a) << "), room B " << light.b.x << " " << light.b.y << " "
+            << light.b.z << " (red / green " << red_to_green(light.b) << ")");
+  // The shift is the method's (brute force): measured 1.973 against 1.831 (+7.8 %); before the
+  // row-sum bound of gi/solver.h, which scales down the bounce of the shared wall's receivers,
+  // the hierarchy gave 2.60 against 2.07. The hierarchy keeps it, a little weaker: the leak
+  // through a thin wall is the near field's difference of its two faces' light, and the
+  // hierarchy's error there is a few per cent of it (at the default setting 1.898 against 1.825,
+  // +4.0 %, room B's light 7 % under brute force's; the plain far field at error 0.36 gave +6.6 %).
+  CHECK(red_to_green(exact.b) > 1.05 * red_to_green(exact.a));
+  CHECK(red_to_green(leaky.b) > 1.02 * red_to_green(leaky.a));
   CHECK(fixed.b_exactly_zero);
 }
 

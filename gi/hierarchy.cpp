@@ -110,7 +110,7 @@ std::vector<std::uint8_t> HierarchicalEmitters::take_stale_parts(Radiance set) {
   stale.parts.assign(tree_.parts().size(), 0);
   members_[static_cast<int>(set)].resize(geometry().size());
   node_radiance_[static_cast<int>(set)].resize(tree_.nodes().size());
-  node_moments_[static_cast<int>(set)].resize(tree_.nodes().size());
+  if (set != Radiance::row_sums) node_moments_[static_cast<int>(set)].resize(tree_.nodes().size());
   return parts;
 }
 
@@ -171,9 +171,6 @@ void HierarchicalEmitters::node_radiance(Radiance set, std::size_t i) {
   const std::vector<Member>& members = members_[static_cast<int>(set)];
   std::vector<NodeRadiance>& sums = node_radiance_[static_cast<int>(set)];
   NodeRadiance& r = sums[i];
-  std::vector<NodeMoments>& all_moments = node_moments_[static_cast<int>(set)];
-  NodeMoments& moments = all_moments[i];
-  moments = {vec3(0.0f), 0.0f, 0.0f};
   if (node.leaf()) {
     for (int c = 0; c < 3; ++c) r.neg_front[c] = r.back[c] = vec3(0.0f);
     for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
@@ -183,11 +180,6 @@ void HierarchicalEmitters::node_radiance(Radiance set, std::size_t i) {
         r.neg_front[c] += -m.front[c] * n;
         r.back[c] += m.back[c] * n;
       }
-      const vec3 d = vec3(m.px, m.py, m.pz) - node.centre;
-      const float w = (std::abs(m.front[0]) + std::abs(m.front[1])) + std::abs(m.front[2]);
-      moments.w += w;
-      moments.wd += w * d;
-      moments.wdd += w * dot(d, d);
     }
   } else {
     const NodeRadiance& r0 = sums[node.child[0]];
@@ -196,6 +188,27 @@ void HierarchicalEmitters::node_radiance(Radiance set, std::size_t i) {
       r.neg_front[c] = r0.neg_front[c] + r1.neg_front[c];
       r.back[c] = r0.back[c] + r1.back[c];
     }
+  }
+  // (The row sums keep the plain far field: gi/hierarchy.h)
+  if (set != Radiance::row_sums) node_moments(set, i);
+}
+
+void HierarchicalEmitters::node_moments(Radiance set, std::size_t i) {
+  const ClusterNode& node = tree_.nodes()[i];
+  std::vector<NodeMoments>& all_moments = node_moments_[static_cast<int>(set)];
+  NodeMoments& moments = all_moments[i];
+  moments = {vec3(0.0f), 0.0f, 0.0f};
+  if (node.leaf()) {
+    const std::vector<Member>& members = members_[static_cast<int>(set)];
+    for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+      const Member& m = members[k];
+      const vec3 d = vec3(m.px, m.py, m.pz) - node.centre;
+      const float w = (std::abs(m.front[0]) + std::abs(m.front[1])) + std::abs(m.front[2]);
+      moments.w += w;
+      moments.wd += w * d;
+      moments.wdd += w * dot(d, d);
+    }
+  } else {
     // The children's moments about their centres, moved to this node's: with o the offset of a
     // child's centre, sum w |d + o|^2 = Wdd + 2 o . Wd + W |o|^2 (no cancellation of large
     // terms, as sums of w |p|^2 would have)
@@ -209,6 +222,7 @@ void HierarchicalEmitters::node_radiance(Radiance set, std::size_t i) {
   }
   // (No radiance, no moments: the terms they scale are zero then. A curved cluster keeps the
   // plain far field: gi/hierarchy.h)
+  NodeRadiance& r = node_radiance_[static_cast<int>(set)][i];
   const bool weighted = moments.w > 0.0f && node.cone_sin <= kSecondOrderConeSin;
   r.mu = weighted ? plus_zero(moments.wd / moments.w) : vec3(0.0f);
   const float sigma = weighted ? std::max(0.0f, moments.wdd) / (2.0f * moments.w) : 0.0f;

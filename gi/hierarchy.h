@@ -248,8 +248,12 @@ class HierarchicalEmitters {
 
  private:
   static constexpr int kRadianceSets = 3;  // (Radiance)
-  // Node i's radiance sums in set `set` from its members' (a leaf) or its children's
+  // Node i's radiance sums in set `set` from its members' (a leaf) or its children's, and but for
+  // the row sums its moments (node_moments)
   void node_radiance(Radiance set, std::size_t i);
+  // Node i's NodeMoments in set `set` from its members' or its children's, and from them its
+  // NodeRadiance's mu and sigmas
+  void node_moments(Radiance set, std::size_t i);
   // The parts that set `set` must recompute (empty: all), its tables sized; then none are stale.
   // (Its members' radiance is set on a copy of their geometry: geometry())
   std::vector<std::uint8_t> take_stale_parts(Radiance set);
@@ -312,7 +316,8 @@ class HierarchicalEmitters {
   std::vector<float> sum_a2_;  // per node, the sum of its members' a^2
   // Per node: -F_c and K_c (see above), 3 channels each, and the second-order term's moments
   // (see above): mu, the members' radiance-weighted mean offset from the node's centre, and
-  // sigma, half their radiance-weighted mean squared distance from it
+  // sigma, half their radiance-weighted mean squared distance from it (not set in the row sums'
+  // set, which keeps the plain term)
   struct NodeRadiance {
     vec3 neg_front[3], back[3];
     vec3 mu;

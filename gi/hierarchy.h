@@ -52,7 +52,10 @@
 //     accurate (RMS 0.75 % against 0.78 % on the default scene, bench/hierarchy_bench) with 12 %
 //     fewer clusters and 6 % fewer members, and a moving light's error changes as smoothly from
 //     step to step (tests/gi/hierarchy_test.cpp, "no popping": 0.029 of the largest error, 0.027
-//     before, 0.18 with a hard switch);
+//     before, 0.18 with a hard switch; with the second-order term below, whose error is smaller,
+//     0.065 of it against 0.54 with a hard switch). With the second-order term, a ramp of 0.2 or
+//     0.15 costs 5-10 % fewer clusters and is less accurate (RMS 0.62 and 0.64 % at error 0.45,
+//     against 0.58 %): the same trade as before;
 //   - t_receiver: 0 for |n_i . v| <= radius, 1 for >= 2 radius: the cluster must lie clearly
 //     on one side of the receiver's tangent plane (the receiver's cosine is clamped per member);
 //   - t_emitter: for a cluster whose normals spread in a cone of half-angle theta, the receiver

@@ -644,7 +644,10 @@ TEST_CASE("Hierarchy: no popping - the approximation error changes smoothly as a
   MESSAGE("largest error " << max_error << ", largest change of the error in one step " << max_error_step);
   CHECK(solver.builds() == 1);
   CHECK(max_error > 0);
-  CHECK(max_error_step <= 0.1 * max_error);  // measured: 0.029 blended, 0.18 with a hard switch
+  // Measured: 0.065 blended (0.0015 of 0.023), 0.54 with a hard switch of t_distance at the
+  // ramp's middle (0.014 of 0.026); with the plain far field, before its second-order term made
+  // the error itself smaller, 0.029 and 0.18
+  CHECK(max_error_step <= 0.1 * max_error);
 }
 
 }  // namespace

@@ -121,10 +121,13 @@ TEST_CASE("Two rooms: colour shift -- the red room's light leaks with another co
   const RoomLight leaky = room_light("two_rooms_colour.gltf", 2.0f, false);
   const RoomLight fixed = room_light("two_rooms_colour.gltf", 2.0f, true);
   const auto red_to_green = [](const dvec3& c) { return c.x / c.y; };
-  for (const auto& [name, light] : {std::pair{std::string("brute force"), exact}, std::pair{std::string("hierarchy"), leaky}})
-    MESSAGE("door closed, --no-groups, " << name << ": room A " << light.a.x << " " << light.a.y << " " << light.a.z
-            << " (red / green " << red_to_green(light.a) << "), room B " << light.b.x << " " << light.b.y << " "
-            << light.b.z << " (red / green " << red_to_green(light.b) << ")");
+  const auto report = [&](const char* solver, const RoomLight& light) {
+    MESSAGE("door closed, --no-groups, " << std::string(solver) << ": room A " << light.a.x << " " << light.a.y << " "
+            << light.a.z << " (red / green " << red_to_green(light.a) << "), room B " << light.b.x << " "
+            << light.b.y << " " << light.b.z << " (red / green " << red_to_green(light.b) << ")");
+  };
+  report("brute force", exact);
+  report("hierarchy", leaky);
   // The shift is the method's (brute force): measured 1.973 against 1.831 (+7.8 %); before the
   // row-sum bound of gi/solver.h, which scales down the bounce of the shared wall's receivers,
   // the hierarchy gave 2.60 against 2.07. The hierarchy keeps it, a little weaker: the leak

@@ -319,6 +319,7 @@ struct PBGI_PACKET_TRAVERSAL {
     };
     thread_local Frontier frontier[2];
     thread_local PacketCut::Array<Weight> weighed;  // a level's weights: node k's cluster 2k, open 2k + 1
+    thread_local PacketCut::Array<std::uint32_t> opened_leaf_list;  // a level's leaves opened (their k)
     Frontier* level = &frontier[0];
     Frontier* next = &frontier[1];
     level->node.clear();
@@ -350,6 +351,9 @@ struct PBGI_PACKET_TRAVERSAL {
       std::uint16_t* __restrict cluster_weight_data = cut.cluster_weights.data();
       std::uint32_t* __restrict leaf_entries = cut.leaves.data();
       std::uint16_t* __restrict leaf_weight_data = cut.leaf_weights.data();
+      opened_leaf_list.resize(width);
+      std::uint32_t* __restrict opened_leaf = opened_leaf_list.data();
+      std::size_t opened_leaves = 0;
       const Visit* __restrict visit = tables.visit;
       const Shape* __restrict shape = tables.shape;
       // Node k's weights: the cluster's (w t) and its children's (w - w t)
@@ -380,7 +384,11 @@ struct PBGI_PACKET_TRAVERSAL {
         next_node[children] = index + 1, next_node[children + 1] = node.second_child;
         next_weight[children >> 1].v = w_open;
         children += (open && inner) ? 2 : 0;
-        append_entry(open && !inner, index, w_open, unit, leaf_entries, leaves, leaf_weight_data, leaf_weights);
+        // (A leaf opened: its entry is appended after the level's records, from this list, in
+        // the same order. Few visits open a leaf, and each visit appending a leaf entry that is
+        // then not taken cost a tenth of the records' instructions.)
+        opened_leaf[opened_leaves] = static_cast<std::uint32_t>(k);
+        opened_leaves += open && !inner;
         if (counters) {
           ++counters[2];
           counters[0] += used;
@@ -396,6 +404,11 @@ struct PBGI_PACKET_TRAVERSAL {
       weighed.resize(2 * width);
       for (std::size_t k = 0; k < width; ++k) weigh(k, weighed[2 * k].v, weighed[2 * k + 1].v);
       for (std::size_t k = 0; k < width; ++k) record(k, weighed[2 * k].v, weighed[2 * k + 1].v);
+      for (std::size_t j = 0; j < opened_leaves; ++j) {
+        const std::uint32_t k = opened_leaf[j];
+        append_entry(true, level_node[k], weighed[2 * k + 1].v, unit, leaf_entries, leaves, leaf_weight_data,
+                     leaf_weights);
+      }
       next->node.resize(children);
       next->weight.resize(children >> 1);
       std::swap(level, next);

@@ -385,8 +385,8 @@ struct PBGI_PACKET_TRAVERSAL {
         next_weight[children >> 1].v = w_open;
         children += (open && inner) ? 2 : 0;
         // (A leaf opened: its entry is appended after the level's records, from this list, in
-        // the same order. Few visits open a leaf, and each visit appending a leaf entry that is
-        // then not taken cost a tenth of the records' instructions.)
+        // the same order. About one visit in twenty opens a leaf; a leaf entry written at every
+        // visit and taken at those made the find and sum 6 % slower, bench/README.)
         opened_leaf[opened_leaves] = static_cast<std::uint32_t>(k);
         opened_leaves += open && !inner;
         if (counters) {

@@ -118,8 +118,8 @@ template <bool kEmittingOnly, int kChannels, bool kRows, bool kSecondOrder, clas
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
                           const float* part_weight, PartSums* part_sums, const std::uint8_t* keep, PacketSums& out,
                           const Tables* rows, PacketSums* row_out) {
-  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight,
-                                                                           part_sums, keep, out, rows, row_out);
+  PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(
+      tables, receivers, cut, part_weight, part_sums, keep, out, rows, row_out);
 }
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -134,8 +134,8 @@ template <bool kEmittingOnly, int kChannels, bool kRows, bool kSecondOrder, clas
                                                    const PacketCut& cut, const float* part_weight,
                                                    PartSums* part_sums, const std::uint8_t* keep, PacketSums& out,
                                                    const Tables* rows, PacketSums* row_out) {
-  PacketTraversal256<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight,
-                                                                              part_sums, keep, out, rows, row_out);
+  PacketTraversal256<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(
+      tables, receivers, cut, part_weight, part_sums, keep, out, rows, row_out);
 }
 template <class Tables>
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void find_cut_avx512(const Tables& tables, bool use_clusters,
@@ -149,8 +149,8 @@ template <bool kEmittingOnly, int kChannels, bool kRows, bool kSecondOrder, clas
                                                              const PacketCut& cut, const float* part_weight,
                                                              PartSums* part_sums, const std::uint8_t* keep,
                                                              PacketSums& out, const Tables* rows, PacketSums* row_out) {
-  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight,
-                                                                                part_sums, keep, out, rows, row_out);
+  PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(
+      tables, receivers, cut, part_weight, part_sums, keep, out, rows, row_out);
 }
 #endif
 
@@ -289,14 +289,14 @@ void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> re
     constexpr bool kSecondOrder = decltype(second_order)::value;
 #if defined(__x86_64__) || defined(__i386__)
     if (build_ == Build::avx512)
-      return evaluate_cut_avx512<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight.data(), part_sums,
-                                                                   keep, sums, row_tables, &rows);
+      return evaluate_cut_avx512<kEmittingOnly, kChannels, kRows, kSecondOrder>(
+          tables, receivers, cut, part_weight.data(), part_sums, keep, sums, row_tables, &rows);
     if (build_ == Build::avx2)
-      return evaluate_cut_avx2<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight.data(), part_sums,
-                                                                keep, sums, row_tables, &rows);
+      return evaluate_cut_avx2<kEmittingOnly, kChannels, kRows, kSecondOrder>(
+          tables, receivers, cut, part_weight.data(), part_sums, keep, sums, row_tables, &rows);
 #endif
-    evaluate_cut_generic<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight.data(), part_sums, keep,
-                                                          sums, row_tables, &rows);
+    evaluate_cut_generic<kEmittingOnly, kChannels, kRows, kSecondOrder>(tables, receivers, cut, part_weight.data(),
+                                                                        part_sums, keep, sums, row_tables, &rows);
   };
   // (The far field's second-order term for every set but the row sums', gi/hierarchy.h)
   auto evaluate = [&](auto with_rows, const Tables* row_tables) {

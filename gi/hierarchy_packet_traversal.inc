@@ -463,7 +463,8 @@ struct PBGI_PACKET_TRAVERSAL {
         const std::uint32_t entry = cut.clusters[k];
         const V w = next_weights(entry, weights);
         const std::uint32_t node = entry & ~PacketCut::kWeighted;
-        if (!skipped(node)) add_cluster_terms<kChannels, kWithRows, kSecondOrder>(tables, lanes, node, w, sums, rows, row_sums);
+        if (!skipped(node))
+          add_cluster_terms<kChannels, kWithRows, kSecondOrder>(tables, lanes, node, w, sums, rows, row_sums);
       }
       weights = cut.leaf_weights.data() + begin.leaf_weights;
       for (std::uint32_t k = begin.leaves; k < end.leaves; ++k) {

@@ -167,7 +167,8 @@ TEST_CASE("Hierarchy: a far cluster's term is exact to second order (its error f
   for (int i = 0; i < kSide; ++i)
     for (int j = 0; j < kSide; ++j) {
       Sample s;
-      s.position = vec3(-kHalf + spacing * (static_cast<float>(i) + 0.5f), -kHalf + spacing * (static_cast<float>(j) + 0.5f), 0.0f);
+      const auto at = [&](int k) { return -kHalf + spacing * (static_cast<float>(k) + 0.5f); };
+      s.position = vec3(at(i), at(j), 0.0f);
       s.area = 0.5f * spacing * spacing;
       s.reflectance = vec3(0.5f);
       samples.push_back(s);

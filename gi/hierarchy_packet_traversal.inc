@@ -138,6 +138,23 @@ struct PBGI_PACKET_TRAVERSAL {
     const M facing = ci > zero;
     const V fm = (V)(facing & (M)f);
     const auto& radiance = tables.radiance[index];
+    // What channel c of `rad` sends along v: in front of the cluster -F . v, behind it K . v.
+    // (Both sides' products, then the select: each operand a broadcast from memory, fewer
+    // instructions than selecting the vectors first, and per lane the same operations: the sums
+    // 7-10 % faster, the same bits)
+    auto sent = [&](const auto& rad, int c) {
+      const vec3& fr = rad.neg_front[c];
+      const vec3& bk = rad.back[c];
+      const V x_front = dot(splat(fr.x), splat(fr.y), splat(fr.z), vx, vy, vz);
+      const V x_back = dot(splat(bk.x), splat(bk.y), splat(bk.z), vx, vy, vz);
+      return select(in_front, x_front, x_back);
+    };
+    // G_c += x e
+    auto accumulate = [](Sums& to, int c, V x, V ex, V ey, V ez) {
+      to.gx[c] = fmadd(x, ex, to.gx[c]);
+      to.gy[c] = fmadd(x, ey, to.gy[c]);
+      to.gz[c] = fmadd(x, ez, to.gz[c]);
+    };
     if constexpr (kSecondOrder) {
       static_assert(kChannels == 3);
       // The second-order term (gi/hierarchy.h): each channel's x = S . v times the vector
@@ -156,35 +173,11 @@ struct PBGI_PACKET_TRAVERSAL {
       const V ex = fm * fmadd(c1, vx, fmadd(c2, splat(shape.nx), mux));
       const V ey = fm * fmadd(c1, vy, fmadd(c2, splat(shape.ny), muy));
       const V ez = fm * fmadd(c1, vz, fmadd(c2, splat(shape.nz), muz));
-      for (int c = 0; c < 3; ++c) {
-        // In front of the cluster it sends -F . v, behind it K . v (both sides' products, then
-        // the select, as below)
-        const vec3& fr = radiance.neg_front[c];
-        const vec3& bk = radiance.back[c];
-        const V x_front = dot(splat(fr.x), splat(fr.y), splat(fr.z), vx, vy, vz);
-        const V x_back = dot(splat(bk.x), splat(bk.y), splat(bk.z), vx, vy, vz);
-        const V x = select(in_front, x_front, x_back);
-        sums.gx[c] = fmadd(x, ex, sums.gx[c]);
-        sums.gy[c] = fmadd(x, ey, sums.gy[c]);
-        sums.gz[c] = fmadd(x, ez, sums.gz[c]);
-      }
+      for (int c = 0; c < 3; ++c) accumulate(sums, c, sent(radiance, c), ex, ey, ez);
     }
     // The plain far field (the row sums')
     auto add = [&](const auto& rad, int channels, Sums& to) {
-      for (int c = 0; c < channels; ++c) {
-        // In front of the cluster it sends -F . v, behind it K . v
-        const vec3& fr = rad.neg_front[c];
-        const vec3& bk = rad.back[c];
-        // (Both sides' products, then the select: each operand a broadcast from memory, fewer
-        // instructions than selecting the vectors first, and per lane the same operations: the
-        // sums 7-10 % faster, the same bits)
-        const V x_front = dot(splat(fr.x), splat(fr.y), splat(fr.z), vx, vy, vz);
-        const V x_back = dot(splat(bk.x), splat(bk.y), splat(bk.z), vx, vy, vz);
-        const V x = select(in_front, x_front, x_back) * fm;
-        to.gx[c] = fmadd(x, vx, to.gx[c]);
-        to.gy[c] = fmadd(x, vy, to.gy[c]);
-        to.gz[c] = fmadd(x, vz, to.gz[c]);
-      }
+      for (int c = 0; c < channels; ++c) accumulate(to, c, sent(rad, c) * fm, vx, vy, vz);
     };
     if constexpr (!kSecondOrder) add(radiance, kChannels, sums);
     if constexpr (kRows) add(rows->radiance[index], 2, *row_sums);

@@ -30,6 +30,12 @@ inline RowSumRadiance row_sum_radiance(const Sample& s) {
   return {vec3(1.0f, rho, 0.0f), vec3(-s.shadow, s.shadow, 0.0f)};
 }
 
+// A receiver's row sums, its gather of row_sum_radiance() along its normal: channel 0's, N_i,
+// and channel 1's, A_i (the hierarchy sums them as numbers, gi/hierarchy.h)
+struct RowSums {
+  float net = 0.0f, absolute = 0.0f;
+};
+
 class GatherScaling {
  public:
   // bound_row_sums: SolveOptions::bound_row_sums (false: the net form-factor scaling only).
@@ -39,13 +45,17 @@ class GatherScaling {
         bounce_(receivers, 1.0f),
         direct_offset_(bound_row_sums ? receivers : 0) {}
 
-  // Receiver i's row sums from its gather of row_sum_radiance(); one writer per i.
-  void measure(std::size_t i, const SampleIrradiance& row_sums) {
-    const vec3 sums = received_along_normal(row_sums);
+  // Receiver i's row sums; one writer per i.
+  void measure(std::size_t i, RowSums sums) {
     // NaN-safe: only a sum known to exceed its bound rescales
-    if (sums.x > 1.0f) scale_[i] = 1.0f / sums.x;
-    const bool bounded = bound_row_sums_ && scale_[i] * sums.y > kRowSumBound;
-    bounce_[i] = bounded ? kRowSumBound / sums.y : scale_[i];
+    if (sums.net > 1.0f) scale_[i] = 1.0f / sums.net;
+    const bool bounded = bound_row_sums_ && scale_[i] * sums.absolute > kRowSumBound;
+    bounce_[i] = bounded ? kRowSumBound / sums.absolute : scale_[i];
+  }
+  // Receiver i's row sums from its whole gather of row_sum_radiance() (the brute-force solver's)
+  void measure(std::size_t i, const SampleIrradiance& row_sum_gather) {
+    const vec3 sums = received_along_normal(row_sum_gather);
+    measure(i, RowSums{sums.x, sums.y});
   }
 
   // After measure(i): whether the bound scales receiver i's bounce. Each such receiver needs

@@ -44,7 +44,7 @@ std::vector<PacketRange> part_packets(const ClusterTree& tree, std::size_t size)
 
 // Which sums a packet's gather takes (HierarchicalEmitters): gather_cut's, gather_cut_row_sums'
 // (the row-sum pass, gi/gather_scaling.h), gather_cut_emitting's (the direct light), or
-// gather_cut_with_row_sums' (the row sums, and gather_cut's into `radiance_sums`)
+// gather_cut_with_row_sums' (the row sums, and gather_cut's)
 enum class PacketSumsOf { radiance, row_sums, emitters, row_sums_and_radiance };
 
 // How a packet's gather gets its cut: summed as it is (`kept`); found, summed and kept in
@@ -83,13 +83,13 @@ void keep_cut(const PacketCut& from, PacketCut& to) {
   keep(from.part_ends, to.part_ends);
 }
 
-// Gathers (unscaled) for one packet: sums[l] for receiver samples[index(packet.first + l)],
-// whose index lands in receiver_index[l].
+// Gathers (unscaled) for one packet: sums[l] (the row sums: row_sums[l]) for receiver
+// samples[index(packet.first + l)], whose index lands in receiver_index[l].
 template <class Index>
 void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
-                      const HierarchicalEmitters& emitters, SampleIrradiance (&sums)[kPacketSize],
+                      const HierarchicalEmitters& emitters, SampleIrradiance* sums,
                       std::size_t (&receiver_index)[kPacketSize], PacketCutUse use = {},
-                      PacketSumsOf of = PacketSumsOf::radiance, SampleIrradiance* radiance_sums = nullptr) {
+                      PacketSumsOf of = PacketSumsOf::radiance, RowSums* row_sums = nullptr) {
   PBGI_ASSERT(!(use.kept && use.update));
   Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {
@@ -111,11 +111,11 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
   switch (of) {
     case PacketSumsOf::radiance: emitters.gather_cut(lanes, *cut, sums); break;
     case PacketSumsOf::row_sums:
-      emitters.gather_cut_row_sums(lanes, *cut, sums, use.part_sums, use.keep_part_sums);
+      emitters.gather_cut_row_sums(lanes, *cut, row_sums, use.part_sums, use.keep_part_sums);
       break;
     case PacketSumsOf::emitters: emitters.gather_cut_emitting(lanes, *cut, sums); break;
     case PacketSumsOf::row_sums_and_radiance:
-      emitters.gather_cut_with_row_sums(lanes, *cut, sums, radiance_sums, use.part_sums, use.keep_part_sums);
+      emitters.gather_cut_with_row_sums(lanes, *cut, row_sums, sums, use.part_sums, use.keep_part_sums);
       break;
   }
   if (use.update && !in_place) keep_cut(scratch, *use.update);
@@ -146,9 +146,9 @@ GatherScaling measure_gather_scaling(std::span<const Sample> receivers, const st
   GatherScaling scaling(receivers.size(), bound_row_sums);
   emitters.set_unit_radiance(&pool);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
-    SampleIrradiance sums[kPacketSize];
+    RowSums sums[kPacketSize];
     std::size_t packet_index[kPacketSize];
-    gather_packet_at(packets[p], receivers, index, emitters, sums, packet_index, {}, PacketSumsOf::row_sums);
+    gather_packet_at(packets[p], receivers, index, emitters, nullptr, packet_index, {}, PacketSumsOf::row_sums, sums);
     for (std::size_t l = 0; l < packets[p].count; ++l) scaling.measure(packet_index[l], sums[l]);
   });
   // Direct light: the gather of B+ = E, B- = 0, which R = 0 gives. A lane's result does not
@@ -386,16 +386,17 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   // into `gathered`), its cut brought up to date on the way
   auto measure_and_gather = [&](std::size_t p, SampleIrradiance (&gathered)[kPacketSize],
                                 std::size_t (&packet_index)[kPacketSize]) {
-    SampleIrradiance sums[kPacketSize];
-    gather_packet_at(packets[p], samples, tree_index, emitters, sums, packet_index, refresh_use(p),
-                     PacketSumsOf::row_sums_and_radiance, gathered);
+    RowSums row_sums[kPacketSize];
+    gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index, refresh_use(p),
+                     PacketSumsOf::row_sums_and_radiance, row_sums);
     bool any_bounded = false;
     for (std::size_t l = 0; l < packets[p].count; ++l) {
-      scaling.measure(packet_index[l], sums[l]);
+      scaling.measure(packet_index[l], row_sums[l]);
       any_bounded = any_bounded || scaling.bounded(packet_index[l]);
     }
     if (!any_bounded) return;
     // The direct light (B+ = E, B- = 0) of the cut's emitting entries: the same bits as all of them
+    SampleIrradiance sums[kPacketSize];
     gather_packet_at(packets[p], samples, tree_index, emitters, sums, packet_index, PacketCutUse::keep(&(*cuts)[p]),
                      PacketSumsOf::emitters);
     for (std::size_t l = 0; l < packets[p].count; ++l)

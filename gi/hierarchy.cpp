@@ -162,7 +162,20 @@ void HierarchicalEmitters::set_direct_radiance(ThreadPool* pool) {
       m.back[c] = plus_zero(m.a * (-s.shadow * 0.0f));
     }
   };
-  tree_.for_each_bottom_up(changed_parts, pool, member, [&](std::size_t i) { node_radiance(Radiance::direct, i); });
+  // A node none of whose members emits sends nothing: every sum and moment +0, the bits that
+  // node_radiance would add up to from its members' +0 (its members are kept, so that a gather
+  // over all entries reads finite geometry), in a store instead of a pass over them (a fifth of
+  // a moving frame's work outside the gathers went there)
+  std::vector<NodeRadiance>& sums = node_radiance_[static_cast<int>(Radiance::direct)];
+  std::vector<NodeMoments>& moments = node_moments_[static_cast<int>(Radiance::direct)];
+  tree_.for_each_bottom_up(changed_parts, pool, member, [&](std::size_t i) {
+    if (visit_[i].emits) {
+      node_radiance(Radiance::direct, i);
+    } else {
+      sums[i] = {{vec3(0.0f), vec3(0.0f), vec3(0.0f)}, {vec3(0.0f), vec3(0.0f), vec3(0.0f)}, vec3(0.0f), 0.0f, 0.0f};
+      moments[i] = {vec3(0.0f), 0.0f, 0.0f};
+    }
+  });
 }
 
 // -F_c and K_c bottom-up: leaves sum their members in order, inner nodes add their two children.

@@ -100,6 +100,7 @@ class ThreadPool;
 namespace pbgi::gi {
 
 struct SampleIrradiance;
+struct RowSums;
 
 // t_distance's ramp in r2, as a fraction of r_full^2 (above)
 inline constexpr float kDistanceRamp = 0.3f;
@@ -158,11 +159,18 @@ struct PacketCut {
   }
 };
 
-// A part's share of a packet's row sums (HierarchicalEmitters::gather_cut_row_sums): the vector
-// sums G of the part's entries, before the dot products with the receivers' frames. Kept per
-// packet and part by the solver, so that a part that did not change is not summed again.
+// A packet's row sums (gi/gather_scaling.h) per lane: S0 of the row-sum radiance's channels 0
+// (the net form-factor sum) and 1 (the absolute row sum), along the normal only, which is all
+// the scaling reads
+struct PacketRowSums {
+  float s0[2][kPacketSize];
+};
+
+// A part's share of a packet's row sums (HierarchicalEmitters::gather_cut_row_sums), before
+// the part's dependency weights. Kept per packet and part by the solver, so that a part that
+// did not change is not summed again.
 struct PartSums {
-  float v[2][3][kPacketSize];  // [channel][axis][lane]
+  float v[2][kPacketSize];  // [channel][lane]
 };
 
 // Emitter side of the hierarchical gather for one solve: the tree (built or refit on these
@@ -226,16 +234,17 @@ class HierarchicalEmitters {
   // adds exact zeros.
   void gather_cut_emitting(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
                            Radiance radiance = Radiance::direct) const;
-  // gather_cut of the row-sum radiance in the first two channels only, the third 0: the row sums
-  // (gi/gather_scaling.h), with the same bits there as all three. With `parts` (one per part of the
-  // tree), a part p with keep[p] = 1 adds its stored sums instead of its entries' (the same bits
-  // if neither its entries nor its samples changed since they were stored), and every other
-  // part stores its sums there.
-  void gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
+  // The row sums (gi/gather_scaling.h): the gather of the row-sum radiance's channels 0 and 1
+  // along each receiver's normal, summed as numbers (sum x (n_i . v), not the vector G: the same
+  // value as received_along_normal of gather_cut's, to rounding). With `parts` (one per part of
+  // the tree), a part p with keep[p] = 1 adds its stored sums instead of its entries' (the same
+  // bits if neither its entries nor its samples changed since they were stored), and every
+  // other part stores its sums there.
+  void gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut, RowSums* out,
                            std::span<PartSums> parts = {}, std::span<const std::uint8_t> keep = {}) const;
   // gather_cut_row_sums (into row_sums, with its `parts` and `keep`) and gather_cut (into out) in
   // one pass over the cut, each entry's geometry computed once: the bits of the two.
-  void gather_cut_with_row_sums(std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* row_sums,
+  void gather_cut_with_row_sums(std::span<const Sample> receivers, const PacketCut& cut, RowSums* row_sums,
                                 SampleIrradiance* out, std::span<PartSums> parts = {},
                                 std::span<const std::uint8_t> keep = {}) const;
 
@@ -268,11 +277,12 @@ class HierarchicalEmitters {
   static void to_basis(const PacketSums& sums, std::size_t lanes, SampleIrradiance* out);
   // Appends part p's cut for these receivers to `cut`
   void find_part_cut(std::span<const Sample> receivers, std::size_t p, PacketCut& cut, std::size_t* counters) const;
-  // (With row_sums, also the row sums in the same pass: gather_cut_with_row_sums)
+  // (With row_sums, also the row sums in the same pass: gather_cut_with_row_sums; kChannels 0,
+  // the row sums alone, `set` theirs and `out` unused)
   template <bool kEmittingOnly, int kChannels>
   void evaluate_cut(Radiance set, std::span<const Sample> receivers, const PacketCut& cut, SampleIrradiance* out,
                     PartSums* part_sums = nullptr, const std::uint8_t* keep = nullptr,
-                    SampleIrradiance* row_sums = nullptr) const;
+                    RowSums* row_sums = nullptr) const;
 
   const ClusterTree& tree_;
   HierarchyOptions options_;

@@ -16,6 +16,7 @@
 
 #include "core/error.h"
 #include "core/vector_targets.h"
+#include "gi/gather_scaling.h"
 #include "gi/hierarchy.h"
 #include "gi/irradiance_basis.h"
 #include "gi/solver.h"
@@ -117,7 +118,7 @@ void find_cut_generic(const Tables& tables, bool use_clusters, std::uint32_t roo
 template <bool kEmittingOnly, int kChannels, bool kRows, bool kSecondOrder, class Tables>
 void evaluate_cut_generic(const Tables& tables, std::span<const Sample> receivers, const PacketCut& cut,
                           const float* part_weight, PartSums* part_sums, const std::uint8_t* keep, PacketSums& out,
-                          const Tables* rows, PacketSums* row_out) {
+                          const Tables* rows, PacketRowSums* row_out) {
   PacketTraversal<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(
       tables, receivers, cut, part_weight, part_sums, keep, out, rows, row_out);
 }
@@ -133,7 +134,7 @@ template <bool kEmittingOnly, int kChannels, bool kRows, bool kSecondOrder, clas
 [[gnu::target("avx2,fma")]] void evaluate_cut_avx2(const Tables& tables, std::span<const Sample> receivers,
                                                    const PacketCut& cut, const float* part_weight,
                                                    PartSums* part_sums, const std::uint8_t* keep, PacketSums& out,
-                                                   const Tables* rows, PacketSums* row_out) {
+                                                   const Tables* rows, PacketRowSums* row_out) {
   PacketTraversal256<8>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(
       tables, receivers, cut, part_weight, part_sums, keep, out, rows, row_out);
 }
@@ -148,7 +149,7 @@ template <bool kEmittingOnly, int kChannels, bool kRows, bool kSecondOrder, clas
 [[gnu::target("avx512f,avx512vl,avx512dq,avx512bw")]] void evaluate_cut_avx512(const Tables& tables, std::span<const Sample> receivers,
                                                              const PacketCut& cut, const float* part_weight,
                                                              PartSums* part_sums, const std::uint8_t* keep,
-                                                             PacketSums& out, const Tables* rows, PacketSums* row_out) {
+                                                             PacketSums& out, const Tables* rows, PacketRowSums* row_out) {
   PacketTraversal512<16>::evaluate_cut_packet<kEmittingOnly, kChannels, kRows, kSecondOrder>(
       tables, receivers, cut, part_weight, part_sums, keep, out, rows, row_out);
 }
@@ -264,9 +265,10 @@ void HierarchicalEmitters::refind_cut(std::span<const Sample> receivers, std::sp
 template <bool kEmittingOnly, int kChannels>
 void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> receivers, const PacketCut& cut,
                                         SampleIrradiance* out, PartSums* part_sums, const std::uint8_t* keep,
-                                        SampleIrradiance* row_sums) const {
+                                        RowSums* row_sums) const {
   PBGI_ASSERT(receivers.size() <= packet_size() && cut.lanes == packet_size());
-  PBGI_ASSERT(!part_sums || kChannels <= 2 || row_sums);  // (PartSums holds two channels: the row sums')
+  PBGI_ASSERT(!part_sums || row_sums);  // (PartSums holds the row sums')
+  PBGI_ASSERT(kChannels > 0 || (row_sums && set == Radiance::row_sums));
   PBGI_ASSERT(cut.part_ends.size() == tree_.parts().size());
   // Each part's lane weights: the receivers' dependencies on its group (0 in empty lanes)
   thread_local std::vector<float> part_weight;
@@ -282,7 +284,8 @@ void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> re
     return Tables{visit_.data(), shape_.data(), members.data(), node_radiance.data()};
   };
   const Tables tables = tables_of(set);
-  PacketSums sums, rows;
+  PacketSums sums;
+  PacketRowSums rows;
   // The build's traversal, with or without the row sums' tables
   auto evaluate_with = [&](auto with_rows, auto second_order, const Tables* row_tables) {
     constexpr bool kRows = decltype(with_rows)::value;
@@ -308,11 +311,11 @@ void HierarchicalEmitters::evaluate_cut(Radiance set, std::span<const Sample> re
   if (row_sums) {
     const Tables row_tables = tables_of(Radiance::row_sums);
     evaluate(std::true_type{}, &row_tables);
-    to_basis(rows, receivers.size(), row_sums);
-  } else {
+    for (std::size_t l = 0; l < receivers.size(); ++l) row_sums[l] = {rows.s0[0][l], rows.s0[1][l]};
+  } else if constexpr (kChannels > 0) {
     evaluate(std::false_type{}, nullptr);
   }
-  to_basis(sums, receivers.size(), out);
+  if constexpr (kChannels > 0) to_basis(sums, receivers.size(), out);
 }
 
 void HierarchicalEmitters::gather_cut(std::span<const Sample> receivers, const PacketCut& cut,
@@ -325,16 +328,16 @@ void HierarchicalEmitters::gather_cut_emitting(std::span<const Sample> receivers
   evaluate_cut<true, 3>(radiance, receivers, cut, out);
 }
 
-void HierarchicalEmitters::gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut,
-                                               SampleIrradiance* out, std::span<PartSums> parts,
-                                               std::span<const std::uint8_t> keep) const {
+void HierarchicalEmitters::gather_cut_row_sums(std::span<const Sample> receivers, const PacketCut& cut, RowSums* out,
+                                               std::span<PartSums> parts, std::span<const std::uint8_t> keep) const {
   PBGI_ASSERT(parts.empty() || parts.size() == cut.part_ends.size());
   PBGI_ASSERT(keep.empty() || keep.size() == parts.size());
-  evaluate_cut<false, 2>(Radiance::row_sums, receivers, cut, out, parts.empty() ? nullptr : parts.data(), keep.empty() ? nullptr : keep.data());
+  evaluate_cut<false, 0>(Radiance::row_sums, receivers, cut, nullptr, parts.empty() ? nullptr : parts.data(),
+                         keep.empty() ? nullptr : keep.data(), out);
 }
 
 void HierarchicalEmitters::gather_cut_with_row_sums(std::span<const Sample> receivers, const PacketCut& cut,
-                                                    SampleIrradiance* row_sums, SampleIrradiance* out,
+                                                    RowSums* row_sums, SampleIrradiance* out,
                                                     std::span<PartSums> parts,
                                                     std::span<const std::uint8_t> keep) const {
   PBGI_ASSERT(parts.empty() || parts.size() == cut.part_ends.size());

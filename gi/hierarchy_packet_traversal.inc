@@ -115,14 +115,21 @@ struct PBGI_PACKET_TRAVERSAL {
   struct Sums {
     V gx[3] = {}, gy[3] = {}, gz[3] = {}, hx[3] = {}, hy[3] = {}, hz[3] = {};
   };
+  // A packet's running row sums (gi/gather_scaling.h), which the scaling reads along the normal
+  // only: S0 of channels 0 and 1, so each lane sums x (n_i . v) itself, one product where the
+  // vector G took three (g: the clusters' terms, h: the open leaves' members')
+  struct RowSums {
+    V g[2] = {}, h[2] = {};
+  };
   // A cluster's far field with lane weights w, in the first kChannels colour channels of
-  // `tables`' radiance (to second order with kSecondOrder), and with `rows` (the row-sum
-  // radiance's tables) in the first two of theirs too, into `row_sums`, always the plain term:
-  // the geometry once, each set's terms the bits they have alone
+  // `tables`' radiance (to second order with kSecondOrder; none: the row sums alone), and with
+  // `rows` (the row-sum radiance's tables) the row sums of the first two of theirs too, into
+  // `row_sums`, always the plain term: the geometry once, each set's terms the bits they have
+  // alone
   template <int kChannels, bool kRows = false, bool kSecondOrder = false, class Tables>
   [[gnu::always_inline]] static void add_cluster_terms(const Tables& tables, const Lanes& lanes, std::uint32_t index,
                                                        V w, Sums& sums, const Tables* rows = nullptr,
-                                                       Sums* row_sums = nullptr) {
+                                                       RowSums* row_sums = nullptr) {
     const V zero = {};
     const auto& node = tables.visit[index];
     const auto& shape = tables.shape[index];
@@ -175,19 +182,21 @@ struct PBGI_PACKET_TRAVERSAL {
       const V ez = fm * fmadd(c1, vz, fmadd(c2, splat(shape.nz), muz));
       for (int c = 0; c < 3; ++c) accumulate(sums, c, sent(radiance, c), ex, ey, ez);
     }
-    // The plain far field (the row sums')
-    auto add = [&](const auto& rad, int channels, Sums& to) {
-      for (int c = 0; c < channels; ++c) accumulate(to, c, sent(rad, c) * fm, vx, vy, vz);
-    };
-    if constexpr (!kSecondOrder) add(radiance, kChannels, sums);
-    if constexpr (kRows) add(rows->radiance[index], 2, *row_sums);
+    // The plain far field
+    if constexpr (!kSecondOrder)
+      for (int c = 0; c < kChannels; ++c) accumulate(sums, c, sent(radiance, c) * fm, vx, vy, vz);
+    // The row sums' along the normal: x (n_i . v) = S . v fm ci
+    if constexpr (kRows) {
+      const V along_normal = fm * ci;
+      for (int c = 0; c < 2; ++c) row_sums->g[c] = fmadd(sent(rows->radiance[index], c), along_normal, row_sums->g[c]);
+    }
   }
   // An open leaf: its members exactly, as the brute-force kernel does, times the open weight
   // (`rows` as above)
   template <int kChannels, bool kRows = false, class Tables>
   [[gnu::always_inline]] static void add_leaf_terms(const Tables& tables, const Lanes& lanes, std::uint32_t index,
                                                     V w_open, Sums& sums, const Tables* rows = nullptr,
-                                                    Sums* row_sums = nullptr) {
+                                                    RowSums* row_sums = nullptr) {
     const V zero = {};
     const auto& node = tables.visit[index];
     for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
@@ -200,16 +209,21 @@ struct PBGI_PACKET_TRAVERSAL {
       const V cos_j = (V)((M)mcj & 0x7fffffff);
       const V f_all = cos_j / (mr2 * (mr2 + splat(m.a)));
       const V f = (V)((mci > zero) & (M)(f_all * w_open));
-      auto add = [&](const auto& member, int channels, Sums& to) {
-        for (int c = 0; c < channels; ++c) {
-          const V x = select(faces_receiver, splat(member.front[c]) * f, splat(member.back[c]) * f);  // (as above)
-          to.hx[c] = fmadd(x, mx, to.hx[c]);
-          to.hy[c] = fmadd(x, my, to.hy[c]);
-          to.hz[c] = fmadd(x, mz, to.hz[c]);
-        }
-      };
-      add(m, kChannels, sums);
-      if constexpr (kRows) add(rows->members[k], 2, *row_sums);
+      for (int c = 0; c < kChannels; ++c) {
+        const V x = select(faces_receiver, splat(m.front[c]) * f, splat(m.back[c]) * f);  // (as above)
+        sums.hx[c] = fmadd(x, mx, sums.hx[c]);
+        sums.hy[c] = fmadd(x, my, sums.hy[c]);
+        sums.hz[c] = fmadd(x, mz, sums.hz[c]);
+      }
+      // The row sums' along the normal (as in add_cluster_terms): what the member sends times
+      // f (n_i . v), f being 0 where n_i . v is not positive
+      if constexpr (kRows) {
+        const auto& row = rows->members[k];
+        const V along_normal = f * mci;
+        for (int c = 0; c < 2; ++c)
+          row_sums->h[c] =
+              fmadd(select(faces_receiver, splat(row.front[c]), splat(row.back[c])), along_normal, row_sums->h[c]);
+      }
     }
   }
   // The packet's S0, St, Sb from its vector sums G: the dot products with the frames (0 in the
@@ -417,12 +431,13 @@ struct PBGI_PACKET_TRAVERSAL {
   // part_weight[p * kPacketSize + l] (the receivers' dependencies on its group), the parts
   // added in part order; in the first kChannels colour channels; with kEmittingOnly, of the
   // entries whose members include an emitter only (the others add exact zeros to the direct
-  // light). With `part_sums` (PartSums, one per part), a part p with keep[p] = 1 takes its
-  // stored sums instead of summing its entries again, and every other part stores what it
-  // summed (before the weights).
-  // With kRows, also the row sums of `rows` (the row-sum radiance's tables, two channels) into
-  // `row_out`, in the same pass (each entry's geometry once, the bits of two passes); the part
-  // sums are then the row sums', and `tables`' sums are summed for every part.
+  // light).
+  // With kRows, also the row sums of `rows` (the row-sum radiance's tables, two channels, along
+  // the normal) into `row_out`, in the same pass (each entry's geometry once; with kChannels 0
+  // the row sums alone, with the same bits). With `part_sums` (PartSums, one per part), a part p
+  // with keep[p] = 1 then takes its stored row sums instead of summing its entries' again, and
+  // every other part stores what it summed (before the weights); `tables`' sums are summed for
+  // every part.
   // With kSecondOrder (three channels), `tables`' clusters take the far field's second-order term
   // (gi/hierarchy.h); the row sums' never do.
   template <bool kEmittingOnly, int kChannels, bool kRows = false, bool kSecondOrder = false, class Visit,
@@ -432,7 +447,8 @@ struct PBGI_PACKET_TRAVERSAL {
                                                          const float* part_weight, PartSums* part_sums,
                                                          const std::uint8_t* keep, PacketSums& out,
                                                          const TraversalTables<Visit, Shape, Member, Radiance>* rows = nullptr,
-                                                         PacketSums* row_out = nullptr) {
+                                                         PacketRowSums* row_out = nullptr) {
+    static_assert(kRows || kChannels > 0);
     const Lanes lanes = load_lanes(receivers);
     V unit = {};
     for (std::size_t l = 0; l < receivers.size(); ++l) unit[l] = 1.0f;
@@ -449,7 +465,7 @@ struct PBGI_PACKET_TRAVERSAL {
     auto skipped = [&](std::uint32_t node) { return kEmittingOnly && !tables.visit[node].emits; };
     // One part's entries into `sums` (and with kWithRows, the row sums into `row_sums`)
     auto sum_part = [&](auto with_rows, const PacketCut::Ends& begin, const PacketCut::Ends& end, Sums& sums,
-                        Sums* row_sums) {
+                        RowSums* row_sums) {
       constexpr bool kWithRows = decltype(with_rows)::value;
       const std::uint16_t* weights = cut.cluster_weights.data() + begin.cluster_weights;
       for (std::uint32_t k = begin.clusters; k < end.clusters; ++k) {
@@ -467,61 +483,60 @@ struct PBGI_PACKET_TRAVERSAL {
         if (!skipped(node)) add_leaf_terms<kChannels, kWithRows>(tables, lanes, node, w, sums, rows, row_sums);
       }
     };
-    // A part's vector sums G from its Sums, stored as its PartSums, or taken from them
-    auto part_vectors = [&](const Sums& sums, int channels, V (&px)[3], V (&py)[3], V (&pz)[3], PartSums* store) {
-      for (int c = 0; c < channels; ++c) {
-        px[c] = sums.gx[c] + sums.hx[c], py[c] = sums.gy[c] + sums.hy[c], pz[c] = sums.gz[c] + sums.hz[c];
-        if (store && c < 2)  // (PartSums holds the row sums' two channels)
-          for (int l = 0; l < N; ++l)
-            store->v[c][0][l] = px[c][l], store->v[c][1][l] = py[c][l], store->v[c][2][l] = pz[c][l];
-      }
-    };
-    auto stored_vectors = [&](const PartSums& stored, int channels, V (&px)[3], V (&py)[3], V (&pz)[3]) {
-      for (int c = 0; c < channels && c < 2; ++c)
-        for (int l = 0; l < N; ++l)
-          px[c][l] = stored.v[c][0][l], py[c][l] = stored.v[c][1][l], pz[c][l] = stored.v[c][2][l];
-    };
-    // The parts' vector sums times their weights, added in part order
-    auto add_part = [&](std::size_t p, int channels, const V (&px)[3], const V (&py)[3], const V (&pz)[3], V (&gx)[3],
-                        V (&gy)[3], V (&gz)[3]) {
+    // The parts' sums times their weights, added in part order
+    auto part_weights = [&](std::size_t p) {
       V weight;
       for (int l = 0; l < N; ++l) weight[l] = part_weight[p * kPacketSize + l];
-      for (int c = 0; c < channels; ++c) {
+      return weight;
+    };
+    auto add_part = [&](std::size_t p, const V (&px)[3], const V (&py)[3], const V (&pz)[3], V (&gx)[3], V (&gy)[3],
+                        V (&gz)[3]) {
+      const V weight = part_weights(p);
+      for (int c = 0; c < kChannels; ++c) {
         gx[c] = p == 0 ? px[c] * weight : gx[c] + px[c] * weight;
         gy[c] = p == 0 ? py[c] * weight : gy[c] + py[c] * weight;
         gz[c] = p == 0 ? pz[c] * weight : gz[c] + pz[c] * weight;
       }
     };
-    V gx[3] = {}, gy[3] = {}, gz[3] = {}, rx[3] = {}, ry[3] = {}, rz[3] = {};
+    V gx[3] = {}, gy[3] = {}, gz[3] = {}, rows_sum[2] = {};
     PacketCut::Ends begin{0, 0, 0, 0};
     for (std::size_t p = 0; p < cut.part_ends.size(); ++p) {
       const PacketCut::Ends& end = cut.part_ends[p];
-      const bool kept = part_sums && keep && keep[p];
-      PartSums* store = part_sums ? &part_sums[p] : nullptr;
-      V px[3] = {}, py[3] = {}, pz[3] = {};
+      Sums sums;
       if constexpr (kRows) {
-        V qx[3] = {}, qy[3] = {}, qz[3] = {};
-        Sums sums, row_sums;
+        // The part's row sums, summed (and stored, before the weights) or taken from its PartSums
+        const bool kept = part_sums && keep && keep[p];
+        PartSums* store = part_sums ? &part_sums[p] : nullptr;
+        V part_rows[2];
         if (kept) {
-          sum_part(std::false_type{}, begin, end, sums, nullptr);
-          stored_vectors(*store, 2, qx, qy, qz);
+          if constexpr (kChannels > 0) sum_part(std::false_type{}, begin, end, sums, nullptr);
+          for (int c = 0; c < 2; ++c)
+            for (int l = 0; l < N; ++l) part_rows[c][l] = store->v[c][l];
         } else {
+          RowSums row_sums;
           sum_part(std::true_type{}, begin, end, sums, &row_sums);
-          part_vectors(row_sums, 2, qx, qy, qz, store);
+          for (int c = 0; c < 2; ++c) {
+            part_rows[c] = row_sums.g[c] + row_sums.h[c];
+            if (store)
+              for (int l = 0; l < N; ++l) store->v[c][l] = part_rows[c][l];
+          }
         }
-        part_vectors(sums, kChannels, px, py, pz, nullptr);
-        add_part(p, 2, qx, qy, qz, rx, ry, rz);
-      } else if (kept) {
-        stored_vectors(*store, kChannels, px, py, pz);
+        const V weight = part_weights(p);
+        for (int c = 0; c < 2; ++c) rows_sum[c] = p == 0 ? part_rows[c] * weight : rows_sum[c] + part_rows[c] * weight;
       } else {
-        Sums sums;
         sum_part(std::false_type{}, begin, end, sums, nullptr);
-        part_vectors(sums, kChannels, px, py, pz, store);
       }
-      add_part(p, kChannels, px, py, pz, gx, gy, gz);
+      if constexpr (kChannels > 0) {
+        V px[3] = {}, py[3] = {}, pz[3] = {};
+        for (int c = 0; c < kChannels; ++c)
+          px[c] = sums.gx[c] + sums.hx[c], py[c] = sums.gy[c] + sums.hy[c], pz[c] = sums.gz[c] + sums.hz[c];
+        add_part(p, px, py, pz, gx, gy, gz);
+      }
       begin = end;
     }
     finish<kChannels>(lanes, gx, gy, gz, out);
-    if constexpr (kRows) finish<2>(lanes, rx, ry, rz, *row_out);
+    if constexpr (kRows)
+      for (int c = 0; c < 2; ++c)
+        for (int l = 0; l < N; ++l) row_out->s0[c][l] = rows_sum[c][l];
   }
 };

@@ -437,7 +437,7 @@ TEST_CASE("Hierarchy: a receiver's gather is the same bits alone as in a packet 
   CHECK(differ == 0);
 }
 
-TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row sums over two channels, have the bits of the whole cut") {
+TEST_CASE("Hierarchy: the direct light over a cut's emitting entries has the bits of the whole cut; the row sums are the whole gather's along the normal, alone or with the iteration's") {
   // (The solver's row-sum pass and the bounded receivers' direct light, gi/gather_scaling.h.)
   const std::vector<Sample> samples = cornell_samples(1500);
   ClusterTree tree;
@@ -465,17 +465,28 @@ TEST_CASE("Hierarchy: the direct light over a cut's emitting entries, the row su
     emitters.gather_cut(receivers, cut, whole.data());
     emitters.gather_cut_emitting(receivers, cut, emitting.data(), HierarchicalEmitters::Radiance::solve);
     differs_with_bounce += same_bits(whole, emitting) ? 0 : 1;
-    // The row sums: channels 0 and 1 of the whole gather (channel 2 of their radiance is 0)
+    // The row sums: channels 0 and 1 of the whole gather along the normal (channel 2 of their
+    // radiance is 0), summed as numbers: the same to rounding; and in one pass with the
+    // iteration's gather, the bits of both passes
     emitters.set_unit_radiance();
-    std::vector<SampleIrradiance> rows(receivers.size());
+    std::vector<RowSums> rows(receivers.size()), fused_rows(receivers.size());
     emitters.gather_cut(receivers, cut, whole.data(), HierarchicalEmitters::Radiance::row_sums);
     emitters.gather_cut_row_sums(receivers, cut, rows.data());
-    for (std::size_t l = 0; l < receivers.size(); ++l)
-      for (int k = 0; k < 3; ++k) {
-        CHECK(std::bit_cast<std::uint32_t>(rows[l].ir[k].x) == std::bit_cast<std::uint32_t>(whole[l].ir[k].x));
-        CHECK(std::bit_cast<std::uint32_t>(rows[l].ir[k].y) == std::bit_cast<std::uint32_t>(whole[l].ir[k].y));
-        CHECK(rows[l].ir[k].z == 0.0f);
-      }
+    for (std::size_t l = 0; l < receivers.size(); ++l) {
+      const vec3 along_normal = received_along_normal(whole[l]);
+      CHECK(std::fabs(rows[l].net - along_normal.x) <= 1e-5f * (1.0f + std::fabs(along_normal.x)));
+      CHECK(std::fabs(rows[l].absolute - along_normal.y) <= 1e-5f * (1.0f + std::fabs(along_normal.y)));
+      CHECK(along_normal.z == 0.0f);
+    }
+    std::vector<SampleIrradiance> alone(receivers.size()), fused(receivers.size());
+    emitters.set_radiance(bounce);
+    emitters.gather_cut(receivers, cut, alone.data());
+    emitters.gather_cut_with_row_sums(receivers, cut, fused_rows.data(), fused.data());
+    CHECK(same_bits(alone, fused));
+    for (std::size_t l = 0; l < receivers.size(); ++l) {
+      CHECK(std::bit_cast<std::uint32_t>(rows[l].net) == std::bit_cast<std::uint32_t>(fused_rows[l].net));
+      CHECK(std::bit_cast<std::uint32_t>(rows[l].absolute) == std::bit_cast<std::uint32_t>(fused_rows[l].absolute));
+    }
     ++packets;
   }
   CHECK(lit > samples.size() / 2);

@@ -49,18 +49,20 @@ enum class PacketSumsOf { radiance, row_sums, emitters, row_sums_and_radiance };
 
 // How a packet's gather gets its cut: summed as it is (`kept`); found, summed and kept in
 // `update` (with `changed_parts`, only those parts found again in place, the others kept from
-// what `update` held); or, with neither, found, summed and not kept.
+// what `update` held; a whole cut found with `drop_found` is not kept: `update` is left empty,
+// HierarchicalSolver::solve); or, with neither, found, summed and not kept.
 struct PacketCutUse {
   const PacketCut* kept = nullptr;
   PacketCut* update = nullptr;
   std::span<const std::uint8_t> changed_parts;
+  bool drop_found = false;
   // The row sums' part sums (HierarchicalEmitters::gather_cut_row_sums), if kept
   std::span<PartSums> part_sums;
   std::span<const std::uint8_t> keep_part_sums;
 
-  static PacketCutUse keep(const PacketCut* cut) { return {cut, nullptr, {}, {}, {}}; }
+  static PacketCutUse keep(const PacketCut* cut) { return {cut, nullptr, {}, false, {}, {}}; }
   static PacketCutUse find_into(PacketCut* cut, std::span<const std::uint8_t> changed_parts = {}) {
-    return {nullptr, cut, changed_parts, {}, {}};
+    return {nullptr, cut, changed_parts, false, {}, {}};
   }
 };
 
@@ -84,9 +86,10 @@ void keep_cut(const PacketCut& from, PacketCut& to) {
 }
 
 // Gathers (unscaled) for one packet: sums[l] (the row sums: row_sums[l]) for receiver
-// samples[index(packet.first + l)], whose index lands in receiver_index[l].
+// samples[index(packet.first + l)], whose index lands in receiver_index[l]. Returns the cut it
+// summed (a thread's scratch if not kept: valid until this thread's next gather that finds one).
 template <class Index>
-void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
+const PacketCut* gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
                       const HierarchicalEmitters& emitters, SampleIrradiance* sums,
                       std::size_t (&receiver_index)[kPacketSize], PacketCutUse use = {},
                       PacketSumsOf of = PacketSumsOf::radiance, RowSums* row_sums = nullptr) {
@@ -118,7 +121,15 @@ void gather_packet_at(const PacketRange& packet, std::span<const Sample> samples
       emitters.gather_cut_with_row_sums(lanes, *cut, row_sums, sums, use.part_sums, use.keep_part_sums);
       break;
   }
-  if (use.update && !in_place) keep_cut(scratch, *use.update);
+  if (use.update && !in_place) {
+    if (!use.drop_found) {
+      keep_cut(scratch, *use.update);
+      return use.update;
+    }
+    // (Emptied, its memory kept: no part_ends, so the next solve finds it whole)
+    use.update->part_ends.clear();
+  }
+  return cut;
 }
 
 // What a packet's cut depends on in a sample: its frame, area and group, and whether it emits
@@ -191,6 +202,7 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
                           cut_options_.error == h.error && cut_options_.emitter_error_scale == h.emitter_error_scale &&
                           cut_dependencies_.groups == options.dependencies.groups;
   refresh_.assign(packets, Refresh::find_all);
+  receivers_moved_.assign(packets, 0);
   changed_parts_.assign(packets * parts.size(), 1);
   PBGI_ASSERT(!comparable || part_samples_changed_.size() == parts.size());
   if (!comparable) part_samples_changed_.assign(parts.size(), 1);  // (else as solve() found)
@@ -219,9 +231,12 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
             (weight(cut_dependencies_, r, e) > 0.0f) != (weight(options.dependencies, r, e) > 0.0f);
     for (std::size_t p = 0; p < packets; ++p) {
       const PacketRange& range = ranges[p];
+      if (cuts_[p].part_ends.empty()) continue;  // not kept (solve's drop_found): find all
       if (std::any_of(moved.begin() + range.first, moved.begin() + range.first + range.count,
-                      [](std::uint8_t m) { return m != 0; }))
+                      [](std::uint8_t m) { return m != 0; })) {
+        receivers_moved_[p] = 1;
         continue;  // the receivers moved: find all
+      }
       std::size_t changed = 0;
       for (std::size_t q = 0; q < parts.size(); ++q) {
         bool part_changed = part_moved[q];
@@ -247,7 +262,7 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
   cut_options_ = h;
   cut_dependencies_ = options.dependencies;
   cut_builds_ = builds_;
-  return {&cuts_, refresh_, changed_parts_, parts.size(), all_kept, same_dependencies};
+  return {&cuts_, refresh_, changed_parts_, receivers_moved_, parts.size(), all_kept, same_dependencies};
 }
 
 std::size_t HierarchicalSolver::cut_memory_bytes() const {
@@ -368,6 +383,12 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   }
   fitted_ = cuts != nullptr;  // (the tree and the tables fit to cut_samples_)
   GatherScaling& scaling = *scaling_;
+  // A one-iteration solve (the coherence mode's frame) does not keep the whole cuts that it found
+  // because the packet's receivers moved: they are likely to move again in the next frame,
+  // which then finds them anyway, and keeping them was a copy of every such cut (a frame in
+  // which every sample moved: 3 % of its time, bench/README). A later solve in which they did
+  // not move finds them again, and keeps them.
+  const bool drop_moved_cuts = options.fixed_iterations == 1;
   // How packet p's first gather gets its cut (PacketCutUse) and its row sums' part sums
   auto refresh_use = [&](std::size_t p) -> PacketCutUse {
     PacketCutUse u;
@@ -376,7 +397,10 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
       case Refresh::find_changed_parts:
         u = PacketCutUse::find_into(&(*cuts)[p], cut_use.changed.subspan(p * parts, parts));
         break;
-      case Refresh::find_all: u = PacketCutUse::find_into(&(*cuts)[p]); break;
+      case Refresh::find_all:
+        u = PacketCutUse::find_into(&(*cuts)[p]);
+        u.drop_found = drop_moved_cuts && cut_use.receivers_moved[p];
+        break;
     }
     u.part_sums = std::span<PartSums>(part_sums_).subspan(p * parts, parts);
     u.keep_part_sums = std::span<const std::uint8_t>(keep_part_sums_).subspan(p * parts, parts);
@@ -387,8 +411,8 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   auto measure_and_gather = [&](std::size_t p, SampleIrradiance (&gathered)[kPacketSize],
                                 std::size_t (&packet_index)[kPacketSize]) {
     RowSums row_sums[kPacketSize];
-    gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index, refresh_use(p),
-                     PacketSumsOf::row_sums_and_radiance, row_sums);
+    const PacketCut* cut = gather_packet_at(packets[p], samples, tree_index, emitters, gathered, packet_index,
+                                            refresh_use(p), PacketSumsOf::row_sums_and_radiance, row_sums);
     bool any_bounded = false;
     for (std::size_t l = 0; l < packets[p].count; ++l) {
       scaling.measure(packet_index[l], row_sums[l]);
@@ -397,7 +421,7 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
     if (!any_bounded) return;
     // The direct light (B+ = E, B- = 0) of the cut's emitting entries: the same bits as all of them
     SampleIrradiance sums[kPacketSize];
-    gather_packet_at(packets[p], samples, tree_index, emitters, sums, packet_index, PacketCutUse::keep(&(*cuts)[p]),
+    gather_packet_at(packets[p], samples, tree_index, emitters, sums, packet_index, PacketCutUse::keep(cut),
                      PacketSumsOf::emitters);
     for (std::size_t l = 0; l < packets[p].count; ++l)
       if (scaling.bounded(packet_index[l])) scaling.set_direct(packet_index[l], sums[l]);

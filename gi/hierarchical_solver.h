@@ -116,6 +116,7 @@ class HierarchicalSolver {
     std::vector<PacketCut>* cuts = nullptr;
     std::span<const Refresh> refresh;         // per packet
     std::span<const std::uint8_t> changed;    // per packet and part: changed[packet * parts + part]
+    std::span<const std::uint8_t> receivers_moved;  // per packet: find_all because a receiver moved
     std::size_t parts = 0;
     bool all_kept = false;
     bool same_dependencies = false;  // bit for bit: the row scaling depends on the weights
@@ -140,6 +141,7 @@ class HierarchicalSolver {
   GroupDependencies cut_dependencies_;
   int cut_builds_ = -1;  // builds_ when the cuts were found
   std::vector<Refresh> refresh_;
+  std::vector<std::uint8_t> receivers_moved_;
   std::vector<std::uint8_t> changed_parts_;
   std::vector<std::uint8_t> part_samples_changed_;  // per part: a sample's field changed (bitwise) since
                                                     // the last solve (empty: not known)

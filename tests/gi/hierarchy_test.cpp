@@ -403,6 +403,50 @@ TEST_CASE("Hierarchy: when one part moves, the cuts into the others are kept, wi
   CHECK(solver.scaling_reuses() == scaling_reuses);  // measured again
 }
 
+TEST_CASE("Hierarchy: a one-iteration frame does not keep the cuts of receivers that moved; the next still frame finds and keeps them, with the same bits") {
+  // The coherence mode's frames (gi/hierarchical_solver.cpp, drop_moved_cuts): the tall block
+  // moves, then stops
+  scenes::Scene scene = scenes::load_default_scene([](const std::string&) {});
+  scene.primitives[6].animated = true;
+  std::vector<Sample> samples = place_samples(scene, 1500, scene.lights).samples;
+  SolveOptions options;
+  options.fixed_iterations = 1;
+  ThreadPool pool(2);
+  // (`fresh` refits the same tree, and finds every cut afresh)
+  HierarchicalSolver solver, fresh;
+  const SolveResult start = solver.solve(samples, options, pool);
+  fresh.solve(samples, options, pool);
+  auto frame = [&](const char* what) {
+    const std::string label = what;
+    CAPTURE(label);
+    const SolveResult kept = solver.solve(samples, options, pool, {}, start.irradiance);
+    fresh.forget_cuts();
+    CHECK(same_bits(kept.irradiance, fresh.solve(samples, options, pool, {}, start.irradiance).irradiance));
+    return solver.last_cut_counts();
+  };
+  for (Sample& s : samples)
+    if (s.moves) s.position.x += 2e-3f;
+  const HierarchicalSolver::CutCounts moved = frame("the block moved");
+  CHECK(moved.found > 0);  // the block's own packets: found whole, not kept
+  CHECK(moved.partly_found > 0);
+  // Still: the block's packets find their cuts again (kept now), the others keep theirs
+  const HierarchicalSolver::CutCounts stopped = frame("the block stopped");
+  CHECK(stopped.found == moved.found);
+  CHECK(stopped.kept == moved.partly_found);
+  const HierarchicalSolver::CutCounts still = frame("still");
+  CHECK(still.kept == moved.found + moved.partly_found);
+  CHECK(still.found + still.partly_found == 0);
+  // With more than one iteration every cut found is kept (its iterations sum it again)
+  options.fixed_iterations = 2;
+  for (Sample& s : samples)
+    if (s.moves) s.position.x += 2e-3f;
+  solver.solve(samples, options, pool, {}, start.irradiance);
+  const SolveResult after = solver.solve(samples, options, pool, {}, start.irradiance);
+  CHECK(solver.last_cut_counts().found + solver.last_cut_counts().partly_found == 0);
+  fresh.forget_cuts();
+  CHECK(same_bits(after.irradiance, fresh.solve(samples, options, pool, {}, start.irradiance).irradiance));
+}
+
 TEST_CASE("Hierarchy: a receiver's gather is the same bits alone as in a packet of its neighbours") {
   // (gi/hierarchy.h: a lane's own weights make its result independent of the other lanes of
   // its packet except for added zeros.) A lone receiver's packet opens only the nodes it needs

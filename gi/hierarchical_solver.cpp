@@ -144,6 +144,15 @@ bool same_cut_geometry(const Sample& a, const Sample& b) {
          std::memcmp(&a.area, &b.area, sizeof(float)) == 0 && a.group == b.group && emits(a) == emits(b);
 }
 
+// fn(i) for every i in [0, n), in runs of 1 024 on the pool's threads (each run its own i's)
+template <class Fn>
+void for_each_in_chunks(ThreadPool& pool, std::size_t n, Fn&& fn) {
+  constexpr std::size_t kChunk = 1024;
+  pool.parallel_for((n + kChunk - 1) / kChunk, [&](std::size_t chunk, unsigned) {
+    for (std::size_t i = chunk * kChunk; i < std::min(n, (chunk + 1) * kChunk); ++i) fn(i);
+  });
+}
+
 // Net form-factor sums and absolute row sums per receiver, and the direct light of the receivers
 // whose bounce the bound scales (gi/gather_scaling.h), through the tree, each packet finding its
 // cut for each of the two gathers: for gathers without kept cuts (a solve with kept cuts measures
@@ -211,9 +220,9 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
     // emitter group), each bit for bit
     std::vector<std::uint8_t> moved(samples.size(), 0);
     for (std::size_t q = 0; q < parts.size(); ++q)
-      if (part_samples_changed_[q])  // (else none of its samples changed at all)
+      if (part_samples_changed_[q])  // (else none of its samples changed at all, and solve() compared none)
         for (std::size_t k = parts[q].first; k < parts[q].first + parts[q].count; ++k)
-          moved[k] = !same_cut_geometry(samples[order[k]], cut_samples_[order[k]]);
+          moved[k] = sample_changed_[order[k]] == kSampleMoved;
     std::vector<std::uint8_t> part_moved(parts.size());
     for (std::size_t q = 0; q < parts.size(); ++q)
       part_moved[q] = std::any_of(moved.begin() + parts[q].first, moved.begin() + parts[q].first + parts[q].count,
@@ -300,15 +309,22 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   // those only while both were fit to the last solve's samples (slide 22: "no need to compute
   // all sample attributes each frame")
   const bool compared = built_ && tree_.sample_count() == n && cut_samples_.size() == n;
+  samples_changed_ = false;
   if (compared) {
     // (In the samples' order, where the memory is read in sequence: all at once, and only if
     // something changed sample by sample, then each part's through the tree's order)
     const std::vector<ClusterTree::Part>& parts = tree_.parts();
     part_samples_changed_.assign(parts.size(), 0);
-    if (std::memcmp(samples.data(), cut_samples_.data(), n * sizeof(Sample)) != 0) {
+    samples_changed_ = std::memcmp(samples.data(), cut_samples_.data(), n * sizeof(Sample)) != 0;
+    if (samples_changed_) {
+      // Per sample: kSampleKept, kSampleChanged, or kSampleMoved (what a cut depends on changed:
+      // same_cut_geometry), in chunks on the pool's threads (each chunk its own samples)
       sample_changed_.resize(n);
-      for (std::size_t i = 0; i < n; ++i)
-        sample_changed_[i] = std::memcmp(&samples[i], &cut_samples_[i], sizeof(Sample)) != 0;
+      for_each_in_chunks(pool, n, [&](std::size_t i) {
+        sample_changed_[i] = std::memcmp(&samples[i], &cut_samples_[i], sizeof(Sample)) == 0 ? kSampleKept
+                             : same_cut_geometry(samples[i], cut_samples_[i])              ? kSampleChanged
+                                                                                           : kSampleMoved;
+      });
       for (std::size_t q = 0; q < parts.size(); ++q)
         part_samples_changed_[q] =
             std::any_of(tree_.order().begin() + parts[q].first, tree_.order().begin() + parts[q].first + parts[q].count,
@@ -370,14 +386,13 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   }
   part_sums_valid_ = measure_in_first_iteration || (keep_scaling && part_sums_valid_);
   scaling_bound_ = options.bound_row_sums;
-  // The samples kept for the next solve's comparison: only the changed parts' copied, where
-  // the others are the same bits already
+  // The samples kept for the next solve's comparison: only the changed ones copied, where the
+  // others are the same bits already (in the samples' order, in chunks on the pool's threads)
   if (cuts && compared && builds_ == builds_before) {
-    const std::vector<ClusterTree::Part>& parts = tree_.parts();
-    for (std::size_t q = 0; q < parts.size(); ++q)
-      if (part_samples_changed_[q])
-        for (std::size_t k = parts[q].first; k < parts[q].first + parts[q].count; ++k)
-          cut_samples_[order[k]] = samples[order[k]];
+    if (samples_changed_)
+      for_each_in_chunks(pool, n, [&](std::size_t i) {
+        if (sample_changed_[i] != kSampleKept) cut_samples_[i] = samples[i];
+      });
   } else if (cuts) {
     cut_samples_.assign(samples.begin(), samples.end());
   }

@@ -185,10 +185,19 @@ struct PBGI_PACKET_TRAVERSAL {
     // The plain far field
     if constexpr (!kSecondOrder)
       for (int c = 0; c < kChannels; ++c) accumulate(sums, c, sent(radiance, c) * fm, vx, vy, vz);
-    // The row sums' along the normal: x (n_i . v) = S . v fm ci
+    // The row sums' along the normal: x (n_i . v) = S . v fm ci. Their backs send -s and +s
+    // (gi/gather_scaling.h), so K_1 = -K_0 bit for bit (sums of exactly negated terms) and
+    // K_1 . v is -(K_0 . v): one dot product fewer, the same bits (a zero's sign aside, which
+    // adds nothing)
     if constexpr (kRows) {
+      const auto& row = rows->radiance[index];
       const V along_normal = fm * ci;
-      for (int c = 0; c < 2; ++c) row_sums->g[c] = fmadd(sent(rows->radiance[index], c), along_normal, row_sums->g[c]);
+      const vec3 &f0 = row.neg_front[0], &f1 = row.neg_front[1], &k0 = row.back[0];
+      const V front0 = dot(splat(f0.x), splat(f0.y), splat(f0.z), vx, vy, vz);
+      const V front1 = dot(splat(f1.x), splat(f1.y), splat(f1.z), vx, vy, vz);
+      const V back0 = dot(splat(k0.x), splat(k0.y), splat(k0.z), vx, vy, vz);
+      row_sums->g[0] = fmadd(select(in_front, front0, back0), along_normal, row_sums->g[0]);
+      row_sums->g[1] = fmadd(select(in_front, front1, -back0), along_normal, row_sums->g[1]);
     }
   }
   // An open leaf: its members exactly, as the brute-force kernel does, times the open weight

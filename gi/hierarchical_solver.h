@@ -23,7 +23,10 @@
 //    and whose group its receivers depend on as before, and finds the other parts again
 //    (HierarchicalEmitters::refind_cut); any other packet finds its whole cut. Up to
 //    kCachedCutSamples samples (their memory grows like n log n); above, each gather finds its
-//    cut again. A kept cut and a fresh one are the same bits, so keeping changes no result.
+//    cut again. A one-iteration solve (the coherence mode's frame) keeps no whole cut that it
+//    found because the packet's receivers moved: the next solve finds it anyway if they move
+//    again, and finds and keeps it if they do not. A kept cut and a fresh one are the same
+//    bits, so keeping changes no result.
 //  - Row scaling. Measured by one gather of the row sums per solve (gi/gather_scaling.h), kept
 //    whole while nothing changed at all, and otherwise summed again only for the parts whose cut
 //    or samples (any field) changed: each packet keeps its row sums per part (PartSums). With

@@ -403,7 +403,7 @@ TEST_CASE("Hierarchy: when one part moves, the cuts into the others are kept, wi
   CHECK(solver.scaling_reuses() == scaling_reuses);  // measured again
 }
 
-TEST_CASE("Hierarchy: a one-iteration frame does not keep the cuts of receivers that moved; the next still frame finds and keeps them, with the same bits") {
+TEST_CASE("Hierarchy: a one-iteration frame does not keep the cuts of receivers that moved, and the next still frame finds and keeps them, with the same bits") {
   // The coherence mode's frames (gi/hierarchical_solver.cpp, drop_moved_cuts): the tall block
   // moves, then stops
   scenes::Scene scene = scenes::load_default_scene([](const std::string&) {});
@@ -481,7 +481,7 @@ TEST_CASE("Hierarchy: a receiver's gather is the same bits alone as in a packet 
   CHECK(differ == 0);
 }
 
-TEST_CASE("Hierarchy: the direct light over a cut's emitting entries has the bits of the whole cut; the row sums are the whole gather's along the normal, alone or with the iteration's") {
+TEST_CASE("Hierarchy: the direct light over a cut's emitting entries has the bits of the whole cut, and the row sums are the whole gather's along the normal, alone or with the iteration's") {
   // (The solver's row-sum pass and the bounded receivers' direct light, gi/gather_scaling.h.)
   const std::vector<Sample> samples = cornell_samples(1500);
   ClusterTree tree;

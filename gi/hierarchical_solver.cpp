@@ -30,7 +30,7 @@ std::vector<PacketRange> fixed_packets(std::size_t n, std::size_t size) {
 
 // Runs of `size` consecutive sorted positions within each part of the tree (the last of a part
 // shorter), so a packet's receivers are neighbours in the tree's order and share most of their
-// cut, and nearly every lane holds a receiver: packets of whole leaves (at most 8 samples,
+// cut, and nearly every lane holds a receiver: packets of whole leaves (then at most 8 samples,
 // merged while they fit) left a tenth of the lanes empty, and every lane costs the same
 // (a receiver's result does not depend on its packet). A function of the topology only.
 std::vector<PacketRange> part_packets(const ClusterTree& tree, std::size_t size) {

@@ -251,7 +251,7 @@ TEST_CASE("Hierarchy: a receiver at a cluster's centre uses its children, and ge
     s.area = 1e-4f;
     receivers.push_back(s);
   }
-  REQUIRE(receivers.size() > 100);
+  REQUIRE(receivers.size() > 50);  // (73 with leaves of 32)
   const std::vector<SampleIrradiance> brute = gather_at(receivers, samples, solved.irradiance, pool);
   const std::vector<SampleIrradiance> tree = solver.gather_at(receivers, samples, solved.irradiance, options, pool);
   std::size_t finite = 0;
@@ -652,7 +652,9 @@ TEST_CASE("Cluster tree: a refit of the parts that moved has the bits of a whole
   CHECK(std::all_of(visits.begin(), visits.end(), [](int v) { return v <= 1; }));
   CHECK(visits[0] == 1);  // the root, above the parts
   CHECK(visited_still <= partial.work_top().size());
-  CHECK(visited_still < (still.node_end - still.root) / 8);
+  // (a third of the still part's nodes: with leaves of 32 its 1 600 samples have about 160
+  // nodes, of which the 48 above the work shares are visited)
+  CHECK(visited_still < (still.node_end - still.root) / 3);
   // Children first: a visited node's children are visited before it, or not at all (kept)
   std::size_t late = 0;
   for (std::size_t i = 0; i < partial.nodes().size(); ++i)

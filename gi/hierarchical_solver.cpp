@@ -90,9 +90,9 @@ void keep_cut(const PacketCut& from, PacketCut& to) {
 // summed (a thread's scratch if not kept: valid until this thread's next gather that finds one).
 template <class Index>
 const PacketCut* gather_packet_at(const PacketRange& packet, std::span<const Sample> samples, Index index,
-                      const HierarchicalEmitters& emitters, SampleIrradiance* sums,
-                      std::size_t (&receiver_index)[kPacketSize], PacketCutUse use = {},
-                      PacketSumsOf of = PacketSumsOf::radiance, RowSums* row_sums = nullptr) {
+                                  const HierarchicalEmitters& emitters, SampleIrradiance* sums,
+                                  std::size_t (&receiver_index)[kPacketSize], PacketCutUse use = {},
+                                  PacketSumsOf of = PacketSumsOf::radiance, RowSums* row_sums = nullptr) {
   PBGI_ASSERT(!(use.kept && use.update));
   Sample receivers[kPacketSize];
   for (std::uint32_t l = 0; l < packet.count; ++l) {

@@ -164,8 +164,8 @@ void HierarchicalEmitters::set_direct_radiance(ThreadPool* pool) {
   };
   // A node none of whose members emits sends nothing: every sum and moment +0, the bits that
   // node_radiance would add up to from its members' +0 (its members are kept, so that a gather
-  // over all entries reads finite geometry), in a store instead of a pass over them (a fifth of
-  // a moving frame's work outside the gathers went there)
+  // over all entries reads finite geometry), in a store instead of a pass over them (a moving
+  // frame spent a sixth of its work outside the gathers there)
   std::vector<NodeRadiance>& sums = node_radiance_[static_cast<int>(Radiance::direct)];
   std::vector<NodeMoments>& moments = node_moments_[static_cast<int>(Radiance::direct)];
   tree_.for_each_bottom_up(changed_parts, pool, member, [&](std::size_t i) {

@@ -309,14 +309,14 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   // those only while both were fit to the last solve's samples (slide 22: "no need to compute
   // all sample attributes each frame")
   const bool compared = built_ && tree_.sample_count() == n && cut_samples_.size() == n;
-  samples_changed_ = false;
+  bool samples_changed = false;  // (any sample's bits: then sample_changed_ holds which)
   if (compared) {
     // (In the samples' order, where the memory is read in sequence: all at once, and only if
     // something changed sample by sample, then each part's through the tree's order)
     const std::vector<ClusterTree::Part>& parts = tree_.parts();
     part_samples_changed_.assign(parts.size(), 0);
-    samples_changed_ = std::memcmp(samples.data(), cut_samples_.data(), n * sizeof(Sample)) != 0;
-    if (samples_changed_) {
+    samples_changed = std::memcmp(samples.data(), cut_samples_.data(), n * sizeof(Sample)) != 0;
+    if (samples_changed) {
       // Per sample: kSampleKept, kSampleChanged, or kSampleMoved (what a cut depends on changed:
       // same_cut_geometry), in chunks on the pool's threads (each chunk its own samples)
       sample_changed_.resize(n);
@@ -389,7 +389,7 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   // The samples kept for the next solve's comparison: only the changed ones copied, where the
   // others are the same bits already (in the samples' order, in chunks on the pool's threads)
   if (cuts && compared && builds_ == builds_before) {
-    if (samples_changed_)
+    if (samples_changed)
       for_each_in_chunks(pool, n, [&](std::size_t i) {
         if (sample_changed_[i] != kSampleKept) cut_samples_[i] = samples[i];
       });

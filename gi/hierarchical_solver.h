@@ -148,11 +148,11 @@ class HierarchicalSolver {
   std::vector<std::uint8_t> changed_parts_;
   std::vector<std::uint8_t> part_samples_changed_;  // per part: a sample's field changed (bitwise) since
                                                     // the last solve (empty: not known)
-  // Per sample, when samples_changed_ (any sample's bits changed since the last solve): kept,
-  // changed (a field no cut depends on), or moved (same_cut_geometry false)
+  // Per sample, set by a solve in which any sample's bits changed since the last one: kept,
+  // changed (a field no cut depends on), or moved (same_cut_geometry false); read by
+  // prepare_cuts for the parts whose samples changed
   static constexpr std::uint8_t kSampleKept = 0, kSampleChanged = 1, kSampleMoved = 2;
   std::vector<std::uint8_t> sample_changed_;
-  bool samples_changed_ = false;
   // The row sums' part sums (PartSums) of the last measured row scaling, per packet and part,
   // and which of them this solve keeps
   std::vector<PartSums> part_sums_;

@@ -61,7 +61,15 @@ struct PBGI_PACKET_TRAVERSAL {
   [[gnu::always_inline]] static V dot(V ax, V ay, V az, V bx, V by, V bz) {
     return fmadd(az, bz, fmadd(ay, by, ax * bx));
   }
-  [[gnu::always_inline]] static V select(M m, V a, V b) { return (V)((m & (M)a) | (~m & (M)b)); }
+  // m ? a : b per lane, exactly (AVX-512: one vblendmps on the compare's mask register, where
+  // the bit operations took two instructions)
+  [[gnu::always_inline]] static V select(M m, V a, V b) {
+#if PBGI_PACKET_ISA == 2
+    return (V)_mm512_mask_blend_ps(_mm512_movepi32_mask((__m512i)m), (__m512)b, (__m512)a);
+#else
+    return (V)((m & (M)a) | (~m & (M)b));
+#endif
+  }
   // x clamped to [0, 1] in the order of x86's max and min: max(x, 0) = x > 0 ? x : 0, then
   // min(m, 1) = m < 1 ? m : 1 (so -0 becomes +0, which smooth_unit maps to +0 either way, and a
   // NaN becomes 0, which cluster_weight relies on at r2 = 0). Two instructions where the selects

@@ -61,15 +61,27 @@ struct PBGI_PACKET_TRAVERSAL {
   [[gnu::always_inline]] static V dot(V ax, V ay, V az, V bx, V by, V bz) {
     return fmadd(az, bz, fmadd(ay, by, ax * bx));
   }
-  // m ? a : b per lane, exactly (AVX-512: one vblendmps on the compare's mask register, where
-  // the bit operations took two instructions)
-  [[gnu::always_inline]] static V select(M m, V a, V b) {
+  // m ? a : b per lane, exactly
+  [[gnu::always_inline]] static V select(M m, V a, V b) { return (V)((m & (M)a) | (~m & (M)b)); }
+  // The comparisons whose results are only tested (any) or selected with. On AVX-512 they are
+  // the compare's mask register itself (K), where a vector mask (M) took the compare, a vmovdqa32
+  // to make the vector and a vpmovd2m or vptestmd to get the register back; elsewhere K is M.
+  // (Ordered < and >, unordered !=, as the vector operators are. On AVX-512 a select is one
+  // vblendmps, where the bit operations took two instructions, and GCC fuses a product and a
+  // select into a multiply and a masked multiply.)
 #if PBGI_PACKET_ISA == 2
-    return (V)_mm512_mask_blend_ps(_mm512_movepi32_mask((__m512i)m), (__m512)b, (__m512)a);
+  using K = __mmask16;
+  [[gnu::always_inline]] static K less(V a, V b) { return _mm512_cmp_ps_mask((__m512)a, (__m512)b, _CMP_LT_OQ); }
+  [[gnu::always_inline]] static K greater(V a, V b) { return _mm512_cmp_ps_mask((__m512)a, (__m512)b, _CMP_GT_OQ); }
+  [[gnu::always_inline]] static K differs(V a, V b) { return _mm512_cmp_ps_mask((__m512)a, (__m512)b, _CMP_NEQ_UQ); }
+  [[gnu::always_inline]] static bool any(K k) { return k != 0; }
+  [[gnu::always_inline]] static V select(K k, V a, V b) { return (V)_mm512_mask_blend_ps(k, (__m512)b, (__m512)a); }
 #else
-    return (V)((m & (M)a) | (~m & (M)b));
+  using K = M;
+  [[gnu::always_inline]] static K less(V a, V b) { return a < b; }
+  [[gnu::always_inline]] static K greater(V a, V b) { return a > b; }
+  [[gnu::always_inline]] static K differs(V a, V b) { return a != b; }
 #endif
-  }
   // x clamped to [0, 1] in the order of x86's max and min: max(x, 0) = x > 0 ? x : 0, then
   // min(m, 1) = m < 1 ? m : 1 (so -0 becomes +0, which smooth_unit maps to +0 either way, and a
   // NaN becomes 0, which cluster_weight relies on at r2 = 0). Two instructions where the selects
@@ -145,7 +157,7 @@ struct PBGI_PACKET_TRAVERSAL {
     const V r2 = dot(vx, vy, vz, vx, vy, vz);
     const V ci = dot(lanes.nx, lanes.ny, lanes.nz, vx, vy, vz);
     const V cj = dot(splat(shape.nx), splat(shape.ny), splat(shape.nz), vx, vy, vz);
-    const M in_front = cj < zero;
+    const K in_front = less(cj, zero);
     // f = w phi, phi = 1 / (q (q + a_m)), q = r2
     const V q_a = r2 + splat(shape.a);
     const V phi = splat(1.0f) / (r2 * q_a);
@@ -222,7 +234,7 @@ struct PBGI_PACKET_TRAVERSAL {
       const V mr2 = dot(mx, my, mz, mx, my, mz);
       const V mci = dot(lanes.nx, lanes.ny, lanes.nz, mx, my, mz);
       const V mcj = dot(splat(m.nx), splat(m.ny), splat(m.nz), mx, my, mz);
-      const M faces_receiver = mcj < zero;
+      const K faces_receiver = less(mcj, zero);
       const V cos_j = (V)((M)mcj & 0x7fffffff);
       const V f_all = cos_j / (mr2 * (mr2 + splat(m.a)));
       const V f = (V)((mci > zero) & (M)(f_all * w_open));
@@ -306,7 +318,7 @@ struct PBGI_PACKET_TRAVERSAL {
   // about as likely as not).
   [[gnu::always_inline]] static void append_entry(bool take, std::uint32_t node, V w, V unit, std::uint32_t* entries,
                                                   std::size_t& count, std::uint16_t* weights, std::size_t& stored) {
-    const bool weighted = any((M)(w != unit));
+    const bool weighted = any(differs(w, unit));
     entries[count] = node | (weighted ? PacketCut::kWeighted : 0u);
     const V q = w * splat(PacketCut::kWeightOne) + splat(0.5f);  // w in [0, 1]: q in [0.5, 32768.5]
     const Q quantised = __builtin_convertvector(__builtin_convertvector(q, M), Q);  // truncation, then exact
@@ -401,9 +413,9 @@ struct PBGI_PACKET_TRAVERSAL {
       auto record = [&](std::size_t k, V w_cluster, V w_open) {
         const std::uint32_t index = level_node[k];
         const Visit& node = visit[index];
-        const bool used = any(w_cluster > zero);
+        const bool used = any(greater(w_cluster, zero));
         append_entry(used, index, w_cluster, unit, cluster_entries, clusters, cluster_weight_data, cluster_weights);
-        const bool open = any(w_open > zero);
+        const bool open = any(greater(w_open, zero));
         const bool inner = node.second_child != kNoChild;
         next_node[children] = index + 1, next_node[children + 1] = node.second_child;
         next_weight[children >> 1].v = w_open;

@@ -101,7 +101,8 @@ struct PBGI_PACKET_TRAVERSAL {
   // smoothstep of x clamped to [0, 1]
   [[gnu::always_inline]] static V smooth_unit(V x) {
     const V t = clamp01(x);
-    return t * t * (splat(3.0f) - splat(2.0f) * t);
+    // (3 - 2t in one fused multiply-add: 2t is exact, so it rounds as the subtraction did)
+    return t * t * fmadd(splat(-2.0f), t, splat(3.0f));
   }
 
   // The receivers' frames, one lane each (empty lanes hold zeros)

@@ -184,20 +184,6 @@ double pow(double x, double y) {
   return scale_by_power_of_two(exp_reduced(frac * kLn2Hi + frac * kLn2Lo), static_cast<long>(k + k2));
 }
 
-float powf(float x, float y) {
-  if (y >= 1.0f && y <= 1024.0f && y == std::floor(y) && x == x) {
-    unsigned n = static_cast<unsigned>(y);
-    double base = x, result = 1.0;
-    while (n) {
-      if (n & 1u) result *= base;
-      base *= base;
-      n >>= 1;
-    }
-    return static_cast<float>(result);
-  }
-  return static_cast<float>(pow(x, y));
-}
-
 double sin(double x) {
   if (is_nan(x) || std::fabs(x) == kInf) return kNaN;
   int q = 0;

@@ -15,6 +15,8 @@
 // accurate for |x| < 1e5.
 #pragma once
 
+#include <cmath>
+
 namespace pbgi::detmath {
 
 // m * 2^n for m in [0.5, 2): the same bits as std::ldexp (exact, or correctly rounded where the
@@ -39,7 +41,21 @@ double asin(double x);
 // squaring in double -- at most 20 roundings of 2^-53, far below float precision, and about 10x
 // faster than the general path; other exponents take pow(double, double). Both are pure IEEE
 // arithmetic, so the choice changes speed, not reproducibility.
-float powf(float x, float y);
+// (Inline, so that a caller's loop over pixels keeps the test of a fixed exponent out of the loop
+// and does not pay a call: the same code as before, the same bits.)
+inline float powf(float x, float y) {
+  if (y >= 1.0f && y <= 1024.0f && y == std::floor(y) && x == x) {
+    unsigned n = static_cast<unsigned>(y);
+    double base = x, result = 1.0;
+    while (n) {
+      if (n & 1u) result *= base;
+      base *= base;
+      n >>= 1;
+    }
+    return static_cast<float>(result);
+  }
+  return static_cast<float>(pow(x, y));
+}
 inline float expf(float x) { return static_cast<float>(exp(x)); }
 inline float sinf(float x) { return static_cast<float>(sin(x)); }
 inline float cosf(float x) { return static_cast<float>(cos(x)); }

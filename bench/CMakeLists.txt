@@ -1,9 +1,10 @@
 # raster_bench: the llvmpipe-bench workload (/work/shared/tools/llvmpipe-bench) on pbgi_raster and
-# the project's shader (shading/shader.h is header-only, so pbgi_shading is not linked).
-# Not a test; bench/run_llvmpipe.sh compares it against Mesa llvmpipe. pbgi_image_io only for the
-# optional PNG of the last frame.
+# the project's shader (shading/shader.h, and its lanes in pbgi_shader; not the renderer).
+# bench/run.sh compares it against Mesa llvmpipe. pbgi_image_io only for the optional PNG of the
+# last frame. (-fno-math-errno: its pixel lanes' square roots vectorise; no value changes.)
 add_executable(raster_bench raster_bench.cpp)
-target_link_libraries(raster_bench PRIVATE pbgi_raster pbgi_core pbgi_image_io)
+target_link_libraries(raster_bench PRIVATE pbgi_raster pbgi_shader pbgi_core pbgi_image_io)
+target_compile_options(raster_bench PRIVATE -fno-math-errno)
 
 # solve_bench: PBGI solve time per iteration (synthetic scenes and the default scene).
 add_executable(solve_bench solve_bench.cpp)

@@ -2,7 +2,8 @@
 // with pbgi_raster and the project's shader, timed per frame like bench.c (clear + draw + finish:
 // here one render() call, which includes shading every visible pixel once).
 //
-// Usage: raster_bench WIDTH HEIGHT GRID FRAMES [--threads N] [--no-shade] [out.png]
+// Usage: raster_bench WIDTH HEIGHT GRID FRAMES [--threads N] [--no-shade] [--scalar-shader] [out.png]
+// (--scalar-shader: each pixel through the scalar code, the lanes' baseline: the same image)
 // Prints: pbgi-raster WxH tris=T frames=F threads=N median_ms=... min_ms=...
 //         and a second line with the median split between front end, tiles and shading.
 #include <algorithm>
@@ -20,7 +21,9 @@
 #include "core/image_io.h"
 #include "core/thread_pool.h"
 #include "raster/rasterizer.h"
+#include "core/vector_targets.h"
 #include "shading/shader.h"
+#include "shading/shader_lanes.h"
 
 namespace {
 
@@ -83,11 +86,137 @@ std::uint8_t to_unorm8(float c) {
   return static_cast<std::uint8_t>(c * 255.0f + 0.5f);
 }
 
+// The fragment shader below on up to kShadeLanes pixels of a row at once: each lane the bits of
+// the scalar code (the same operations in the same order; shading::shade_lanes for the shader),
+// in loops over lanes that compilers vectorise, compiled for AVX-512, AVX2 and the baseline.
+constexpr int kLanes = shading::kShadeLanes;
+
+struct BenchScene {
+  const Vertex* verts;
+  const std::uint32_t* indices;
+  const std::uint32_t* texels;  // the texture as RGBA8 words (byte c at bits 8c)
+  shading::ShadingMaterial material;
+  vec3 eye;
+};
+
+// Texture::bilinear on lanes (the byte-to-float table is b / 255.0f, computed here)
+[[gnu::always_inline]] inline void bilinear_lanes(const std::uint32_t* texels, const float* s, const float* t,
+                                                  float (&out)[3][kLanes]) {
+  constexpr int kSize = Texture::kSize;
+  float au[kLanes], av[kLanes];
+  std::uint32_t w00[kLanes], w10[kLanes], w01[kLanes], w11[kLanes];
+  for (int l = 0; l < kLanes; ++l) {
+    const float u = s[l] * kSize - 0.5f, v = t[l] * kSize - 0.5f;
+    const int tu = static_cast<int>(u), tv = static_cast<int>(v);
+    const int iu = tu - (u < static_cast<float>(tu) ? 1 : 0), iv = tv - (v < static_cast<float>(tv) ? 1 : 0);
+    au[l] = u - static_cast<float>(iu);
+    av[l] = v - static_cast<float>(iv);
+    const int i0 = iu & (kSize - 1), j0 = iv & (kSize - 1);
+    const int i1 = (i0 + 1) & (kSize - 1), j1 = (j0 + 1) & (kSize - 1);
+    w00[l] = texels[j0 * kSize + i0], w10[l] = texels[j0 * kSize + i1];
+    w01[l] = texels[j1 * kSize + i0], w11[l] = texels[j1 * kSize + i1];
+  }
+  for (int c = 0; c < 3; ++c)
+    for (int l = 0; l < kLanes; ++l) {
+      auto unorm = [&](std::uint32_t w) { return static_cast<float>((w >> (8 * c)) & 255u) / 255.0f; };
+      const float a = unorm(w00[l]), b = unorm(w10[l]), d = unorm(w01[l]), e = unorm(w11[l]);
+      const float bottom = a + (b - a) * au[l];
+      const float top = d + (e - d) * au[l];
+      out[c][l] = bottom + (top - bottom) * av[l];
+    }
+}
+
+[[gnu::always_inline]] inline void shade_chunk_body(const BenchScene& scene, const raster::Fragment* fragments,
+                                                    int count, std::uint8_t* px, shading::ShadeBuild build) {
+  // Each lane's vertices, interpolated as the scalar code does (uncovered lanes: triangle 0 with
+  // zero weights, written as black)
+  bool covered[kLanes];
+  float uv[2][kLanes], world[3][kLanes];
+  shading::ShadeLanes in;
+  for (int l = 0; l < kLanes; ++l) {
+    const raster::Fragment* f = l < count ? &fragments[l] : nullptr;
+    covered[l] = f && f->triangle != raster::kNoTriangle;
+    const std::uint32_t tri = covered[l] ? f->triangle : 0;
+    const float b0 = covered[l] ? f->b[0] : 0.0f, b1 = covered[l] ? f->b[1] : 0.0f, b2 = covered[l] ? f->b[2] : 0.0f;
+    const Vertex& v0 = scene.verts[scene.indices[3 * tri]];
+    const Vertex& v1 = scene.verts[scene.indices[3 * tri + 1]];
+    const Vertex& v2 = scene.verts[scene.indices[3 * tri + 2]];
+    const vec2 st = v0.uv * b0 + v1.uv * b1 + v2.uv * b2;
+    const vec3 p = v0.position * b0 + v1.position * b1 + v2.position * b2;
+    uv[0][l] = st.x, uv[1][l] = st.y;
+    world[0][l] = p.x, world[1][l] = p.y, world[2][l] = p.z;
+    for (int k = 0; k < 3; ++k) {
+      const vec3 e = v0.ir[k] * b0 + v1.ir[k] * b1 + v2.ir[k] * b2;
+      in.ir[k][0][l] = e.x, in.ir[k][1][l] = e.y, in.ir[k][2][l] = e.z;
+    }
+  }
+  // nm = bilinear(uv); ic = bilinear(nm.xy) * 2 - 1/3
+  float nm[3][kLanes], tex[3][kLanes];
+  bilinear_lanes(scene.texels, uv[0], uv[1], nm);
+  bilinear_lanes(scene.texels, nm[0], nm[1], tex);
+  for (int c = 0; c < 3; ++c)
+    for (int l = 0; l < kLanes; ++l) in.ic[c][l] = tex[c][l] * 2.0f - 1.0f / 3.0f;
+  // view = normalize(world - eye): glm's w * (1 / sqrt(dot(w, w)))
+  for (int l = 0; l < kLanes; ++l) {
+    const float wx = world[0][l] - scene.eye.x, wy = world[1][l] - scene.eye.y, wz = world[2][l] - scene.eye.z;
+    const float inv = 1.0f / std::sqrt((wx * wx + wy * wy) + wz * wz);
+    in.vx[l] = wx * inv, in.vy[l] = wy * inv, in.vz[l] = wz * inv;
+    in.tx[l] = 1.0f, in.ty[l] = 0.0f, in.tz[l] = 0.0f;
+    in.bx[l] = 0.0f, in.by[l] = 1.0f, in.bz[l] = 0.0f;
+    in.nx[l] = 0.0f, in.ny[l] = 0.0f, in.nz[l] = 1.0f;
+    for (int c = 0; c < 3; ++c) {
+      in.diffuse[c][l] = scene.material.diffuse[c];
+      in.specular[c][l] = scene.material.specular[c];
+    }
+    in.smoothness[l] = scene.material.smoothness;
+  }
+  float colour[3][kLanes];
+  shading::shade_lanes(in, kLanes, colour, build);
+  // to_unorm8 per channel (std::max, then std::min, as written there), black where uncovered
+  std::uint8_t out[3][kLanes];
+  for (int c = 0; c < 3; ++c)
+    for (int l = 0; l < kLanes; ++l) {
+      float v = colour[c][l];
+      v = v < 0.0f ? 0.0f : v;
+      v = 1.0f < v ? 1.0f : v;
+      out[c][l] = covered[l] ? static_cast<std::uint8_t>(static_cast<int>(v * 255.0f + 0.5f)) : 0;
+    }
+  for (int l = 0; l < count; ++l)
+    for (int c = 0; c < 3; ++c) px[3 * l + c] = out[c][l];
+}
+
+void shade_chunk_baseline(const BenchScene& scene, const raster::Fragment* fragments, int count, std::uint8_t* px) {
+  shade_chunk_body(scene, fragments, count, px, shading::ShadeBuild::baseline);
+}
+#if defined(__x86_64__) || defined(__i386__)
+PBGI_TARGET_AVX2_BEGIN
+void shade_chunk_avx2(const BenchScene& scene, const raster::Fragment* fragments, int count, std::uint8_t* px) {
+  shade_chunk_body(scene, fragments, count, px, shading::ShadeBuild::avx2);
+}
+PBGI_TARGET_END
+PBGI_TARGET_AVX512_BEGIN
+void shade_chunk_avx512(const BenchScene& scene, const raster::Fragment* fragments, int count, std::uint8_t* px) {
+  shade_chunk_body(scene, fragments, count, px, shading::ShadeBuild::avx512);
+}
+PBGI_TARGET_END
+#endif
+using ShadeChunkFn = void (*)(const BenchScene&, const raster::Fragment*, int, std::uint8_t*);
+ShadeChunkFn pick_shade_chunk() {
+#if defined(__x86_64__) || defined(__i386__)
+  switch (shading::pick_shade_build(shading::ShadeBuild::best)) {
+    case shading::ShadeBuild::avx512: return shade_chunk_avx512;
+    case shading::ShadeBuild::avx2: return shade_chunk_avx2;
+    default: break;
+  }
+#endif
+  return shade_chunk_baseline;
+}
+
 int run(int argc, char** argv) {
   if (std::string problem = floating_point_environment_problem(); !problem.empty()) throw InputError(problem);
   std::vector<std::string> positional;
   unsigned threads = 2;
-  bool no_shade = false;
+  bool no_shade = false, scalar_shader = false;
   std::string out_png;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -95,6 +224,8 @@ int run(int argc, char** argv) {
       threads = static_cast<unsigned>(std::atoi(argv[++i]));
     } else if (a == "--no-shade") {
       no_shade = true;
+    } else if (a == "--scalar-shader") {
+      scalar_shader = true;
     } else if (a.size() > 4 && a.substr(a.size() - 4) == ".png") {
       out_png = a;
     } else {
@@ -106,7 +237,8 @@ int run(int argc, char** argv) {
   int G = positional.size() > 2 ? std::atoi(positional[2].c_str()) : 317;
   int F = positional.size() > 3 ? std::atoi(positional[3].c_str()) : 20;
   if (W < 1 || H < 1 || G < 1 || F < 1 || threads < 1)
-    throw InputError("usage: raster_bench WIDTH HEIGHT GRID FRAMES [--threads N] [--no-shade] [out.png]");
+    throw InputError(
+        "usage: raster_bench WIDTH HEIGHT GRID FRAMES [--threads N] [--no-shade] [--scalar-shader] [out.png]");
 
   // The grid of bench.c; z from the deterministic sine and cosine.
   const int nv = (G + 1) * (G + 1);
@@ -148,10 +280,20 @@ int run(int argc, char** argv) {
   image.rgb.assign(static_cast<std::size_t>(W) * H * 3, 0);
   std::vector<std::uint64_t> touched(threads, 0);
 
+  std::vector<std::uint32_t> texels(Texture::kSize * Texture::kSize);
+  std::memcpy(texels.data(), tex.rgba.data(), tex.rgba.size());  // (little-endian: byte c at bits 8c)
+  const BenchScene bench_scene{verts.data(), indices.data(), texels.data(), material, eye};
+  const ShadeChunkFn shade_chunk = pick_shade_chunk();
+
   // The fragment shader of bench.c on each visible pixel.
   raster::ShadeTileFn shade = [&](const raster::TileView& tile, unsigned worker) {
     for (int y = 0; y < tile.height; ++y) {
       std::uint8_t* row = image.rgb.data() + (static_cast<std::size_t>(tile.y0 + y) * W + tile.x0) * 3;
+      if (!no_shade && !scalar_shader) {
+        for (int x = 0; x < tile.width; x += kLanes)
+          shade_chunk(bench_scene, &tile.fragments[y * tile.stride + x], std::min(kLanes, tile.width - x), row + 3 * x);
+        continue;
+      }
       for (int x = 0; x < tile.width; ++x) {
         const raster::Fragment& f = tile.fragments[y * tile.stride + x];
         std::uint8_t* px = row + 3 * x;
@@ -207,8 +349,8 @@ int run(int argc, char** argv) {
     return v[v.size() / 2] * 1e3;
   };
   double min_ms = *std::min_element(total.begin(), total.end()) * 1e3;
-  std::printf("pbgi-raster %dx%d tris=%zu frames=%d threads=%u median_ms=%.2f min_ms=%.2f\n", W, H, triangles, F,
-              threads, median(total), min_ms);
+  std::printf("pbgi-raster %dx%d tris=%zu frames=%d threads=%u median_ms=%.2f min_ms=%.2f%s\n", W, H, triangles, F,
+              threads, median(total), min_ms, scalar_shader ? " [--scalar-shader]" : "");
   std::printf("pbgi-raster split (medians): front_end_ms=%.2f tiles_ms=%.2f (of which shading ~%.2f) binned=%zu%s\n",
               median(front), median(tiles), median(shading_part), rasterizer.last_stats().setup_triangles,
               no_shade ? " [--no-shade]" : "");

@@ -35,3 +35,9 @@ target_compile_definitions(coherence_bench PRIVATE PBGI_ASSETS_DIR="${PROJECT_SO
 add_executable(proxy_bench proxy_bench.cpp)
 target_compile_definitions(proxy_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(proxy_bench PRIVATE pbgi_shading pbgi_subdivision)
+
+# The benchmark's pixel lanes must give the scalar shader's image, byte for byte (the speed it
+# reports against llvmpipe is for the same picture): a small frame both ways, compared.
+add_test(NAME "raster_bench: the lanes shader writes the scalar shader's image"
+         COMMAND sh -c "\"$<TARGET_FILE:raster_bench>\" 331 187 97 1 --threads 3 lanes.png > /dev/null && \"$<TARGET_FILE:raster_bench>\" 331 187 97 1 --threads 3 --scalar-shader scalar.png > /dev/null && cmp lanes.png scalar.png"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

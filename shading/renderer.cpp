@@ -17,6 +17,7 @@
 #include "shading/per_pixel_gi.h"
 #include "shading/projection.h"
 #include "shading/shader.h"
+#include "shading/shader_lanes.h"
 
 namespace pbgi::shading {
 namespace {
@@ -306,7 +307,25 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
   // Rasterize and shade each tile.
   Image image(settings.width, settings.height);
   const vec3 ic = flat_irradiance_coefficients();
+  // Each pixel's inputs to the talk's shader are gathered first (material, textures, per-pixel GI:
+  // per pixel, with their branches), then a row's pixels are shaded kShadeLanes at a time
+  // (shading/shader_lanes.h: the bits of shade() per pixel), and each pixel is its emission and
+  // subsurface light plus the shader's, times the exposure.
   auto shade_tile = [&](const raster::TileView& tile, unsigned) {
+    ShadeLanes lanes;
+    vec3 before_shader[kShadeLanes];
+    vec3* targets[kShadeLanes];
+    int count = 0;
+    auto flush = [&] {
+      float shaded[3][kShadeLanes];
+      shade_lanes(lanes, count, shaded);
+      for (int l = 0; l < count; ++l) {
+        vec3 radiance = before_shader[l];
+        radiance += vec3(shaded[0][l], shaded[1][l], shaded[2][l]);
+        *targets[l] = radiance * settings.exposure;
+      }
+      count = 0;
+    };
     for (int y = 0; y < tile.height; ++y)
       for (int x = 0; x < tile.width; ++x) {
         const raster::Fragment& f = tile.fragments[y * tile.stride + x];
@@ -357,9 +376,24 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
           radiance += subsurface_radiance(exitance, frame, view, m.subsurface->eta);
           shading.diffuse = vec3(0.0f);
         }
-        radiance += shade(frame, view, ir, coefficients, shading);
-        pixel = radiance * settings.exposure;
+        // (radiance += shade(frame, view, ir, coefficients, shading), in lanes)
+        const int l = count++;
+        lanes.tx[l] = frame.tangent.x, lanes.ty[l] = frame.tangent.y, lanes.tz[l] = frame.tangent.z;
+        lanes.bx[l] = frame.bitangent.x, lanes.by[l] = frame.bitangent.y, lanes.bz[l] = frame.bitangent.z;
+        lanes.nx[l] = frame.normal.x, lanes.ny[l] = frame.normal.y, lanes.nz[l] = frame.normal.z;
+        lanes.vx[l] = view.x, lanes.vy[l] = view.y, lanes.vz[l] = view.z;
+        for (int c = 0; c < 3; ++c) {
+          for (int k = 0; k < 3; ++k) lanes.ir[k][c][l] = ir[k][c];
+          lanes.ic[c][l] = coefficients[c];
+          lanes.diffuse[c][l] = shading.diffuse[c];
+          lanes.specular[c][l] = shading.specular[c];
+        }
+        lanes.smoothness[l] = shading.smoothness;
+        before_shader[l] = radiance;
+        targets[l] = &pixel;
+        if (count == kShadeLanes) flush();
       }
+    if (count > 0) flush();
   };
   rasterize(draws, settings, pool, shade_tile);
   return image;

@@ -42,7 +42,7 @@ enum class ShadeBuild { best, avx512, avx2, baseline };
 ShadeBuild pick_shade_build(ShadeBuild build);
 
 // out[c][l] = shade(...)[c] for lanes l < count (count <= kShadeLanes; the other lanes' inputs
-// are read but their outputs are unspecified).
+// are read, so they must hold values, but their outputs are unspecified).
 void shade_lanes(const ShadeLanes& in, int count, float (&out)[3][kShadeLanes], ShadeBuild build = ShadeBuild::best);
 
 }  // namespace pbgi::shading

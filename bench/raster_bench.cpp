@@ -30,11 +30,14 @@ namespace {
 using namespace pbgi;
 
 // Per-vertex attributes of bench.c (normal (0,0,1) and tangent (1,0,0) are constant).
-struct Vertex {
+// (Padded to 16 floats, so that the pixel lanes below interpolate a vertex as one 16-float vector)
+struct alignas(64) Vertex {
   vec3 position;  // vW: the un-halved grid position
   vec2 uv;
   vec3 ir[3];
+  float pad[2] = {0.0f, 0.0f};
 };
+static_assert(sizeof(Vertex) == 16 * sizeof(float));
 
 // bench.c's texture: 256x256 RGBA8, used for both the normal map and the VtoIC map. Kept as bytes
 // (256 KiB, cache-resident) and decoded through a table of byte / 255.
@@ -130,6 +133,9 @@ struct BenchScene {
                                                     int count, std::uint8_t* px, shading::ShadeBuild build) {
   // Each lane's vertices, interpolated as the scalar code does (uncovered lanes: triangle 0 with
   // zero weights, written as black)
+  // (A pixel's three vertices as 16-float vectors: every attribute's (a b0 + b b1) + c b2, glm's
+  // order, in three products and two sums; then its 14 values into the lanes)
+  typedef float V16 __attribute__((vector_size(64)));
   bool covered[kLanes];
   float uv[2][kLanes], world[3][kLanes];
   shading::ShadeLanes in;
@@ -138,17 +144,17 @@ struct BenchScene {
     covered[l] = f && f->triangle != raster::kNoTriangle;
     const std::uint32_t tri = covered[l] ? f->triangle : 0;
     const float b0 = covered[l] ? f->b[0] : 0.0f, b1 = covered[l] ? f->b[1] : 0.0f, b2 = covered[l] ? f->b[2] : 0.0f;
-    const Vertex& v0 = scene.verts[scene.indices[3 * tri]];
-    const Vertex& v1 = scene.verts[scene.indices[3 * tri + 1]];
-    const Vertex& v2 = scene.verts[scene.indices[3 * tri + 2]];
-    const vec2 st = v0.uv * b0 + v1.uv * b1 + v2.uv * b2;
-    const vec3 p = v0.position * b0 + v1.position * b1 + v2.position * b2;
-    uv[0][l] = st.x, uv[1][l] = st.y;
-    world[0][l] = p.x, world[1][l] = p.y, world[2][l] = p.z;
-    for (int k = 0; k < 3; ++k) {
-      const vec3 e = v0.ir[k] * b0 + v1.ir[k] * b1 + v2.ir[k] * b2;
-      in.ir[k][0][l] = e.x, in.ir[k][1][l] = e.y, in.ir[k][2][l] = e.z;
-    }
+    V16 v0, v1, v2;
+    std::memcpy(&v0, &scene.verts[scene.indices[3 * tri]], sizeof(V16));
+    std::memcpy(&v1, &scene.verts[scene.indices[3 * tri + 1]], sizeof(V16));
+    std::memcpy(&v2, &scene.verts[scene.indices[3 * tri + 2]], sizeof(V16));
+    const V16 mixed = (v0 * b0 + v1 * b1) + v2 * b2;
+    float a[16];
+    std::memcpy(a, &mixed, sizeof(a));
+    world[0][l] = a[0], world[1][l] = a[1], world[2][l] = a[2];  // (Vertex: position, uv, ir)
+    uv[0][l] = a[3], uv[1][l] = a[4];
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) in.ir[k][c][l] = a[5 + 3 * k + c];
   }
   // nm = bilinear(uv); ic = bilinear(nm.xy) * 2 - 1/3
   float nm[3][kLanes], tex[3][kLanes];

@@ -58,7 +58,7 @@ namespace {
     // cosine > 0 is also powf's x == x.)
     for (int l = 0; l < count; ++l)
       if (!whole[l] && cosine[l] > 0.0f) power[l] = detmath::powf(cosine[l], in.smoothness[l]);
-    // if (cosine > 0) specular += ir[k] * powf(cosine, smoothness)
+    // if (cosine > 0) specular += ir[k] * detmath::powf(cosine, smoothness)
     for (int c = 0; c < 3; ++c)
       for (int l = 0; l < L; ++l)
         specular[c][l] = cosine[l] > 0.0f ? specular[c][l] + in.ir[k][c][l] * power[l] : specular[c][l];

@@ -20,8 +20,8 @@
 #include "core/fp_environment.h"
 #include "core/image_io.h"
 #include "core/thread_pool.h"
-#include "raster/rasterizer.h"
 #include "core/vector_targets.h"
+#include "raster/rasterizer.h"
 #include "shading/shader.h"
 #include "shading/shader_lanes.h"
 
@@ -131,10 +131,10 @@ struct BenchScene {
 
 [[gnu::always_inline]] inline void shade_chunk_body(const BenchScene& scene, const raster::Fragment* fragments,
                                                     int count, std::uint8_t* px, shading::ShadeBuild build) {
-  // Each lane's vertices, interpolated as the scalar code does (uncovered lanes: triangle 0 with
-  // zero weights, written as black)
-  // (A pixel's three vertices as 16-float vectors: every attribute's (a b0 + b b1) + c b2, glm's
-  // order, in three products and two sums; then its 14 values into the lanes)
+  // Each lane's vertices, interpolated as the scalar code does: the pixel's three vertices as
+  // 16-float vectors, every attribute's (a b0 + b b1) + c b2 (glm's order) in three products and
+  // two sums, then its 14 values into the lanes (uncovered lanes: triangle 0 with zero weights,
+  // written as black)
   typedef float V16 __attribute__((vector_size(64)));
   bool covered[kLanes];
   float uv[2][kLanes], world[3][kLanes];

@@ -42,7 +42,7 @@ double asin(double x);
 // faster than the general path; other exponents take pow(double, double). Both are pure IEEE
 // arithmetic, so the choice changes speed, not reproducibility.
 // (Inline, so that a caller's loop over pixels keeps the test of a fixed exponent out of the loop
-// and does not pay a call: the same code as before, the same bits.)
+// and pays no call.)
 inline float powf(float x, float y) {
   if (y >= 1.0f && y <= 1024.0f && y == std::floor(y) && x == x) {
     unsigned n = static_cast<unsigned>(y);

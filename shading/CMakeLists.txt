@@ -1,9 +1,6 @@
 # pbgi_shader: the talk's shader on lanes of pixels (shading/shader_lanes.h). Depends on core
 # only, so the rasterizer's benchmark links it without the renderer.
 add_library(pbgi_shader shader_lanes.cpp)
-# (Loops over lanes vectorise their divisions and square roots only without errno, which changes
-# no value: shading/shader_lanes.h)
-target_compile_options(pbgi_shader PRIVATE -fno-math-errno)
 target_link_libraries(pbgi_shader PUBLIC pbgi_core)
 
 # pbgi_shading: the talk's shader and the frame renderer. Depends on core, scenes, raster, gi.

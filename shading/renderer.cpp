@@ -307,10 +307,10 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
   // Rasterize and shade each tile.
   Image image(settings.width, settings.height);
   const vec3 ic = flat_irradiance_coefficients();
-  // Each covered pixel's inputs to the talk's shader are gathered first (material, textures, per-pixel GI:
-  // per pixel, with their branches), then the tile's covered pixels are shaded kShadeLanes at a
-  // time (shading/shader_lanes.h: the bits of shade() per pixel), and each pixel is its emission
-  // and subsurface light plus the shader's, times the exposure.
+  // Each covered pixel's inputs to the talk's shader are gathered first (material, textures,
+  // per-pixel GI: per pixel, with their branches), then the tile's covered pixels are shaded
+  // kShadeLanes at a time (shading/shader_lanes.h: the bits of shade() per pixel), and each pixel
+  // is its emission and subsurface light plus the shader's, times the exposure.
   auto shade_tile = [&](const raster::TileView& tile, unsigned) {
     ShadeLanes lanes{};  // (zeros: a last, partial batch's unused lanes are read, not used)
     vec3 before_shader[kShadeLanes];

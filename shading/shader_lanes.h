@@ -14,8 +14,7 @@
 //  - Speed: the loops over lanes are plain C++ that compilers vectorise. On x86 they are compiled
 //    three times (core/vector_targets.h): for AVX-512, for AVX2 and for the baseline, and a call
 //    takes the widest the CPU runs (or the build it names, for tests); each is the same IEEE
-//    arithmetic. Its file is compiled with -fno-math-errno, which lets the square root and the
-//    division vectorise and changes no value.
+//    arithmetic.
 #pragma once
 
 namespace pbgi::shading {

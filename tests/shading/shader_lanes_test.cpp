@@ -76,25 +76,25 @@ TEST_CASE("Shader lanes: every lane is shade()'s bits in every build the CPU run
     }
     // The lanes past `count` hold garbage that must not matter
     for (int l = count; l < shading::kShadeLanes; ++l) in.smoothness[l] = 0.37f, in.vx[l] = std::nanf("");
+    vec3 expected[shading::kShadeLanes];
+    for (int l = 0; l < count; ++l) expected[l] = shading::shade(frames[l], views[l], ir[l], ic[l], materials[l]);
     for (shading::ShadeBuild build : {shading::ShadeBuild::avx512, shading::ShadeBuild::avx2, shading::ShadeBuild::baseline}) {
       if (shading::pick_shade_build(build) != build) continue;  // (one this CPU does not run)
       float out[3][shading::kShadeLanes];
       shading::shade_lanes(in, count, out, build);
       for (int l = 0; l < count; ++l) {
-        const vec3 expected = shading::shade(frames[l], views[l], ir[l], ic[l], materials[l]);
         for (int c = 0; c < 3; ++c) {
           INFO("build ", static_cast<int>(build), " batch ", batch, " lane ", l, " channel ", c, " smoothness ",
                materials[l].smoothness);
-          CHECK(same_bits(out[c][l], expected[c]));
+          CHECK(same_bits(out[c][l], expected[l][c]));
         }
       }
       builds_checked += build == shading::ShadeBuild::baseline;
     }
     for (int l = 0; l < count; ++l) {
-      const vec3 expected = shading::shade(frames[l], views[l], ir[l], ic[l], materials[l]);
       ++lanes_checked;
       const vec3 no_specular = materials[l].diffuse * (ir[l][0] * ic[l].x + ir[l][1] * ic[l].y + ir[l][2] * ic[l].z);
-      specular_lanes += expected != no_specular;
+      specular_lanes += expected[l] != no_specular;
     }
   }
   // (The draw exercised both branches: lanes lit by a specular lobe and lanes without one)

@@ -26,7 +26,11 @@ struct TileRasterizer::Scratch {
     std::vector<std::uint32_t> count;
     double shade_seconds = 0;
   };
-  std::vector<std::vector<ProjectedVertex>> vertices;  // per draw
+  // Projected vertices per distinct vertex array: draws that share one clip_positions span (the
+  // renderer's draws all index one stream) share one projection, so the front end's cost is
+  // O(vertices + triangles), not O(draws x vertices).
+  std::vector<std::vector<ProjectedVertex>> vertices;
+  std::vector<std::size_t> draw_vertices;  // per draw: its entry of vertices
   std::vector<VertexJob> vertex_jobs;
   std::vector<ChunkJob> chunk_jobs;
   std::vector<Chunk> chunks;
@@ -76,16 +80,25 @@ static TileGrid run_front_end(TileRasterizer::Scratch& s, std::span<const DrawCa
   grid.tiles_y = (o.height + o.tile_size - 1) / o.tile_size;
 
   // Plan the jobs: vertex blocks and triangle chunks, numbering triangles across draws.
-  s.vertices.resize(draws.size());
+  s.draw_vertices.assign(draws.size(), 0);
   s.vertex_jobs.clear();
   s.chunk_jobs.clear();
+  std::size_t arrays = 0;
   std::uint64_t next_id = 0;
   for (std::size_t d = 0; d < draws.size(); ++d) {
     const DrawCall& draw = draws[d];
     PBGI_ASSERT(draw.indices.size() % 3 == 0);
-    s.vertices[d].resize(draw.clip_positions.size());
-    for (std::size_t v = 0; v < draw.clip_positions.size(); v += kVertexBlock)
-      s.vertex_jobs.push_back({d, v, std::min(kVertexBlock, draw.clip_positions.size() - v)});
+    // The same array as an earlier draw (consecutive draws, as the renderer submits them).
+    if (d > 0 && draw.clip_positions.data() == draws[d - 1].clip_positions.data() &&
+        draw.clip_positions.size() == draws[d - 1].clip_positions.size()) {
+      s.draw_vertices[d] = s.draw_vertices[d - 1];
+    } else {
+      s.draw_vertices[d] = arrays++;
+      if (s.vertices.size() < arrays) s.vertices.resize(arrays);
+      s.vertices[arrays - 1].resize(draw.clip_positions.size());
+      for (std::size_t v = 0; v < draw.clip_positions.size(); v += kVertexBlock)
+        s.vertex_jobs.push_back({d, v, std::min(kVertexBlock, draw.clip_positions.size() - v)});
+    }
     std::size_t triangles = draw.indices.size() / 3;
     for (std::size_t t = 0; t < triangles; t += kChunkTriangles)
       s.chunk_jobs.push_back({d, t, std::min(kChunkTriangles, triangles - t), static_cast<std::uint32_t>(next_id + t)});
@@ -98,14 +111,14 @@ static TileGrid run_front_end(TileRasterizer::Scratch& s, std::span<const DrawCa
   pool.parallel_for(s.vertex_jobs.size(), [&](std::size_t j, unsigned) {
     const auto& job = s.vertex_jobs[j];
     project_vertices(draws[job.draw].clip_positions.subspan(job.first, job.count), viewport,
-                     s.vertices[job.draw].data() + job.first);
+                     s.vertices[s.draw_vertices[job.draw]].data() + job.first);
   });
   // Set up and bin each chunk.
   pool.parallel_for(s.chunk_jobs.size(), [&](std::size_t j, unsigned) {
     const auto& job = s.chunk_jobs[j];
     const DrawCall& draw = draws[job.draw];
-    setup_chunk(draw.indices, s.vertices[job.draw], draw.clip_positions, draw.double_sided, job.first, job.count,
-                job.first_id, viewport, grid, s.chunks[j]);
+    setup_chunk(draw.indices, s.vertices[s.draw_vertices[job.draw]], draw.clip_positions, draw.double_sided,
+                job.first, job.count, job.first_id, viewport, grid, s.chunks[j]);
   });
   stats.setup_triangles = 0;
   for (std::size_t j = 0; j < s.chunk_jobs.size(); ++j) stats.setup_triangles += s.chunks[j].triangles.size();

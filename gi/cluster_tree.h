@@ -56,6 +56,11 @@ namespace pbgi::gi {
 inline constexpr std::uint32_t kLeafSize = 32;
 inline constexpr std::uint32_t kNoChild = 0xffffffffu;
 
+// An order of `samples` that keeps neighbours together: by (normal bin, Morton code of the
+// position in their bounding box), the tree's own key without groups, parts and emission, the
+// index breaking ties. Receivers gathered in packets in this order share most of their cut.
+std::vector<std::uint32_t> spatial_order(std::span<const Sample> samples);
+
 struct ClusterNode {
   vec3 centre{0};
   float radius = 0;

@@ -147,9 +147,9 @@ PixelGather per_pixel_pass(const scenes::Scene& scene, const gi::SampledScene& s
   const gi::GroupDependencies dependencies = settings.use_groups ? gi::group_dependencies(scene) : gi::GroupDependencies{};
   const PixelSources sources = per_pixel_sources(scene, sampled, irradiance);
   // The solve's rule for its solver, applied to the sources
-  const bool hierarchy = settings.solver == RenderSettings::Solver::hierarchy ||
-                         (settings.solver == RenderSettings::Solver::automatic &&
-                          sources.samples.size() >= kHierarchyFromSamples);
+  std::size_t pixels = 0;
+  for (std::uint8_t w : wanted) pixels += w != 0;
+  const bool hierarchy = uses_hierarchy(settings.solver, pixels, sources.samples.size());
   gi::SolveOptions tree_options = settings.solve;
   tree_options.dependencies = dependencies;
   return gather_per_pixel(receivers, wanted, sources.samples, sources.solved, dependencies, pool,
@@ -188,20 +188,25 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   gi::HierarchicalSolver& hierarchical = coherence ? coherence->solver : local_solver;
   // More vertices than samples: solve the subset, then every render vertex gathers from it.
   const std::span<const gi::Sample> solve_samples = subset ? sampled.solve_samples : sampled.samples;
-  const bool brute_force = settings.solver == RenderSettings::Solver::brute_force ||
-                           (settings.solver == RenderSettings::Solver::automatic &&
-                            solve_samples.size() < kHierarchyFromSamples);
+  const bool brute_force = !uses_hierarchy(settings.solver, solve_samples.size(), solve_samples.size());
   // A subset solve's values gathered at every render vertex; the light samples' entries stay zero
   // (they are not drawn).
   // Cage primitives' vertices take the values carried from their face samples (gi/cage_samples.h).
+  const std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
+  const bool gather_brute_force = !uses_hierarchy(settings.solver, receivers.size(), solve_samples.size());
+  bool gather_tree_fitted = !brute_force;  // the solve builds the tree the gather uses
   auto gather_at_vertices = [&](std::span<const gi::SampleIrradiance> subset_irradiance) {
     if (sampled.proxy) return gi::upsample_to_vertices(sampled, subset_irradiance);  // proxy meshes
-    std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
     std::vector<gi::SampleIrradiance> irradiance;
-    if (!gi::only_cage_vertices(sampled))
-      irradiance = brute_force
-                       ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies)
-                       : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
+    if (!gi::only_cage_vertices(sampled)) {
+      if (gather_brute_force) {
+        irradiance = gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies);
+      } else {
+        if (!gather_tree_fitted) hierarchical.fit(sampled.solve_samples, solve_options);
+        gather_tree_fitted = true;
+        irradiance = hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
+      }
+    }
     irradiance.resize(sampled.samples.size());
     gi::carry_cage_irradiance(sampled, subset_irradiance, irradiance);
     return irradiance;
@@ -239,6 +244,11 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   stats.residual = solution.stats.residual;
   stats.bounded_rows = solution.stats.bounded_rows;
   return solved;
+}
+
+bool uses_hierarchy(RenderSettings::Solver solver, std::size_t receivers, std::size_t sources) {
+  if (solver != RenderSettings::Solver::automatic) return solver == RenderSettings::Solver::hierarchy;
+  return std::uint64_t{receivers} * std::uint64_t{sources} >= kHierarchyFromPairs;
 }
 
 std::size_t rendered_triangles(const gi::SampledScene& sampled) {

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
@@ -37,21 +38,25 @@ namespace pbgi::shading {
 
 struct FrameCoherence;
 
-// Below this many solve samples the automatic choice is brute force: exact, and affordable there
-// (the default scene's 4 054 samples: 8.6 ms per iteration, the hierarchy 2.4 ms with its 0.8 %
-// RMS error, which would change every golden image); from it on the hierarchy, which is 13x
-// faster per iteration at 10 000 samples and 150x at 100 000 (bench/hierarchy_bench). The
-// choice depends only on the sample count.
+// The automatic solver choice is made per stage on the work it would do. Brute force costs one
+// transfer per (receiver, source) pair per pass; the hierarchy about receivers x log(sources)
+// plus its tree. Brute force is exact, and below kHierarchyFromPairs pairs per pass it is
+// affordable: the solve of the default scene's 4 054 samples takes 8.6 ms an iteration, the
+// hierarchy 2.4 ms with its 0.8 % RMS error, which would change every golden image; from it on the
+// hierarchy, 13x faster per iteration at 10 000 samples and 150x at 100 000
+// (bench/hierarchy_bench). So the solve of n samples takes the hierarchy from n = 8 192 on, and
+// the final gather at r render vertices from r x n pairs, as does per-pixel GI at its pixels.
 inline constexpr std::size_t kHierarchyFromSamples = 8192;
+inline constexpr std::uint64_t kHierarchyFromPairs = std::uint64_t{kHierarchyFromSamples} * kHierarchyFromSamples;
 
 struct RenderSettings {
   int width = 512;
   int height = 512;
   std::size_t target_samples = 4096;
   gi::SolveOptions solve;
-  // Which solver: the O(n^2) brute force (gi/solver.h), the hierarchical one
-  // (gi/hierarchical_solver.h, accuracy set by solve.hierarchy), or automatic: brute force below
-  // kHierarchyFromSamples solve samples, where it is faster (bench/README.md), else the hierarchy.
+  // Which solver, for the solve and for every gather: the O(n^2) brute force (gi/solver.h), the
+  // hierarchical one (gi/hierarchical_solver.h, accuracy set by solve.hierarchy), or automatic:
+  // per stage, brute force below kHierarchyFromPairs pairs (uses_hierarchy), else the hierarchy.
   enum class Solver { automatic, hierarchy, brute_force };
   Solver solver = Solver::automatic;
   // Apply the scene's group dependencies (slides 33-34); false (--no-groups) lets every sample
@@ -74,6 +79,9 @@ struct RenderSettings {
   // gather over every sample per such pixel (README "Per-pixel GI").
   bool per_pixel = true;
 };
+
+// Whether a stage in which `receivers` gather from `sources` runs through the hierarchy.
+bool uses_hierarchy(RenderSettings::Solver solver, std::size_t receivers, std::size_t sources);
 
 struct RenderStats {
   std::size_t samples = 0;

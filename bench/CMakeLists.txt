@@ -41,3 +41,8 @@ target_link_libraries(proxy_bench PRIVATE pbgi_shading pbgi_subdivision)
 add_test(NAME "raster_bench: the lanes shader writes the scalar shader's image"
          COMMAND sh -c "\"$<TARGET_FILE:raster_bench>\" 331 187 97 1 --threads 3 lanes.png > /dev/null && \"$<TARGET_FILE:raster_bench>\" 331 187 97 1 --threads 3 --scalar-shader scalar.png > /dev/null && cmp lanes.png scalar.png"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# gather_bench: the final gather at render vertices, through the tree and by brute force (speed
+# and error), on scenes with many more vertices than solve samples.
+add_executable(gather_bench gather_bench.cpp)
+target_link_libraries(gather_bench PRIVATE pbgi_gi pbgi_scenes pbgi_core)

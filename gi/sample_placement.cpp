@@ -49,6 +49,8 @@ int split_count(float longest, float spacing) {
   return static_cast<int>(std::min(n, 4096.0));
 }
 
+inline constexpr std::size_t kEdgesNotCounted = ~std::size_t{0};
+
 struct PrimitiveStats {
   float longest;
   std::size_t vertices, edges, triangles;
@@ -57,8 +59,11 @@ struct PrimitiveStats {
 
 std::size_t total_vertices(const std::vector<PrimitiveStats>& stats, float spacing) {
   std::size_t total = 0;
-  for (const auto& s : stats)
-    total += s.sides * refined_vertex_count(s.vertices, s.edges, s.triangles, split_count(s.longest, spacing));
+  for (const auto& s : stats) {
+    const int n = split_count(s.longest, spacing);
+    PBGI_ASSERT(n == 1 || s.edges != kEdgesNotCounted);
+    total += s.sides * (n == 1 ? s.vertices : refined_vertex_count(s.vertices, s.edges, s.triangles, n));
+  }
   return total;
 }
 
@@ -235,14 +240,18 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
       continue;
     }
     const float longest = previous[p] ? previous[p]->longest : longest_edge(prim);
-    const std::size_t edges = previous[p] ? previous[p]->edges : unique_edge_count(prim);
-    stats.push_back({longest, prim.positions.size(), edges, prim.indices.size() / 3,
-                     scene.materials[prim.material].double_sided ? 2u : 1u});
+    stats.push_back({longest, prim.positions.size(), previous[p] ? previous[p]->edges : kEdgesNotCounted,
+                     prim.indices.size() / 3, scene.materials[prim.material].double_sided ? 2u : 1u});
   }
   float hi = 0;
   for (const auto& s : stats) hi = std::max(hi, s.longest);
   float spacing = hi;  // n = 1 everywhere
+  // (At n = 1 every primitive keeps its vertices: the edges are counted only when the scene has
+  // fewer vertices than the target, the only case in which it is refined; a scene of a million
+  // triangles spent a third of its placement in the count.)
   if (hi > 0 && total_vertices(stats, hi) < target_samples) {
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p)
+      if (stats[p].edges == kEdgesNotCounted) stats[p].edges = unique_edge_count(scene.primitives[p]);
     float lo = hi / 4096.0f;
     for (int iteration = 0; iteration < 40; ++iteration) {
       float mid = 0.5f * (lo + hi);
@@ -253,7 +262,9 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
   }
   out.spacing = spacing;
 
-  // Refine each primitive and make one sample per refined vertex (or copy last frame's).
+  // Refine each primitive and make one sample per refined vertex (or copy last frame's); the
+  // samples' array sized once (fronts, backs and the lights' few), not grown by copies.
+  out.samples.reserve(total_vertices(stats, spacing) + 64 * lights.size());
   for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
     const scenes::Primitive& source = scene.primitives[p];
     const int splits = split_count(stats[p].longest, spacing);

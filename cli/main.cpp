@@ -209,6 +209,11 @@ int run(int argc, char** argv) {
       camera = *framing;
     }
     if (options.area_light) pbgi::scenes::add_area_light(scene, camera);
+    // A key frame starts cold, as the first frame of a run that starts at it would
+    if (coherence && options.keyframe_interval > 0 && frame != first && frame % options.keyframe_interval == 0) {
+      coherence.emplace();
+      coherence->iterations_per_frame = options.coherence;
+    }
     pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");

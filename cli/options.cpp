@@ -90,6 +90,10 @@ std::string usage_text() {
          "                        to convergence, N runs exactly N iterations per frame (1: the\n"
          "                        talk's cloth-simulator mode). A frame then depends on the frames\n"
          "                        before it in the run [off: every frame from scratch]\n"
+         "  --keyframe-interval K  with --coherence: frames numbered a multiple of K start cold, so\n"
+         "                        a run over frames A..B with A a multiple of K renders exactly those\n"
+         "                        frames of one long run (for splitting a sequence across machines:\n"
+         "                        cli/slurm_render.sh) [0: only the first frame of the run]\n"
          "  --proxy-ratio R       solve GI at the vertices of proxy meshes keeping about R (0.0001..1)\n"
          "                        of each mesh's triangles (meshoptimizer), up-sampled to the\n"
          "                        unrefined render meshes; --samples is then not used [off]\n"
@@ -159,6 +163,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--subdiv-pixels") o.subdiv_pixels = parse_number<float>(arg, value(), 0.25f, 10000.0f);
     else if (arg == "--no-groups") o.use_groups = false;
     else if (arg == "--coherence") o.coherence = parse_coherence(arg, value());
+    else if (arg == "--keyframe-interval") o.keyframe_interval = parse_number<int>(arg, value(), 1, 1000000);
     else if (arg == "--proxy-ratio") o.proxy_ratio = parse_number<float>(arg, value(), 0.0001f, 1.0f);
     else if (arg == "--no-per-pixel") o.per_pixel = false;
     else if (arg == "--area-light") o.area_light = true;
@@ -174,6 +179,8 @@ Options parse_options(int argc, const char* const* argv) {
   if (o.sequence && !o.iteration_images.empty())
     throw InputError("--iteration-images: shows the solve of one still, so it cannot be used with --frames");
   if (o.coherence >= 0 && !o.sequence) throw InputError("--coherence: carries a solve from frame to frame, so it needs --frames");
+  if (o.keyframe_interval > 0 && o.coherence < 0)
+    throw InputError("--keyframe-interval: restarts --coherence's solve, so it needs --coherence");
   if (o.coherence >= 0 && o.iterations > 0)
     throw InputError("--iterations: cannot be combined with --coherence (--coherence N runs N iterations per frame)");
   if (!o.sequence && o.output.find('%') != std::string::npos)

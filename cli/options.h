@@ -49,6 +49,9 @@ struct Options {
   // --coherence (shading/frame_coherence.h): -1 off (every frame cold), 0 warm (converge from the
   // last frame), N > 0 exactly N iterations per frame from the last frame.
   int coherence = -1;
+  // --keyframe-interval: with --coherence, frames whose number is a multiple of it are solved
+  // cold (a fresh coherence state); 0: only the run's first frame.
+  int keyframe_interval = 0;
   float proxy_ratio = 0.0f;         // --proxy-ratio; 0: off (shading::RenderSettings::proxy_ratio)
   bool per_pixel = true;            // --no-per-pixel: vertex GI on flagged materials too
   bool area_light = false;          // --area-light: scenes::add_area_light

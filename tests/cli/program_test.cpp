@@ -175,6 +175,28 @@ TEST_CASE("Program: --coherence sequences are the same for any thread count, the
   CHECK(cloth.find("\"iterations\":1,") != std::string::npos);
 }
 
+TEST_CASE("Program: with --keyframe-interval, a run that starts at a key frame renders that part of a long run exactly") {
+  fs::path dir = scratch("keyframes");
+  const std::string scene = "'" PBGI_SOURCE_DIR "/scenes/two_rooms/two_rooms.gltf'";
+  const std::string args = " --fps 4 --width 32 --height 32 --samples 400 --coherence 1 --quiet";
+  REQUIRE(run(scene + args + " --frames 0:5 --keyframe-interval 3 -o long.exr --stats-json long.jsonl", dir).exit_code == 0);
+  REQUIRE(run(scene + args + " --frames 3:5 --keyframe-interval 3 -o shard.exr", dir).exit_code == 0);
+  REQUIRE(run(scene + args + " --frames 0:5 -o plain.exr", dir).exit_code == 0);
+  auto image = [&](const std::string& name) { return pbgi::read_float_image((dir / name).string()).pixels; };
+  for (const char* frame : {"_0003.exr", "_0004.exr", "_0005.exr"}) {
+    CAPTURE(frame);
+    CHECK(image(std::string("long") + frame) == image(std::string("shard") + frame));
+  }
+  // Without key frames the long run's frames 4 and 5 carry frames 0-3's solve: not the shard's
+  CHECK(image("plain_0004.exr") != image("shard_0004.exr"));
+  CHECK(image("plain_0002.exr") == image("long_0002.exr"));  // before the key frame, the same run
+  const std::string stats = slurp(dir / "long.jsonl");
+  CHECK(stats.find("{\"frame\":3,") != std::string::npos);
+  const std::size_t frame3 = stats.find("{\"frame\":3,"), frame4 = stats.find("{\"frame\":4,");
+  CHECK(stats.substr(frame3, frame4 - frame3).find("\"warm\":false") != std::string::npos);  // frame 3 cold
+  CHECK(stats.substr(frame4).find("\"warm\":true") != std::string::npos);
+}
+
 TEST_CASE("Program: with proxy meshes too, a frame rendered alone is identical to the same frame of a sequence") {
   fs::path dir = scratch("alone-proxy");
   const std::string scene = "'" PBGI_SOURCE_DIR "/../shared/assets/khronos/CesiumMan/glTF-Binary/CesiumMan.glb'";
@@ -189,7 +211,9 @@ TEST_CASE("Program: bad sequence options are one-line errors") {
   for (const char* args : {"--frames 5:2", "--frames 1-3", "--fps 0 --frames 0:1", "-o 'x_%d_%d.png' --frames 0:1",
                            "-o 'x_%s.png' --frames 0:1", "-o 'x_%04d.png'", "--animation walk",
                            "--coherence 2", "--coherence cold --frames 0:1", "--coherence 0 --frames 0:1",
-                           "--coherence --frames 0:1", "--coherence 1 --iterations 2 --frames 0:1"}) {
+                           "--coherence --frames 0:1", "--coherence 1 --iterations 2 --frames 0:1",
+                           "--keyframe-interval 4 --frames 0:1", "--keyframe-interval 0 --coherence 1 --frames 0:1",
+                           "--keyframe-interval x --coherence 1 --frames 0:1"}) {
     CAPTURE(args);
     Run r = run(std::string(args) + " --width 8 --height 8 --samples 50", dir);
     CHECK(r.exit_code == 1);

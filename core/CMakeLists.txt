@@ -5,6 +5,7 @@ add_library(pbgi_core
   detmath.cpp
   fp_environment.cpp
   image.cpp
+  memory_budget.cpp
   thread_pool.cpp)
 target_include_directories(pbgi_core PUBLIC ${PROJECT_SOURCE_DIR})
 # GLM_FORCE_PURE: no SIMD intrinsics inside GLM, so vector arithmetic is plain scalar IEEE code.

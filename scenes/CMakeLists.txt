@@ -19,6 +19,7 @@ add_library(pbgi_scenes
   gltf_instance.cpp
   gltf_loader.cpp
   group_extras.cpp
+  image_header.cpp
   pbgi_extras.cpp
   scene.cpp
   skinning.cpp

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 namespace pbgi::scenes {
 namespace {
@@ -63,6 +64,9 @@ std::vector<double> read_values(const tinygltf::Model& model, int accessor_index
   int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(accessor.type));
   if (size <= 0 || components <= 0) fail("unknown component type or element type");
   if (accessor.count > (1u << 28)) fail("count " + std::to_string(accessor.count) + " is absurdly large");
+  // The values as doubles here, then as the caller's floats or integers.
+  memory::require(static_cast<std::uint64_t>(accessor.count) * components * (sizeof(double) + sizeof(float)),
+                  file + ": " + element(accessor_index) + ": " + std::to_string(accessor.count) + " elements");
   std::size_t element_size = static_cast<std::size_t>(size) * components;
   std::vector<double> out(accessor.count * components, 0.0);
   // Matrix columns are 4-byte aligned (spec 3.6.2.4); only mat2/mat3 of 1- or 2-byte types differ.

@@ -7,9 +7,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 #include <type_traits>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "scenes/gltf_accessor.h"
 #include "scenes/pbgi_extras.h"
 #include "scenes/subsurface_material.h"
@@ -27,10 +29,14 @@ bool extension_supported(const std::string& name) {
 }
 
 // Images are decoded by the project itself (scenes/texture.h, stb_image) as tinygltf meets them;
-// a failure is kept as a message, reported as a warning, and the image left empty.
+// a failure is kept as a message, reported as a warning, and the image left empty. An image
+// over the memory budget stops the loading instead (tinygltf is told the image failed) and is
+// thrown once tinygltf returns.
 struct DecodedImages {
   std::vector<std::shared_ptr<const TextureImage>> images;
   std::vector<std::string> failures;
+  std::uint64_t kept_bytes = 0;  // of the images decoded so far
+  std::optional<std::string> over_budget;
 };
 
 bool decode_image(tinygltf::Image*, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
@@ -39,8 +45,13 @@ bool decode_image(tinygltf::Image*, const int index, std::string*, std::string*,
   if (index < 0) return true;
   if (decoded->images.size() <= static_cast<std::size_t>(index)) decoded->images.resize(index + 1);
   try {
-    decoded->images[index] = std::make_shared<TextureImage>(
-        decode_texture(bytes, size > 0 ? static_cast<std::size_t>(size) : 0, "images[" + std::to_string(index) + "]"));
+    decoded->images[index] = std::make_shared<TextureImage>(decode_texture(
+        bytes, size > 0 ? static_cast<std::size_t>(size) : 0, "images[" + std::to_string(index) + "]", decoded->kept_bytes));
+    decoded->kept_bytes += memory::texture_kept_bytes(static_cast<std::uint64_t>(decoded->images[index]->width),
+                                                      static_cast<std::uint64_t>(decoded->images[index]->height));
+  } catch (const memory::OverBudget& e) {
+    decoded->over_budget = e.what();
+    return false;
   } catch (const InputError& e) {
     decoded->failures.push_back(e.what());
   }
@@ -179,6 +190,7 @@ class AssetReader {
     a.materials.push_back(plain_material("(default)", vec3(1.0f), 1.0f, 1.0f));
     const std::uint32_t default_material = static_cast<std::uint32_t>(a.materials.size() - 1);
 
+    check_memory();
     for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
       std::vector<PrimitiveAsset> primitives;
       for (std::size_t p = 0; p < model_.meshes[m].primitives.size(); ++p) {
@@ -215,6 +227,91 @@ class AssetReader {
 
  private:
   void fail(const std::string& where, const std::string& why) const { throw InputError(file_ + ": " + where + ": " + why); }
+
+  // A mesh as its accessor counts say it will load: vertices (for a primitive without NORMAL,
+  // three per triangle: flat normals split every corner), triangles, the bytes it keeps, and the
+  // most its largest primitive holds while it is read (the accessors as doubles, then copied).
+  struct MeshCount {
+    std::uint64_t vertices = 0, triangles = 0, kept = 0, reading = 0;
+  };
+  std::uint64_t accessor_count(int index) const {
+    return index >= 0 && static_cast<std::size_t>(index) < model_.accessors.size() ? model_.accessors[index].count : 0;
+  }
+  MeshCount count_mesh(const tinygltf::Mesh& mesh) const {
+    MeshCount out;
+    for (const tinygltf::Primitive& prim : mesh.primitives) {
+      const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+      auto position = prim.attributes.find("POSITION");
+      const std::uint64_t count = position == prim.attributes.end() ? 0 : accessor_count(position->second);
+      const std::uint64_t corners = prim.indices >= 0 ? accessor_count(prim.indices) : count;
+      const std::uint64_t triangles = mode == TINYGLTF_MODE_TRIANGLES ? corners / 3
+                                      : mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN
+                                          ? (corners > 2 ? corners - 2 : 0) : 0;
+      const std::uint64_t vertices = prim.attributes.count("NORMAL") ? count : 3 * triangles;
+      std::uint64_t per_vertex = sizeof(vec3) + sizeof(vec3) + sizeof(vec4) + prim.targets.size() * 3 * sizeof(vec3);
+      for (const auto& [name, accessor] : prim.attributes) {
+        if (name.rfind("TEXCOORD_", 0) == 0) per_vertex += sizeof(vec2);
+        else if (name == "COLOR_0") per_vertex += sizeof(vec4);
+        else if (name.rfind("JOINTS_", 0) == 0 || name.rfind("WEIGHTS_", 0) == 0) per_vertex += sizeof(vec4);
+      }
+      out.vertices += vertices;
+      out.triangles += triangles;
+      out.kept += vertices * per_vertex + 3 * triangles * sizeof(std::uint32_t);
+      // The largest accessor (VEC4) as doubles, floats and vectors; the arrays copied once more
+      // (flat normals, tangent splits); the indices as doubles, integers and a triangle list.
+      const std::uint64_t reading = count * 4 * (sizeof(double) + 2 * sizeof(float)) + vertices * per_vertex +
+                                    corners * (sizeof(double) + 2 * sizeof(std::uint32_t));
+      out.reading = std::max(out.reading, reading);
+    }
+    return out;
+  }
+
+  // Before any accessor is read: the meshes as loaded and as the file's smallest scene instances
+  // them (every root node when it has no scenes), from the accessor counts, against the memory
+  // budget on top of the decoded textures. So a small file whose counts, times its instances,
+  // would not fit stops here at once; instantiate checks the chosen scene exactly.
+  void check_memory() const {
+    std::vector<MeshCount> meshes;
+    std::uint64_t kept = images_.kept_bytes, reading = 0;
+    for (const tinygltf::Mesh& mesh : model_.meshes) {
+      meshes.push_back(count_mesh(mesh));
+      kept += meshes.back().kept;
+      reading = std::max(reading, meshes.back().reading);
+    }
+    std::vector<std::vector<int>> root_sets;
+    for (const tinygltf::Scene& scene : model_.scenes) root_sets.push_back(scene.nodes);
+    if (root_sets.empty()) {
+      std::vector<char> child(model_.nodes.size(), 0);
+      for (const tinygltf::Node& node : model_.nodes)
+        for (int c : node.children)
+          if (c >= 0 && static_cast<std::size_t>(c) < child.size()) child[c] = 1;
+      root_sets.emplace_back();
+      for (std::size_t n = 0; n < child.size(); ++n)
+        if (!child[n]) root_sets.back().push_back(static_cast<int>(n));
+    }
+    std::uint64_t vertices = 0, triangles = 0, instances = 0;
+    for (std::size_t s = 0; s < root_sets.size(); ++s) {
+      // Depth first; at most one visit per node, so a cycle (rejected by read_nodes) ends it.
+      std::uint64_t v = 0, t = 0, i = 0;
+      std::vector<int> stack(root_sets[s].rbegin(), root_sets[s].rend());
+      for (std::size_t visits = 0; !stack.empty() && visits < model_.nodes.size(); ++visits) {
+        const int n = stack.back();
+        stack.pop_back();
+        if (n < 0 || static_cast<std::size_t>(n) >= model_.nodes.size()) continue;
+        const tinygltf::Node& node = model_.nodes[n];
+        if (node.mesh >= 0 && static_cast<std::size_t>(node.mesh) < meshes.size()) {
+          v += meshes[node.mesh].vertices;
+          t += meshes[node.mesh].triangles;
+          ++i;
+        }
+        stack.insert(stack.end(), node.children.rbegin(), node.children.rend());
+      }
+      if (s == 0 || t < triangles) std::tie(vertices, triangles, instances) = std::tie(v, t, i);
+    }
+    memory::require(kept + reading + memory::scene_bytes(vertices, triangles),
+                    file_ + ": " + std::to_string(triangles) + " triangles in " + std::to_string(instances) +
+                        " mesh instances");
+  }
 
   void read_textures(GltfAsset& a) {
     for (std::size_t t = 0; t < model_.textures.size(); ++t) {
@@ -523,12 +620,33 @@ GltfAsset read_model(bool ok, const std::string& err, const std::string& warn_te
     std::replace(s.begin(), s.end(), '\n', ' ');
     return s;
   };
+  if (images.over_budget) throw memory::OverBudget(name + ": " + *images.over_budget);
   if (!ok) throw InputError(name + ": " + (err.empty() ? std::string("not a valid glTF file") : one_line(err)));
   if (!warn_text.empty()) warn(name + ": " + one_line(warn_text));
   return AssetReader(model, name, warn, images).read();
 }
 
 }  // namespace
+
+std::uint64_t asset_bytes(const GltfAsset& asset) {
+  auto bytes = [](const auto& values) { return static_cast<std::uint64_t>(values.size() * sizeof(values[0])); };
+  std::uint64_t total = 0;
+  for (const auto& mesh : asset.meshes)
+    for (const PrimitiveAsset& prim : mesh) {
+      const Primitive& p = prim.mesh;
+      total += bytes(p.positions) + bytes(p.normals) + bytes(p.tangents) + bytes(p.colours) + bytes(p.indices);
+      for (const auto& set : p.uvs) total += bytes(set);
+      for (const MorphTarget& t : prim.targets) total += bytes(t.positions) + bytes(t.normals) + bytes(t.tangents);
+      for (const SkinWeights& w : prim.skin) total += bytes(w.joints) + bytes(w.weights);
+    }
+  std::vector<const TextureImage*> images;
+  for (const Texture& t : asset.textures)
+    if (t.image && std::find(images.begin(), images.end(), t.image.get()) == images.end()) {
+      images.push_back(t.image.get());
+      total += bytes(t.image->rgba);
+    }
+  return total;
+}
 
 GltfAsset load_gltf_asset_file(const std::string& path, const WarningFn& warn) {
   std::error_code ec;

@@ -72,11 +72,17 @@ GltfAsset load_gltf_asset_file(const std::string& path, const WarningFn& warn);
 GltfAsset load_gltf_asset_text(const std::string& text, const std::string& name, const std::string& base_dir,
                                const WarningFn& warn);
 
+// The bytes the asset keeps (its arrays and decoded textures): what the program holds for the
+// whole run (core/memory_budget.h's held()).
+std::uint64_t asset_bytes(const GltfAsset& asset);
+
 // The chosen scene posed at selection.time with the chosen animation (by default the first, if
 // the file has any), flattened to world space; the camera and lights placed by their nodes.
 // A scene its animation moves gets Scene::reference_bounds, the bounds of the same selection at
 // time 0: `bounds_at_zero` if given (instantiate(asset, the selection at time 0).bounds(), which
 // a sequence measures once), else the scene is posed at time 0 a second time to measure them.
+// Before posing, the scene's instanced vertices and triangles are checked against the memory
+// budget (memory::scene_bytes); over it is memory::OverBudget naming the file and the count.
 Scene instantiate(const GltfAsset& asset, const SceneSelection& selection,
                   const std::optional<Bounds>& bounds_at_zero = std::nullopt);
 

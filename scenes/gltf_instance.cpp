@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "scenes/gltf_asset.h"
 #include "scenes/tangent_frame.h"
 
@@ -97,6 +98,7 @@ class Instancer {
         if (a_.parents[i] < 0) roots.push_back(static_cast<int>(i));
     }
     scene.group_names = a_.groups.names;
+    check_memory(roots);
     for (int root : roots) visit(root, scene);
 
     std::vector<std::string> camera_names;
@@ -139,11 +141,39 @@ class Instancer {
     return std::any_of(joints.begin(), joints.end(), [&](int j) { return animated_[j] != 0; });
   }
 
+  // The posed scene's size against the memory budget, before it is posed: the meshes times the
+  // nodes that draw them, artist proxies included.
+  void check_memory(const std::vector<int>& roots) const {
+    std::uint64_t vertices = 0, triangles = 0, instances = 0;
+    auto add = [&](int mesh) {
+      for (const PrimitiveAsset& prim : a_.meshes[mesh]) {
+        vertices += prim.mesh.positions.size();
+        triangles += prim.mesh.indices.size() / 3;
+      }
+    };
+    std::vector<int> stack(roots.rbegin(), roots.rend());
+    while (!stack.empty()) {
+      const NodeAsset& node = a_.nodes[stack.back()];
+      stack.pop_back();
+      if (drawn(node)) {
+        add(node.mesh);
+        for (const PrimitiveAsset& prim : a_.meshes[node.mesh])
+          if (prim.proxy_mesh >= 0) add(prim.proxy_mesh);
+        ++instances;
+      }
+      stack.insert(stack.end(), node.children.begin(), node.children.end());
+    }
+    memory::require(memory::scene_bytes(vertices, triangles),
+                    a_.source + ": " + std::to_string(triangles) + " triangles in " + std::to_string(instances) + " mesh instances");
+  }
+  bool drawn(const NodeAsset& node) const {
+    return node.mesh >= 0 && !(static_cast<std::size_t>(node.mesh) < a_.proxy_only.size() && a_.proxy_only[node.mesh]);
+  }
+
   void visit(int index, Scene& scene) {
     const NodeAsset& node = a_.nodes[index];
     const mat4& world = world_[index];
-    const bool drawn = node.mesh >= 0 && !(static_cast<std::size_t>(node.mesh) < a_.proxy_only.size() && a_.proxy_only[node.mesh]);
-    if (drawn)
+    if (drawn(node))
       for (const PrimitiveAsset& prim : a_.meshes[node.mesh]) {
         scene.primitives.push_back(pose(prim, node, index));
         scene.primitives.back().group = a_.groups.node_group[index];

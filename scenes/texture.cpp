@@ -7,6 +7,8 @@
 
 #include "core/detmath.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
+#include "scenes/image_header.h"
 
 // stb_image, compiled privately into this file. STB_IMAGE_STATIC makes every stbi_* function
 // static: Debian's libtinygltf.so resolves its own stbi_* references against libstb.so, and a
@@ -148,12 +150,17 @@ std::vector<double> axis_weights(double lo, double hi, int n, Wrap wrap) {
 
 }  // namespace
 
-TextureImage decode_texture(const unsigned char* bytes, std::size_t size, const std::string& what) {
+TextureImage decode_texture(const unsigned char* bytes, std::size_t size, const std::string& what,
+                            std::uint64_t other_bytes) {
   auto fail = [&](const std::string& reason) { return InputError(what + ": cannot decode image: " + reason); };
   if (bytes == nullptr || size == 0) throw fail("no data");
   if (size > static_cast<std::size_t>(INT_MAX)) throw fail("more than 2 GiB of data");
   int len = static_cast<int>(size);
-  // Check the size from the header before allocating anything.
+  // Check the size from the header before allocating anything: the claimed size against the
+  // memory budget, then stb's reading of it.
+  if (const std::optional<ImageHeader> header = read_image_header(bytes, size))
+    memory::require(other_bytes + memory::texture_decode_bytes(header->width, header->height, header->sixteen_bit),
+                    what + ": " + std::to_string(header->width) + "x" + std::to_string(header->height) + " texels");
   int w = 0, h = 0, channels = 0;
   if (!stbi_info_from_memory(bytes, len, &w, &h, &channels)) throw fail(stbi_failure_reason());
   if (w <= 0 || h <= 0 || w > kMaxTextureSize || h > kMaxTextureSize)

@@ -39,8 +39,11 @@ struct TextureImage {
 };
 
 // Decodes a PNG or JPEG from memory. Throws InputError "<what>: cannot decode image: <reason>"
-// (the reason is stb_image's, or "no data", or a size over kMaxTextureSize).
-TextureImage decode_texture(const unsigned char* bytes, std::size_t size, const std::string& what);
+// (the reason is stb_image's, or "no data", or a size over kMaxTextureSize), and first, from the
+// size its header claims (scenes/image_header.h), memory::OverBudget when decoding it on top of `other_bytes` (the
+// textures already kept) would be over the memory budget (core/memory_budget.h).
+TextureImage decode_texture(const unsigned char* bytes, std::size_t size, const std::string& what,
+                            std::uint64_t other_bytes = 0);
 
 enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };  // glTF 10497, 33071, 33648
 enum class Filter { Nearest, Linear };                    // glTF 9728, 9729 (and the mipmap ones)

@@ -16,6 +16,8 @@
 #include <tiny_gltf.h>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
+#include "scenes/image_header.h"
 #include "scenes/texture_transform.h"
 
 // stb_image_write, private to this test, to craft images whose texels are known. Debian's
@@ -202,6 +204,46 @@ TEST_CASE("Texture decoding: broken input gives one InputError naming the image 
     CAPTURE(message);
     CHECK(message.rfind(prefix, 0) == 0);
   }
+}
+
+TEST_CASE("Texture decoding: the size a header claims is judged by the memory budget before decoding") {
+  // A 1 x 1 PNG whose IHDR claims 60000 x 60000 (stb skips CRCs): 27 GB to decode.
+  std::vector<unsigned char> huge = encode_png(1, 1, 4, {1, 2, 3, 4});
+  for (int i : {16, 20}) huge[i] = 0, huge[i + 1] = 0, huge[i + 2] = 0xEA, huge[i + 3] = 0x60;
+  memory::set_budget(8ull << 30);
+  try {
+    decode_texture(huge.data(), huge.size(), "images[2]");
+    FAIL("decoded");
+  } catch (const memory::OverBudget& e) {
+    CHECK(std::string(e.what()) == "images[2]: 60000x60000 texels needs about 26.8 GB, over the memory budget of 8 GB (--max-memory)");
+  }
+  // The textures already kept count: a 64 x 64 image fits alone, not on top of 8 GB of others.
+  std::vector<unsigned char> small = encode_png(64, 64, 4, std::vector<unsigned char>(64 * 64 * 4, 9));
+  CHECK(decode_texture(small.data(), small.size(), "images[0]").width == 64);
+  CHECK_THROWS_AS(decode_texture(small.data(), small.size(), "images[1]", 8ull << 30), memory::OverBudget);
+  memory::set_budget(0);
+}
+
+TEST_CASE("Image header: PNG and JPEG sizes from the header alone, nothing for other bytes") {
+  std::vector<unsigned char> png = encode_png(3, 2, 4, std::vector<unsigned char>(24, 0));
+  std::optional<ImageHeader> header = read_image_header(png.data(), png.size());
+  REQUIRE(header);
+  CHECK(header->width == 3);
+  CHECK(header->height == 2);
+  CHECK_FALSE(header->sixteen_bit);
+  png[24] = 16;  // the bit depth
+  CHECK(read_image_header(png.data(), png.size())->sixteen_bit);
+  std::vector<unsigned char> jpeg;
+  REQUIRE(stbi_write_jpg_to_func(append, &jpeg, 5, 7, 3, std::vector<unsigned char>(5 * 7 * 3, 100).data(), 90) != 0);
+  header = read_image_header(jpeg.data(), jpeg.size());
+  REQUIRE(header);
+  CHECK(header->width == 5);
+  CHECK(header->height == 7);
+  CHECK_FALSE(read_image_header(jpeg.data(), 40));  // cut before the frame header
+  CHECK_FALSE(read_image_header(png.data(), 20));
+  const unsigned char junk[32] = {1, 2, 3};
+  CHECK_FALSE(read_image_header(junk, sizeof junk));
+  CHECK_FALSE(read_image_header(nullptr, 0));
 }
 
 TEST_CASE("Texture sampler: glTF's enums map to wrap modes and base filters, unknown values are errors") {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/detmath.h"
+#include "core/memory_budget.h"
 #include "scenes/subdivision/cage_gi_builder.h"
 #include "scenes/subdivision/obj_cage.h"
 
@@ -73,6 +74,11 @@ CageShot cage_shot(const std::string& path, float aspect, int height, const Cage
   shot.camera = cage_framing_camera(cage_bounds(surface.cage()), aspect);
   const EdgeRates rates = options.uniform_rate > 0 ? uniform_edge_rates(surface, options.uniform_rate)
                                                    : adaptive_edge_rates(surface, shot.camera, height, options.adaptive);
+  const TessellationSize size = tessellation_size(surface, rates);
+  memory::require(memory::tessellation_bytes(size.vertices, size.triangles),
+                  path + ": the limit surface" +
+                      (options.uniform_rate > 0 ? " at --subdiv-rate " + std::to_string(options.uniform_rate) : std::string()) +
+                      ", " + std::to_string(size.triangles) + " triangles");
   shot.scene.source = path;
   shot.scene.materials.push_back(cage_material());
   const TessellatedMesh mesh = tessellate_limit(surface, rates, pool);

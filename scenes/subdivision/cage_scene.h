@@ -52,7 +52,8 @@ struct CageShot {
   Camera camera;
 };
 
-// Reads the OBJ cage at `path` and tessellates it for an image of `height` pixels at `aspect`.
+// Reads the OBJ cage at `path` and tessellates it for an image of `height` pixels at `aspect`,
+// once its size at those rates has passed the memory budget (core/memory_budget.h).
 // `pool` (may be null) tessellates the faces in parallel; the result is the same.
 CageShot cage_shot(const std::string& path, float aspect, int height, const CageSceneOptions& options,
                    const WarningFn& warn, ThreadPool* pool = nullptr);

@@ -3,6 +3,7 @@
 #include <tuple>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "scenes/subdivision/cage_gi_builder.h"
 #include "scenes/subdivision/cage_scene.h"
 
@@ -46,12 +47,33 @@ GltfSubdivision::Entry& GltfSubdivision::entry(const Scene& scene, const Primiti
     throw InputError(scene.source + ": " + primitive.name + ": unknown subdivision scheme '" + primitive.subdivision->scheme + "'");
   e.indices = primitive.indices;
   e.representative.clear();
+  e.sized_level = -1;
   e.surface = std::make_unique<SubdivisionSurface>(triangle_cage(scene.source, primitive, scheme, e.representative));
   ++builds_;
   return e;
 }
 
 void GltfSubdivision::apply(Scene& scene, ThreadPool* pool) {
+  // Every surface's size from its topology and rates, and the rest of the scene, against the
+  // memory budget before anything is tessellated.
+  std::uint64_t vertices = 0, triangles = 0;
+  TessellationSize limit_size;
+  for (const Primitive& primitive : scene.primitives) {
+    if (!primitive.subdivision) {
+      vertices += primitive.positions.size();
+      triangles += primitive.indices.size() / 3;
+      continue;
+    }
+    Entry& e = entry(scene, primitive);
+    if (e.sized_level != primitive.subdivision->level) {
+      e.size = tessellation_size(*e.surface, uniform_edge_rates(*e.surface, 1 << primitive.subdivision->level));
+      e.sized_level = primitive.subdivision->level;
+    }
+    limit_size.vertices += e.size.vertices;
+    limit_size.triangles += e.size.triangles;
+  }
+  memory::require(memory::scene_bytes(vertices, triangles) + memory::tessellation_bytes(limit_size.vertices, limit_size.triangles),
+                  scene.source + ": " + std::to_string(limit_size.triangles) + " subdivision surface triangles");
   for (Primitive& primitive : scene.primitives) {
     if (!primitive.subdivision) continue;
     Entry& e = entry(scene, primitive);

@@ -10,7 +10,9 @@
 // the Far::TopologyRefiner are cached per primitive (by its name, "meshes[i].primitives[j]") and
 // reused for every later frame and every node that instances the mesh, which only sets new
 // cage positions (SubdivisionSurface::set_positions) and re-evaluates the limit surface. A
-// re-evaluation is bit-identical to a fresh build at the same positions (tested). Topology
+// re-evaluation is bit-identical to a fresh build at the same positions (tested). Before any
+// surface is tessellated, the whole tessellated scene is checked against the memory budget
+// (core/memory_budget.h; over it is memory::OverBudget naming the file). Topology
 // problems (a non-manifold edge, neighbours wound against each other) are InputErrors naming
 // the file, the primitive and the triangle.
 #pragma once
@@ -23,6 +25,7 @@
 
 #include "core/thread_pool.h"
 #include "scenes/scene.h"
+#include "scenes/subdivision/limit_tessellation.h"
 #include "scenes/subdivision/subdivision_surface.h"
 
 namespace pbgi::scenes::subdivision {
@@ -39,6 +42,8 @@ class GltfSubdivision {
     std::vector<std::uint32_t> indices;          // the glTF triangles it was built from
     std::vector<std::uint32_t> representative;   // per cage vertex, the first glTF vertex welded to it
     std::unique_ptr<SubdivisionSurface> surface;
+    int sized_level = -1;  // the level `size` is for (every instance of a mesh has the same)
+    TessellationSize size;
   };
   Entry& entry(const Scene& scene, const Primitive& primitive);
 

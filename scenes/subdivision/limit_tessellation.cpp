@@ -168,6 +168,24 @@ void merge_face(const FaceBlock& block, int f, TessellatedMesh& mesh) {
 
 }  // namespace
 
+TessellationSize tessellation_size(const SubdivisionSurface& surface, const EdgeRates& rates) {
+  const Far::TopologyLevel& base = surface.refiner().GetLevel(0);
+  PBGI_ASSERT(static_cast<int>(rates.size()) == base.GetNumEdges());
+  const OpenSubdiv::Sdc::SchemeType scheme = surface.refiner().GetSchemeType();
+  TessellationSize size;
+  std::vector<int> face_rates;
+  for (int f = 0; f < base.GetNumFaces(); ++f) {
+    const Far::ConstIndexArray edges = base.GetFaceEdges(f);
+    face_rates.resize(edges.size());
+    for (int i = 0; i < edges.size(); ++i) face_rates[i] = rates[edges[i]];
+    const Bfr::Tessellation pattern(Bfr::Parameterization(scheme, edges.size()), edges.size(), face_rates.data(),
+                                    Bfr::Tessellation::Options().SetFacetSize(3));
+    size.vertices += static_cast<std::uint64_t>(pattern.GetNumCoords());
+    size.triangles += static_cast<std::uint64_t>(pattern.GetNumFacets());
+  }
+  return size;
+}
+
 TessellatedMesh tessellate_limit(const SubdivisionSurface& surface, const EdgeRates& rates, ThreadPool* pool) {
   const Far::TopologyLevel& base = surface.refiner().GetLevel(0);
   PBGI_ASSERT(static_cast<int>(rates.size()) == base.GetNumEdges());

@@ -44,6 +44,14 @@ struct TessellatedMesh {
   std::size_t triangle_count() const { return indices.size() / 3; }
 };
 
+// How many vertices and triangles tessellate_limit makes for `rates`, from each face's
+// parameterisation and rates alone, without evaluating anything (faces without a limit surface
+// counted too): what the memory budget checks first (core/memory_budget.h).
+struct TessellationSize {
+  std::uint64_t vertices = 0, triangles = 0;
+};
+TessellationSize tessellation_size(const SubdivisionSurface& surface, const EdgeRates& rates);
+
 // `rates` must hold one rate per cage edge (PBGI_ASSERT). `pool` may be null (one thread).
 TessellatedMesh tessellate_limit(const SubdivisionSurface& surface, const EdgeRates& rates, ThreadPool* pool = nullptr);
 

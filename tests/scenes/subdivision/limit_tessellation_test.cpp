@@ -199,3 +199,24 @@ TEST_CASE("Limit tessellation: 1, 2 and 3 threads give the same mesh, bit for bi
     }
   }
 }
+
+TEST_CASE("Limit tessellation: tessellation_size counts exactly what tessellate_limit makes") {
+  // Quads (catmark), the cube's faces as triangles of each scheme (a catmark triangle is three
+  // quad sub-faces), and mixed rates.
+  const std::string triangles = "v -1 -1 1\nv 1 -1 1\nv -1 1 1\nv 1 1 1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 -1\nv 1 -1 -1\n"
+                                "f 1 2 4\nf 1 4 3\nf 3 4 6\nf 3 6 5\nf 5 6 8\nf 5 8 7\nf 7 8 2\nf 7 2 1\n"
+                                "f 2 8 6\nf 2 6 4\nf 7 1 3\nf 7 3 5\n";
+  std::vector<Cage> cages = {cube_cage()};
+  for (Scheme scheme : {Scheme::CatmullClark, Scheme::Loop, Scheme::Bilinear})
+    cages.push_back(parse_obj_cage(triangles, "triangles.obj", ignore_warning, scheme));
+  for (const Cage& cage : cages) {
+    const SubdivisionSurface surface(cage);
+    for (const EdgeRates& rates : {uniform_edge_rates(surface, 1), uniform_edge_rates(surface, 7),
+                                   uniform_edge_rates(surface, 16), mixed_rates(surface)}) {
+      const TessellatedMesh mesh = tessellate_limit(surface, rates);
+      const TessellationSize size = tessellation_size(surface, rates);
+      CHECK(size.vertices == mesh.positions.size());
+      CHECK(size.triangles == mesh.triangle_count());
+    }
+  }
+}

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/memory_budget.h"
 #include "gi/light_samples.h"
 #include "scenes/material_model.h"
 #include "scenes/material_textures.h"
@@ -252,6 +253,15 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
     spacing = hi;
   }
   out.spacing = spacing;
+  // The refined scene against the memory budget before it is made: the scene, and the samples
+  // refinement adds (up to the target; beyond it, the scene's own vertices are the samples).
+  std::uint64_t vertices = 0, triangles = 0;
+  for (const scenes::Primitive& prim : scene.primitives) {
+    vertices += prim.positions.size();
+    triangles += prim.indices.size() / 3;
+  }
+  memory::require(memory::scene_bytes(vertices, triangles) + memory::sample_bytes(std::min(total_vertices(stats, spacing), target_samples)),
+                  scene.source + ": " + std::to_string(target_samples) + " samples on " + std::to_string(triangles) + " triangles");
 
   // Refine each primitive and make one sample per refined vertex (or copy last frame's).
   for (std::size_t p = 0; p < scene.primitives.size(); ++p) {

@@ -73,7 +73,9 @@ struct SampledScene {
   std::shared_ptr<const ProxyScene> proxy;
 };
 
-// `lights` are the punctual lights to add as samples (the scene's, or the default light). With a
+// `lights` are the punctual lights to add as samples (the scene's, or the default light). The
+// scene and its refinement are checked against the memory budget first (core/memory_budget.h;
+// memory::OverBudget naming scene.source and the sample count). With a
 // `cache` (gi/placement_cache.h), primitives unchanged since the cache's last frame are copied
 // from it instead of placed again, with the same bits, and the cache is updated.
 SampledScene place_samples(const scenes::Scene& scene, std::size_t target_samples,

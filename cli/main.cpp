@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/fp_environment.h"
 #include "core/image_io.h"
+#include "core/memory_budget.h"
 #include "core/thread_pool.h"
 #include "gi/proxy_placement.h"
 #include "scenes/area_light.h"
@@ -112,6 +113,13 @@ int run(int argc, char** argv) {
   std::string fp_problem = pbgi::floating_point_environment_problem();
   if (!fp_problem.empty()) throw std::runtime_error("floating-point environment: " + fp_problem + "; images would not be reproducible");
 
+  // The memory budget (core/memory_budget.h): the frame first, then what the file keeps.
+  pbgi::memory::set_budget(options.max_memory);
+  pbgi::memory::keep_frame_state(options.coherence >= 0);
+  const std::string image_size = std::to_string(options.width) + "x" + std::to_string(options.height) + " image";
+  pbgi::memory::require(pbgi::memory::frame_bytes(options.width, options.height, false), "a " + image_size);
+  pbgi::memory::set_held(pbgi::memory::frame_bytes(options.width, options.height, false));
+
   const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
   pbgi::ThreadPool pool(options.threads);
   // An OBJ subdivision cage is tessellated once, for its framing camera (it does not move).
@@ -121,6 +129,12 @@ int run(int argc, char** argv) {
   const pbgi::scenes::GltfAsset asset = cage ? pbgi::scenes::GltfAsset{}
                                         : options.scene.empty() ? pbgi::scenes::load_default_asset(warn)
                                                                 : pbgi::scenes::load_gltf_asset_file(options.scene, warn);
+  const bool per_pixel_gi = options.per_pixel && std::any_of(asset.materials.begin(), asset.materials.end(),
+                                                             [](const pbgi::scenes::Material& m) { return m.per_pixel_gi; });
+  const std::uint64_t held = pbgi::memory::frame_bytes(options.width, options.height, per_pixel_gi) + pbgi::scenes::asset_bytes(asset);
+  pbgi::memory::set_held(0);
+  pbgi::memory::require(held, (options.scene.empty() ? std::string("the default scene") : options.scene) + " and a " + image_size);
+  pbgi::memory::set_held(held);
   pbgi::scenes::SceneSelection selection;
   selection.scene = options.scene_selector;
   selection.camera = options.camera_selector;

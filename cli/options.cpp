@@ -6,6 +6,7 @@
 
 #include "cli/sequence.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 namespace pbgi::cli {
 namespace {
@@ -95,6 +96,8 @@ std::string usage_text() {
          "  --no-per-pixel        interpolate vertex GI on materials flagged extras.pbgi_per_pixel\n"
          "  --area-light          add an emitting square above the camera facing the scene\n"
          "                        (scenes/area_light.h), e.g. to light an asset that has no light\n"
+         "  --max-memory SIZE     the memory budget, e.g. 512M, 4G, 1.5G or bytes: an input that would\n"
+         "                        need more stops with one error before the work [half of physical memory]\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -161,6 +164,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--proxy-ratio") o.proxy_ratio = parse_number<float>(arg, value(), 0.0001f, 1.0f);
     else if (arg == "--no-per-pixel") o.per_pixel = false;
     else if (arg == "--area-light") o.area_light = true;
+    else if (arg == "--max-memory") o.max_memory = memory::parse_size(arg, value());
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace pbgi::cli {
@@ -52,6 +53,7 @@ struct Options {
   float proxy_ratio = 0.0f;         // --proxy-ratio; 0: off (shading::RenderSettings::proxy_ratio)
   bool per_pixel = true;            // --no-per-pixel: vertex GI on flagged materials too
   bool area_light = false;          // --area-light: scenes::add_area_light
+  std::uint64_t max_memory = 0;     // --max-memory, bytes; 0: memory::default_budget()
   bool help = false;
 };
 

@@ -59,3 +59,20 @@ TEST_CASE("Options: bad input is rejected with a message naming the option") {
   CHECK_THROWS_WITH_AS(parse({"--proxy-ratio", "0"}), doctest::Contains("--proxy-ratio 0"), InputError);
   CHECK_THROWS_WITH_AS(parse({"--proxy-ratio", "2"}), doctest::Contains("--proxy-ratio 2"), InputError);
 }
+
+TEST_CASE("Options: --max-memory takes sizes with K, M, G or T, or bytes") {
+  CHECK(parse({}).max_memory == 0);  // the default budget
+  CHECK(parse({"--max-memory", "512M"}).max_memory == 512ull << 20);
+  CHECK(parse({"--max-memory", "4G"}).max_memory == 4ull << 30);
+  CHECK(parse({"--max-memory", "1.5g"}).max_memory == 3ull << 29);
+  CHECK(parse({"--max-memory", "2097152"}).max_memory == 2097152);
+  for (const char* bad : {"4Q", "", "G", "-1G", "0.5M", "1e9", "4GB", " 4G"}) {
+    CAPTURE(bad);
+    try {
+      parse({"--max-memory", bad});
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      CHECK(std::string(e.what()).rfind(std::string("--max-memory ") + (*bad ? bad : "''") + ": must be a size like 512M", 0) == 0);
+    }
+  }
+}

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/image_io.h"
+#include "core/memory_budget.h"
 
 namespace fs = std::filesystem;
 
@@ -57,6 +58,44 @@ int lines(const std::string& s) {
   return n;
 }
 
+template <typename T>
+void put(std::ofstream& out, T value) {  // little-endian hosts, as glTF's buffers are
+  out.write(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+// A flat grid of n x n quads (two triangles each) in z = 0 facing +z, marked as a Loop
+// subdivision cage of `level`, drawn by `nodes` nodes: `name`.gltf and `name`.bin in `dir`.
+void write_subdivision_grid(const fs::path& dir, const std::string& name, int n, int level, int nodes) {
+  const int vertices = (n + 1) * (n + 1), indices = 6 * n * n;
+  std::ofstream bin(dir / (name + ".bin"), std::ios::binary);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) put(bin, static_cast<float>(i) / n), put(bin, static_cast<float>(j) / n), put(bin, 0.0f);
+  for (int v = 0; v < vertices; ++v) put(bin, 0.0f), put(bin, 0.0f), put(bin, 1.0f);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      for (int k : {a, b, d, a, d, c}) put(bin, static_cast<std::uint16_t>(k));
+    }
+  std::string scene_nodes, node_list;
+  for (int k = 0; k < nodes; ++k) {
+    const std::string comma = k ? "," : "";
+    scene_nodes += comma;
+    scene_nodes += std::to_string(k);
+    node_list += comma;
+    node_list += "{\"mesh\":0,\"translation\":[0,0," + std::to_string(k) + "]}";
+  }
+  const int bytes = 24 * vertices;
+  std::ofstream(dir / (name + ".gltf"))
+      << "{\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[" << scene_nodes << "]}],\"nodes\":[" << node_list << "],"
+      << "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1},\"indices\":2}],"
+      << "\"extras\":{\"pbgi_subdivision\":{\"scheme\":\"loop\",\"level\":" << level << "}}}],"
+      << "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":" << vertices << ",\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]},"
+      << "{\"bufferView\":0,\"byteOffset\":" << bytes / 2 << ",\"componentType\":5126,\"count\":" << vertices << ",\"type\":\"VEC3\"},"
+      << "{\"bufferView\":1,\"componentType\":5123,\"count\":" << indices << ",\"type\":\"SCALAR\"}],"
+      << "\"bufferViews\":[{\"buffer\":0,\"byteLength\":" << bytes << "},{\"buffer\":0,\"byteOffset\":" << bytes
+      << ",\"byteLength\":" << 2 * indices << "}],\"buffers\":[{\"byteLength\":" << bytes + 2 * indices << ",\"uri\":\"" << name << ".bin\"}]}";
+}
+
 }  // namespace
 
 TEST_CASE("Program: --help prints the usage and exits 0") {
@@ -80,6 +119,7 @@ TEST_CASE("Program: bad input gives one error line, a non-zero exit and no outpu
       "-o /nonexistent-folder/out.png --width 8 --height 8",
       "-o out.jpg --width 8 --height 8",
       "-o . --width 8 --height 8",
+      "--max-memory 4Q",
   };
   for (const char* args : cases) {
     CAPTURE(args);
@@ -303,4 +343,59 @@ TEST_CASE("Program: a file with an artist proxy turns proxy meshes on by itself,
   CHECK(image("default.png") == image("ratio1.png"));
   // The other meshes (the room) are decimated at 0.5: another image, so the ratio is honoured.
   CHECK(image("ratio05.png") != image("ratio1.png"));
+}
+
+TEST_CASE("Program: an input over the memory budget is one error line naming it, and nothing is written or lost") {
+  fs::path dir = scratch("over-budget");
+  const std::string bad = PBGI_SOURCE_DIR "/tests/assets/bad/";
+  // 10^10 triangles: 763 instances of a 3200-triangle cage cut 64 ways per edge (4096 each).
+  write_subdivision_grid(dir, "grid", 40, 6, 763);
+  struct Case {
+    std::string file, what;
+  };
+  const Case cases[] = {
+      // 400 bytes: four nodes instancing 30 M vertices of an accessor without a buffer (zeros).
+      {bad + "instanced_zero_accessor.gltf", "40000000 triangles in 4 mesh instances needs about "},
+      // A 70-byte PNG whose header claims 60000 x 60000 texels, a glTF's base colour texture.
+      {bad + "huge_texture.gltf", "images[0]: 60000x60000 texels needs about "},
+      {"grid.gltf", "10000793600 subdivision surface triangles needs about "},
+  };
+  std::ofstream(dir / "out.png") << "an earlier image";
+  for (const Case& c : cases) {
+    CAPTURE(c.file);
+    Run r = run("'" + c.file + "' -o out.png --max-memory 8G", dir);
+    CHECK(r.exit_code == 1);
+    CHECK(lines(r.err) == 1);
+    CHECK(r.err.rfind("pbgi: error: " + c.file + ": " + c.what, 0) == 0);
+    CHECK(r.err.find(", over the memory budget of 8 GB (--max-memory)\n") != std::string::npos);
+    CHECK(slurp(dir / "out.png") == "an earlier image");
+    CHECK(files_in(dir) == 3);  // out.png, grid.gltf, grid.bin: no temporary left behind
+  }
+  // With the default budget (half of physical memory) too, on any machine it is below the
+  // 400-byte file's 62 GB.
+  if (pbgi::memory::default_budget() < (60ull << 30)) {
+    Run r = run("'" + cases[0].file + "' -o out.png", dir);
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.rfind("pbgi: error: " + cases[0].file + ": " + cases[0].what, 0) == 0);
+    CHECK(slurp(dir / "out.png") == "an earlier image");
+  }
+}
+
+TEST_CASE("Program: under --max-memory a scene that fits renders, and one that does not is one error") {
+  fs::path dir = scratch("max-memory");
+  write_subdivision_grid(dir, "grid", 40, 2, 1);  // 51200 limit triangles, about 0.2 GB
+  const std::string args = "grid.gltf --width 32 --height 32 --samples 300 --quiet";
+  Run fits = run(args + " --max-memory 512M -o fits.png", dir);
+  CHECK(fits.exit_code == 0);
+  CHECK(fits.err.empty());
+  CHECK(fs::exists(dir / "fits.png"));
+  Run over = run(args + " --max-memory 190M -o over.png", dir);
+  CHECK(over.exit_code == 1);
+  CHECK(over.err == "pbgi: error: grid.gltf: 51200 subdivision surface triangles needs about 0.204 GB, over the memory budget "
+                    "of 0.186 GB (--max-memory)\n");
+  CHECK_FALSE(fs::exists(dir / "over.png"));
+  // Too small for the frame itself: the image is named.
+  Run frame = run(args + " --max-memory 64M -o frame.png", dir);
+  CHECK(frame.err == "pbgi: error: a 32x32 image needs about 0.156 GB, over the memory budget of 0.0625 GB (--max-memory)\n");
+  CHECK_FALSE(fs::exists(dir / "frame.png"));
 }

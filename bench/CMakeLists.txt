@@ -12,29 +12,26 @@ target_link_libraries(solve_bench PRIVATE pbgi_gi pbgi_core)
 
 # hierarchy_bench: the hierarchical solver against brute force (accuracy and speed, 1k-1M samples).
 add_executable(hierarchy_bench hierarchy_bench.cpp)
-target_link_libraries(hierarchy_bench PRIVATE pbgi_gi pbgi_core)
-target_compile_definitions(hierarchy_bench PRIVATE PBGI_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets")
+target_link_libraries(hierarchy_bench PRIVATE pbgi_gi pbgi_core pbgi_test_assets)
 
 # subsurface_bench: the subsurface gather's time per translucent set size (gi/subsurface.h).
 add_executable(subsurface_bench subsurface_bench.cpp)
 target_link_libraries(subsurface_bench PRIVATE pbgi_gi pbgi_core)
 # tessellate_bench: OpenSubdiv topology, uniform refinement and Bfr limit tessellation times.
 add_executable(tessellate_bench tessellate_bench.cpp)
-target_compile_definitions(tessellate_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(tessellate_bench PRIVATE pbgi_subdivision)
+target_link_libraries(tessellate_bench PRIVATE pbgi_subdivision pbgi_test_assets)
 
 # coherence_bench: frame-to-frame coherence (warm starts, the 1-iteration mode, placement reuse)
 # on animated scenes.
 add_executable(coherence_bench coherence_bench.cpp)
-target_link_libraries(coherence_bench PRIVATE pbgi_shading pbgi_core)
-target_compile_definitions(coherence_bench PRIVATE PBGI_ASSETS_DIR="${PROJECT_SOURCE_DIR}/../shared/assets"
-                                                   PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(coherence_bench PRIVATE pbgi_shading pbgi_core pbgi_test_assets)
+target_compile_definitions(coherence_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # proxy_bench: proxy meshes' GI error and solve time against GI on every render vertex, and the
 # cost of per-pixel GI per pixel (README "Proxy meshes and per-pixel GI").
 add_executable(proxy_bench proxy_bench.cpp)
 target_compile_definitions(proxy_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(proxy_bench PRIVATE pbgi_shading pbgi_subdivision)
+target_link_libraries(proxy_bench PRIVATE pbgi_shading pbgi_subdivision pbgi_test_assets)
 
 # The benchmark's pixel lanes must give the scalar shader's image, byte for byte (the speed it
 # reports against llvmpipe is for the same picture): a small frame both ways, compared.

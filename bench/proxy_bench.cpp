@@ -163,11 +163,11 @@ int main(int argc, char** argv) {
   if (argc == 3 && std::strcmp(argv[1], "--threads") == 0) threads = static_cast<unsigned>(std::atoi(argv[2]));
   try {
     ThreadPool pool(threads);
-    quality_vs_density("Duck", scenes::load_gltf_file(PBGI_SOURCE_DIR "/../shared/assets/khronos/Duck/glTF-Binary/Duck.glb", ignore, {}), pool);
+    quality_vs_density("Duck", scenes::load_gltf_file(PBGI_ASSETS_DIR "/khronos/Duck/glTF-Binary/Duck.glb", ignore, {}), pool);
     auto pawn_at = [](int rate) {
       scenes::subdivision::CageSceneOptions pawn;
       pawn.uniform_rate = rate;
-      return scenes::subdivision::cage_shot(PBGI_SOURCE_DIR "/../shared/assets/opensubdiv/shapes/catmark_pawn.obj", 1.0f,
+      return scenes::subdivision::cage_shot(PBGI_ASSETS_DIR "/opensubdiv/shapes/catmark_pawn.obj", 1.0f,
                                             512, pawn, ignore)
           .scene;
     };

@@ -4,7 +4,7 @@
 // scenes/subdivision/cage_gi_builder.h) with the cached topology against building it anew, and
 // that frame's tessellation on 1 and 2 threads.
 // Prints the median of a few runs per figure; not a test.
-//   build/bench/tessellate_bench [CAGE.obj ...]   [../shared/assets/opensubdiv/shapes/catmark_pawn.obj]
+//   build/bench/tessellate_bench [CAGE.obj ...]   [tests/assets/opensubdiv/shapes/catmark_pawn.obj]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -37,7 +37,7 @@ double median_ms(int runs, const std::function<void()>& work) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> cages(argv + 1, argv + argc);
-  if (cages.empty()) cages.push_back(PBGI_SOURCE_DIR "/../shared/assets/opensubdiv/shapes/catmark_pawn.obj");
+  if (cages.empty()) cages.push_back(PBGI_ASSETS_DIR "/opensubdiv/shapes/catmark_pawn.obj");
   try {
     for (const std::string& path : cages) {
       const sd::Cage cage = sd::read_obj_cage_file(path, [](const std::string&) {});

@@ -7,7 +7,7 @@ include(doctest)
 function(pbgi_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${PROJECT_SOURCE_DIR}/tests/doctest_main.cpp ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE doctest::doctest ${T_LIBS})
+  target_link_libraries(${T_NAME} PRIVATE doctest::doctest pbgi_test_assets ${T_LIBS})
   target_compile_definitions(${T_NAME} PRIVATE
     PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PBGI_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # CTest lists are ';'-separated: doctest_discover_tests splits a test case named "a; b" into

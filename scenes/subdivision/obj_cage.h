@@ -1,5 +1,5 @@
 // Reading subdivision control cages from OBJ files with OpenSubdiv's tag lines, as in
-// OpenSubdiv's regression shapes (regression/shapes/*.h, ../shared/assets/opensubdiv/shapes).
+// OpenSubdiv's regression shapes (regression/shapes/*.h, tests/assets/opensubdiv/shapes).
 //
 // Lines read (everything else -- vt, vn, g, o, s, usemtl, mtllib, l, comments -- is ignored):
 //   v x y z [w]                 a control point (w ignored)

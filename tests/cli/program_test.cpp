@@ -113,7 +113,7 @@ TEST_CASE("Program: renders the default scene to PNG and EXR with a one-line sum
 
 TEST_CASE("Program: a scene without a camera is framed by a default camera, announced on stderr") {
   fs::path dir = scratch("bevy");
-  Run r = run("'" PBGI_SOURCE_DIR "/../shared/assets/cornell/bevy/CornellBox.glb' -o bevy.png --width 32 --height 32 --samples 300", dir);
+  Run r = run("'" PBGI_ASSETS_DIR "/cornell/bevy/CornellBox.glb' -o bevy.png --width 32 --height 32 --samples 300", dir);
   CHECK(r.exit_code == 0);
   CHECK(r.err.find("has no camera") != std::string::npos);
   CHECK(fs::exists(dir / "bevy.png"));
@@ -121,7 +121,7 @@ TEST_CASE("Program: a scene without a camera is framed by a default camera, anno
 
 TEST_CASE("Program: a sequence writes numbered frames, plain progress lines and JSON statistics") {
   fs::path dir = scratch("sequence");
-  const std::string scene = "'" PBGI_SOURCE_DIR "/../shared/assets/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb'";
+  const std::string scene = "'" PBGI_ASSETS_DIR "/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb'";
   Run r = run(scene + " --frames 2:4 --fps 2 -o box.png --width 24 --height 24 --samples 200 --stats-json stats.jsonl", dir);
   REQUIRE(r.exit_code == 0);
   for (const char* name : {"box_0002.png", "box_0003.png", "box_0004.png"}) CHECK(fs::exists(dir / name));
@@ -142,7 +142,7 @@ TEST_CASE("Program: a sequence writes numbered frames, plain progress lines and 
 
 TEST_CASE("Program: a frame rendered alone is identical to the same frame inside a sequence") {
   fs::path dir = scratch("alone");
-  const std::string scene = "'" PBGI_SOURCE_DIR "/../shared/assets/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb'";
+  const std::string scene = "'" PBGI_ASSETS_DIR "/khronos/BoxAnimated/glTF-Binary/BoxAnimated.glb'";
   REQUIRE(run(scene + " --frames 0:3 --fps 2 -o seq.png --width 32 --height 32 --samples 300 --quiet", dir).exit_code == 0);
   REQUIRE(run(scene + " --time 1.5 -o alone.png --width 32 --height 32 --samples 300 --quiet", dir).exit_code == 0);
   pbgi::Image8 in_sequence = pbgi::read_png8((dir / "seq_0003.png").string());
@@ -177,7 +177,7 @@ TEST_CASE("Program: --coherence sequences are the same for any thread count, the
 
 TEST_CASE("Program: with proxy meshes too, a frame rendered alone is identical to the same frame of a sequence") {
   fs::path dir = scratch("alone-proxy");
-  const std::string scene = "'" PBGI_SOURCE_DIR "/../shared/assets/khronos/CesiumMan/glTF-Binary/CesiumMan.glb'";
+  const std::string scene = "'" PBGI_ASSETS_DIR "/khronos/CesiumMan/glTF-Binary/CesiumMan.glb'";
   const std::string common = " --width 32 --height 32 --proxy-ratio 0.25 --quiet";
   REQUIRE(run(scene + " --frames 0:1 --fps 1 -o seq.png" + common, dir).exit_code == 0);
   REQUIRE(run(scene + " --time 1 -o alone.png" + common, dir).exit_code == 0);
@@ -255,7 +255,7 @@ TEST_CASE("Program: bad teaching options are one-line errors") {
 
 TEST_CASE("Program: an OBJ subdivision cage renders the same for any thread count, a broken cage is one error line") {
   fs::path dir = scratch("cage");
-  const std::string cage = "'" PBGI_SOURCE_DIR "/../shared/assets/opensubdiv/shapes/catmark_torus.obj'";
+  const std::string cage = "'" PBGI_ASSETS_DIR "/opensubdiv/shapes/catmark_torus.obj'";
   Run one = run(cage + " -o one.png --width 32 --height 32 --samples 300 --threads 1", dir);
   REQUIRE(one.exit_code == 0);
   CHECK(one.err.find("is a subdivision cage") != std::string::npos);

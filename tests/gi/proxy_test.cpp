@@ -145,7 +145,7 @@ struct DuckGi {
 std::vector<DuckGi> duck_proxy_errors(std::initializer_list<float> ratios) {
   ThreadPool pool(2);
   const scenes::Scene scene =
-      scenes::load_gltf_file(PBGI_SOURCE_DIR "/../shared/assets/khronos/Duck/glTF-Binary/Duck.glb", ignore, {});
+      scenes::load_gltf_file(PBGI_ASSETS_DIR "/khronos/Duck/glTF-Binary/Duck.glb", ignore, {});
   const std::vector<scenes::Light> lights = {default_light()};
   SolveOptions options;
   const SampledScene direct = place_samples(scene, 0, lights);

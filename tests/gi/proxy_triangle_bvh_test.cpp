@@ -100,7 +100,7 @@ TEST_CASE("Proxy BVH: identical to the brute search on random triangle soups, sm
 TEST_CASE("Proxy BVH: identical to the brute search for the Duck and its decimated proxies") {
   ThreadPool pool(2);
   const scenes::Scene duck =
-      scenes::load_gltf_file(PBGI_SOURCE_DIR "/../shared/assets/khronos/Duck/glTF-Binary/Duck.glb", ignore, {});
+      scenes::load_gltf_file(PBGI_ASSETS_DIR "/khronos/Duck/glTF-Binary/Duck.glb", ignore, {});
   for (const scenes::Primitive& p : duck.primitives)
     for (float ratio : {0.5f, 0.1f, 0.02f}) {
       Case c;

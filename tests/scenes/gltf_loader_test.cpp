@@ -18,7 +18,7 @@ using scenes::test::triangle_gltf;
 
 namespace {
 
-const std::string kAssets = PBGI_SOURCE_DIR "/../shared/assets";
+const std::string kAssets = PBGI_ASSETS_DIR;
 void ignore(const std::string&) {}
 
 std::string error_of(const std::string& text) {

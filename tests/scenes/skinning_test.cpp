@@ -27,7 +27,7 @@ using namespace pbgi::scenes;
 
 namespace {
 
-const std::string kKhronos = PBGI_SOURCE_DIR "/../shared/assets/khronos";
+const std::string kKhronos = PBGI_ASSETS_DIR "/khronos";
 
 using test::error_of;
 

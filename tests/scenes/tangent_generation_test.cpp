@@ -22,7 +22,7 @@ using namespace pbgi::scenes;
 
 namespace {
 
-const std::string kAssets = PBGI_SOURCE_DIR "/../shared/assets";
+const std::string kAssets = PBGI_ASSETS_DIR;
 
 // The unit square in z = 0, facing +z, counter-clockwise: (0,0) (1,0) (1,1) (0,1).
 struct Quad {

@@ -33,7 +33,7 @@ using namespace pbgi::scenes;
 
 namespace {
 
-const std::string kAssets = PBGI_SOURCE_DIR "/../shared/assets";
+const std::string kAssets = PBGI_ASSETS_DIR;
 
 std::vector<unsigned char> read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

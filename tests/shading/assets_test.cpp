@@ -1,4 +1,4 @@
-// Every glTF file in ../shared/assets loads, poses and renders: finite pixels, something lit.
+// Every glTF file in tests/assets loads, poses and renders: finite pixels, something lit.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -12,9 +12,9 @@
 
 using namespace pbgi;
 
-TEST_CASE("Assets: every shared glTF file loads and renders") {
+TEST_CASE("Assets: every glTF file in tests/assets loads and renders") {
   std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(PBGI_SOURCE_DIR "/../shared/assets")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(PBGI_ASSETS_DIR)) {
     std::string ext = entry.path().extension().string();
     if (ext == ".gltf" || ext == ".glb") files.push_back(entry.path().string());
   }

@@ -55,7 +55,7 @@ double distance_to_segment(const dvec3& p, const dvec3& a, const dvec3& b) {
 
 }  // namespace
 
-TEST_CASE("Limit tessellation: every shared OpenSubdiv shape tessellates into a consistent mesh") {
+TEST_CASE("Limit tessellation: every OpenSubdiv shape in tests/assets tessellates into a consistent mesh") {
   for (const std::string& shape : kShapes) {
     CAPTURE(shape);
     const SubdivisionSurface surface(shape_cage(shape));

@@ -108,7 +108,7 @@ TEST_CASE("OBJ cage: a missing file is an error naming it") {
   CHECK(error_of([] { read_obj_cage_file("/nonexistent/cage.obj", ignore_warning); }) == "/nonexistent/cage.obj: cannot read the file");
 }
 
-TEST_CASE("OBJ cage: every shared OpenSubdiv shape reads") {
+TEST_CASE("OBJ cage: every OpenSubdiv shape in tests/assets reads") {
   for (const std::string& shape : pbgi::scenes::subdivision::test::kShapes) {
     CAPTURE(shape);
     Cage cage = pbgi::scenes::subdivision::test::shape_cage(shape);

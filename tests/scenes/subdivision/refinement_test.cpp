@@ -1,5 +1,5 @@
 // tests SubdivisionSurface::refine_uniform against OpenSubdiv's reference refinements in
-// ../shared/assets/opensubdiv/baseline. A baseline file `<shape>_levelN.obj` holds the cage after
+// tests/assets/opensubdiv/baseline. A baseline file `<shape>_levelN.obj` holds the cage after
 // N + 1 uniform refinements (level0 is one refinement: catmark_cube's has 24 faces), written in
 // another vertex order, so they are compared as point sets (to 1e-6) and faces as sets of points.
 #include <doctest/doctest.h>

@@ -9,7 +9,7 @@
 
 namespace pbgi::scenes::subdivision::test {
 
-inline const std::string kOsdAssets = PBGI_SOURCE_DIR "/../shared/assets/opensubdiv";
+inline const std::string kOsdAssets = PBGI_ASSETS_DIR "/opensubdiv";
 
 inline const std::vector<std::string> kShapes = {
     "bilinear_cube", "catmark_cube", "catmark_cube_corner0", "catmark_cube_creases0", "catmark_cube_creases1",

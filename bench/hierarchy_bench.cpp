@@ -434,7 +434,8 @@ int main(int argc, char** argv) {
         const auto scene = pbgi::scenes::load_gltf_file(path, [](const std::string&) {});
         accuracy(asset, scene, 4096, errors, pool);
       } catch (const std::exception& e) {
-        std::printf("%s: %s\n", asset, e.what());
+        std::fprintf(stderr, "hierarchy_bench: %s: %s\n", asset, e.what());
+        return 1;
       }
     }
   }

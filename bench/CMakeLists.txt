@@ -1,4 +1,4 @@
-# raster_bench: the llvmpipe-bench workload (/work/shared/tools/llvmpipe-bench) on pbgi_raster and
+# raster_bench: the llvmpipe-bench workload (bench/llvmpipe/bench.c) on pbgi_raster and
 # the project's shader (shading/shader.h, and its lanes in pbgi_shader; not the renderer).
 # bench/run.sh compares it against Mesa llvmpipe. pbgi_image_io only for the optional PNG of the
 # last frame. (-fno-math-errno: its pixel lanes' square roots vectorise; no value changes.)

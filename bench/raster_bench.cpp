@@ -1,6 +1,6 @@
-// The rasterizer benchmark: the workload of /work/shared/tools/llvmpipe-bench (bench.c) rendered
-// with pbgi_raster and the project's shader, timed per frame like bench.c (clear + draw + finish:
-// here one render() call, which includes shading every visible pixel once).
+// The rasterizer benchmark: the workload of bench/llvmpipe/bench.c rendered with pbgi_raster and
+// the project's shader, timed per frame like bench.c (clear + draw + finish: here one render()
+// call, which includes shading every visible pixel once).
 //
 // Usage: raster_bench WIDTH HEIGHT GRID FRAMES [--threads N] [--no-shade] [--scalar-shader] [out.png]
 // (--scalar-shader: each pixel through the scalar code, the lanes' baseline: the same image)

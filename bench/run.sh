@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The benchmarks in one command: raster_bench against Mesa llvmpipe (through OSMesa) on the same
-# workload (../shared/tools/llvmpipe-bench), alternating runs so both see the same machine state,
+# workload (bench/llvmpipe/bench.c), alternating runs so both see the same machine state,
 # then solve_bench (PBGI solve time per iteration and per sample count).
 #
 # Usage: bench/run.sh [BUILD_DIR] [WIDTH HEIGHT GRID FRAMES] [ROUNDS]
@@ -14,7 +14,7 @@ root="$(dirname "$here")"
 build="${1:-$root/build}"
 W="${2:-1920}" H="${3:-1080}" G="${4:-317}" F="${5:-20}" rounds="${6:-3}"
 threads="${THREADS:-2}"
-peer_src="${LLVMPIPE_BENCH_DIR:-$root/../shared/tools/llvmpipe-bench}/bench.c"
+peer_src="$here/llvmpipe/bench.c"
 out="$build/bench"
 ours="$out/raster_bench"
 

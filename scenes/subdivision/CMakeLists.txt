@@ -2,9 +2,9 @@
 # refinement, Bfr limit tessellation, the cage as a renderable scene). Depends on pbgi_scenes.
 #
 # Debian's OpenSubdivConfig.cmake names libosdCPU.a, which libosd-dev does not ship, so
-# find_package(OpenSubdiv) fails: use the shared library and the headers directly
-# (../shared/notes/dependencies.md, trap 1). Only Sdc, Vtr, Far and Bfr are used; they run no
-# threads of their own (the OpenMP evaluators of Osd are not called).
+# find_package(OpenSubdiv) fails: use the shared library and the headers directly. Only Sdc,
+# Vtr, Far and Bfr are used; they run no threads of their own (the OpenMP evaluators of Osd are
+# not called).
 find_library(OSD_CPU_LIBRARY osdCPU REQUIRED)
 find_path(OSD_INCLUDE_DIR opensubdiv/version.h REQUIRED)
 add_library(pbgi_opensubdiv INTERFACE)

@@ -1,13 +1,19 @@
 #include "core/image_io.h"
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <mutex>
 
 #include "core/error.h"
+#include "core/float_image_module.h"
+#include "core/png_codec.h"
 
 namespace pbgi {
 namespace {
@@ -30,17 +36,15 @@ std::string temporary_sibling(const std::string& path) {
   return (p.parent_path() / name).string();
 }
 
-void write_pixels(const std::string& path, int width, int height, OIIO::TypeDesc type, const void* data) {
+// Writes through a temporary sibling renamed onto `path`: `write_to(tmp)` returns "" or why it
+// failed.
+template <class WriteTo>
+void write_atomically(const std::string& path, WriteTo write_to) {
   std::string tmp = temporary_sibling(path);
-  auto out = OIIO::ImageOutput::create(tmp);
-  if (!out) throw InputError(path + ": cannot create an image writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(width, height, 3, type);
-  if (type == OIIO::TypeDesc::FLOAT) spec.attribute("compression", "zip");
-  bool ok = out->open(tmp, spec) && out->write_image(type, data) && out->close();
-  if (!ok) {
-    std::string why = out->geterror();
+  std::string why = write_to(tmp);
+  if (!why.empty()) {
     std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write image: " + why);
+    throw InputError(path + ": " + why);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
@@ -48,6 +52,26 @@ void write_pixels(const std::string& path, int width, int height, OIIO::TypeDesc
     std::remove(tmp.c_str());
     throw InputError(path + ": cannot write image: " + ec.message());
   }
+}
+
+// The float image module, loaded on first use (core/float_image_module.h). Throws InputError
+// naming `path` when it cannot be loaded.
+const FloatImageModule& float_image_module(const std::string& path) {
+  static std::once_flag once;
+  static const FloatImageModule* module = nullptr;
+  static std::string problem;
+  std::call_once(once, [] {
+    void* handle = ::dlopen(PBGI_FLOAT_IMAGE_MODULE, RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      problem = ::dlerror();
+      return;
+    }
+    auto entry = reinterpret_cast<const FloatImageModule* (*)()>(::dlsym(handle, kFloatImageModuleSymbol));
+    if (entry == nullptr) problem = std::string(PBGI_FLOAT_IMAGE_MODULE) + ": no " + kFloatImageModuleSymbol;
+    else module = entry();
+  });
+  if (module == nullptr) throw InputError(path + ": cannot load the float image module (OpenImageIO): " + problem);
+  return *module;
 }
 
 }  // namespace
@@ -60,7 +84,15 @@ ImageFormat image_format_for(const std::string& path) {
 }
 
 void write_png8(const std::string& path, const Image8& image) {
-  write_pixels(path, image.width, image.height, OIIO::TypeDesc::UINT8, image.rgb.data());
+  const std::vector<std::uint8_t> bytes = encode_png8(image);
+  write_atomically(path, [&](const std::string& tmp) -> std::string {
+    std::FILE* file = std::fopen(tmp.c_str(), "wb");
+    if (file == nullptr) return std::string("cannot write image: ") + std::strerror(errno);
+    const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+    const int saved = errno;
+    if (std::fclose(file) != 0 || !written) return std::string("cannot write image: ") + std::strerror(written ? errno : saved);
+    return "";
+  });
 }
 
 void write_image(const std::string& path, const Image& image) {
@@ -68,26 +100,26 @@ void write_image(const std::string& path, const Image& image) {
     write_png8(path, to_srgb8(image));
     return;
   }
-  write_pixels(path, image.width, image.height, OIIO::TypeDesc::FLOAT, image.pixels.data());
+  const FloatImageModule& module = float_image_module(path);
+  write_atomically(path, [&](const std::string& tmp) {
+    return module.write(tmp, image.width, image.height, &image.pixels.data()->x);
+  });
 }
 
 Image8 read_png8(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(path + ": cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  Image8 out{spec.width, spec.height, std::vector<std::uint8_t>(static_cast<std::size_t>(spec.width) * spec.height * 3)};
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, out.rgb.data()))
-    throw InputError(path + ": cannot decode image: " + in->geterror());
-  return out;
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path + ": cannot read image: " + std::strerror(errno));
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+  return decode_png8(bytes, path);
 }
 
 Image read_float_image(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(path + ": cannot read image: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  Image out(spec.width, spec.height);
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, out.pixels.data()))
-    throw InputError(path + ": cannot decode image: " + in->geterror());
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+  const std::string why = float_image_module(path).read(path, width, height, rgb);
+  if (!why.empty()) throw InputError(path + ": " + why);
+  Image out(width, height);
+  for (std::size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] = vec3(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]);
   return out;
 }
 

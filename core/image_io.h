@@ -1,4 +1,5 @@
-// Image files through OpenImageIO: sRGB-encoded 8-bit PNG and linear float EXR.
+// Image files: sRGB-encoded 8-bit PNG (core/png_codec.h, no image library) and linear float
+// EXR (OpenImageIO, in a module loaded on first use: core/float_image_module.h).
 //
 // Files are written to a temporary name in the destination folder and renamed, so a failed or
 // interrupted write never leaves a partial file under the requested name. EXR stores the float

@@ -1,10 +1,48 @@
 #include "core/image.h"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 
 #include "core/detmath.h"
 
 namespace pbgi {
+namespace {
+
+// encode_srgb8 as tables, exact because it is non-decreasing in its input (the pow branch is
+// checked float by float in tests/core/image_test.cpp; the linear one is a product by a positive
+// constant). first[k] is the smallest float that encodes to k or more; bucket[] holds the code of
+// the smallest float of each run of 2^16 float bit patterns (about 1/128 of a binade), from which
+// a lookup steps up over at most two thresholds.
+constexpr std::uint32_t kZeroBelow = 0x39000000u;  // 2^-13: 12.92 * 255 * 2^-13 < 0.5 encodes to 0
+constexpr std::uint32_t kOne = 0x3f800000u;        // 1.0f
+constexpr std::size_t kBuckets = ((kOne - kZeroBelow) >> 16) + 1;
+
+struct SrgbTables {
+  std::array<float, 257> first{};  // first[256]: above every input, ends the step loop
+  std::array<std::uint8_t, kBuckets> bucket{};
+
+  SrgbTables() {
+    for (int k = 1; k <= 255; ++k) {
+      std::uint32_t lo = 0, hi = kOne;  // encode(lo) < k <= encode(hi)
+      while (hi - lo > 1) {
+        const std::uint32_t mid = lo + (hi - lo) / 2;
+        (encode_srgb8(std::bit_cast<float>(mid)) >= k ? hi : lo) = mid;
+      }
+      first[k] = std::bit_cast<float>(hi);
+    }
+    first[256] = 2.0f;
+    for (std::size_t i = 0; i < kBuckets; ++i)
+      bucket[i] = encode_srgb8(std::bit_cast<float>(kZeroBelow + (static_cast<std::uint32_t>(i) << 16)));
+  }
+};
+
+const SrgbTables& srgb_tables() {
+  static const SrgbTables tables;
+  return tables;
+}
+
+}  // namespace
 
 std::uint8_t encode_srgb8(float linear) {
   // NaN fails both comparisons and maps to 0, like negative values.
@@ -14,10 +52,20 @@ std::uint8_t encode_srgb8(float linear) {
   return static_cast<std::uint8_t>(std::clamp(q, 0, 255));
 }
 
+std::uint8_t encode_srgb8_table(float linear) {
+  const float c = linear > 0.0f ? (linear < 1.0f ? linear : 1.0f) : 0.0f;
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(c);
+  if (bits < kZeroBelow) return 0;
+  const SrgbTables& t = srgb_tables();
+  int q = t.bucket[(bits - kZeroBelow) >> 16];
+  while (c >= t.first[q + 1]) ++q;
+  return static_cast<std::uint8_t>(q);
+}
+
 Image8 to_srgb8(const Image& image) {
   Image8 out{image.width, image.height, std::vector<std::uint8_t>(image.pixels.size() * 3)};
   for (std::size_t i = 0; i < image.pixels.size(); ++i)
-    for (int c = 0; c < 3; ++c) out.rgb[i * 3 + c] = encode_srgb8(image.pixels[i][c]);
+    for (int c = 0; c < 3; ++c) out.rgb[i * 3 + c] = encode_srgb8_table(image.pixels[i][c]);
   return out;
 }
 

@@ -34,6 +34,9 @@ struct Image8 {
 // sRGB transfer function (IEC 61966-2-1) with the project's deterministic pow, clamped to
 // [0, 1], quantised with round-to-nearest.
 std::uint8_t encode_srgb8(float linear);
+// encode_srgb8 through tables built on first use: the same value for every float, several times
+// faster. to_srgb8 encodes with it.
+std::uint8_t encode_srgb8_table(float linear);
 Image8 to_srgb8(const Image& image);
 
 }  // namespace pbgi

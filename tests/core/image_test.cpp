@@ -2,8 +2,11 @@
 
 #include <doctest/doctest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 
 #include "core/error.h"
 
@@ -22,6 +25,23 @@ TEST_CASE("Image: sRGB encoding follows IEC 61966-2-1 and clamps") {
     double linear = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
     CHECK(encode_srgb8(static_cast<float>(linear)) == i);
   }
+}
+
+TEST_CASE("Image: the sRGB tables give encode_srgb8's value for every float from 0 to 1") {
+  // Every float from 2^-9 to 1.0f (the pow branch starts at 0.0031308, and the tables' exactness
+  // rests on encode_srgb8 never decreasing there); every 7th below, down to where both give 0.
+  long mismatches = 0;
+  for (std::uint32_t bits = 0x3b000000u; bits <= 0x3f800000u; ++bits) {
+    const float x = std::bit_cast<float>(bits);
+    mismatches += encode_srgb8_table(x) != encode_srgb8(x);
+  }
+  for (std::uint32_t bits = 0x38f00000u; bits < 0x3b000000u; bits += 7) {
+    const float x = std::bit_cast<float>(bits);
+    mismatches += encode_srgb8_table(x) != encode_srgb8(x);
+  }
+  CHECK(mismatches == 0);
+  for (float x : {0.0f, 1e-30f, 1e-5f, 1.2e-4f, 1.0f, 1.5f, -0.5f, std::nanf(""), std::numeric_limits<float>::infinity()})
+    CHECK(encode_srgb8_table(x) == encode_srgb8(x));
 }
 
 TEST_CASE("Image: PNG and EXR round trips, failures name the path and leave no file") {

@@ -230,7 +230,9 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     solved.irradiance = std::move(solution.irradiance);
     stats.samples = sampled.samples.size();
   } else {
+    const auto gather_start = std::chrono::steady_clock::now();
     solved.irradiance = gather_at_vertices(solution.irradiance);
+    stats.gather_seconds = seconds_since(gather_start);
     solved.solve_irradiance = std::move(solution.irradiance);
     stats.samples = sampled.solve_samples.size();
   }
@@ -249,7 +251,7 @@ std::size_t rendered_triangles(const gi::SampledScene& sampled) {
 
 Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, const gi::SampledScene& sampled,
                   std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool,
-                  std::span<const gi::SampleIrradiance> solved) {
+                  std::span<const gi::SampleIrradiance> solved, RenderStats* stats) {
   PBGI_ASSERT(irradiance.size() == sampled.samples.size());
   // Build the vertex stream and the draws.
   float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
@@ -395,18 +397,21 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
       }
     if (count > 0) flush();
   };
-  rasterize(draws, settings, pool, shade_tile);
+  raster::RasterStats raster_stats;
+  rasterize(draws, settings, pool, shade_tile, &raster_stats);
+  if (stats) stats->shade_seconds += raster_stats.shade_seconds;
   return image;
 }
 
 void rasterize(std::span<const raster::DrawCall> draws, const RenderSettings& settings, ThreadPool& pool,
-               const raster::ShadeTileFn& shade_tile) {
+               const raster::ShadeTileFn& shade_tile, raster::RasterStats* stats) {
   raster::RasterOptions options;
   options.width = settings.width;
   options.height = settings.height;
   options.tile_size = settings.tile_size;
   raster::TileRasterizer rasterizer;
   rasterizer.render(draws, options, pool, shade_tile);
+  if (stats) *stats = rasterizer.last_stats();
 }
 
 RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, const RenderSettings& settings,
@@ -415,7 +420,8 @@ RenderResult render(const scenes::Scene& scene, const scenes::Camera& camera, co
   RenderResult result;
   result.stats = solved.stats;
   const auto start = std::chrono::steady_clock::now();
-  result.image = shade_scene(scene, camera, solved.sampled, solved.irradiance, settings, pool, solved.solve_irradiance);
+  result.image =
+      shade_scene(scene, camera, solved.sampled, solved.irradiance, settings, pool, solved.solve_irradiance, &result.stats);
   result.stats.raster_seconds = seconds_since(start);
   result.stats.triangles = rendered_triangles(solved.sampled);
   return result;

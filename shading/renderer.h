@@ -86,7 +86,9 @@ struct RenderStats {
   std::size_t reused_primitives = 0;  // primitives copied from the last frame's placement
   double placement_seconds = 0;
   double solve_seconds = 0;
+  double gather_seconds = 0;  // the final gather at render vertices, part of solve_seconds
   double raster_seconds = 0;  // rasterization and shading
+  double shade_seconds = 0;   // the shader's share of raster_seconds (raster::RasterStats)
 };
 
 struct RenderResult {
@@ -120,14 +122,16 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
 // Steps 3-5: the image of `sampled` (placed from `scene`) lit by `irradiance` (one per sample).
 // `solved` (one per sampled.solve_samples entry, SolvedScene::solve_irradiance) is required when
 // a subdivision cage is translucent: its subsurface colour is computed on the face samples.
+// With `stats`, adds the shader's time to stats->shade_seconds.
 Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, const gi::SampledScene& sampled,
                   std::span<const gi::SampleIrradiance> irradiance, const RenderSettings& settings, ThreadPool& pool,
-                  std::span<const gi::SampleIrradiance> solved = {});
+                  std::span<const gi::SampleIrradiance> solved = {}, RenderStats* stats = nullptr);
 
 // Steps 4-5 for any draws: rasterizes them at the settings' size and tile size, calling
 // shade_tile once per tile (raster/rasterizer.h). Shared by shade_scene and the sample view.
+// With `stats`, the rasterizer's figures for this pass (raster::TileRasterizer::last_stats()).
 void rasterize(std::span<const raster::DrawCall> draws, const RenderSettings& settings, ThreadPool& pool,
-               const raster::ShadeTileFn& shade_tile);
+               const raster::ShadeTileFn& shade_tile, raster::RasterStats* stats = nullptr);
 
 // Triangles drawn for `sampled`: its refined primitives' triangles.
 std::size_t rendered_triangles(const gi::SampledScene& sampled);

@@ -1,5 +1,5 @@
 # The command-line program `pbgi`. pbgi_cli holds option parsing so tests can reach it.
-add_library(pbgi_cli options.cpp sequence.cpp)
+add_library(pbgi_cli options.cpp sequence.cpp batch.cpp frame_writer.cpp)
 target_link_libraries(pbgi_cli PUBLIC pbgi_core)
 
 add_executable(pbgi main.cpp)

@@ -1,4 +1,5 @@
 // pbgi: render a glTF scene with point-based global illumination to a PNG or EXR file.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -8,6 +9,8 @@
 #include <optional>
 #include <span>
 
+#include "cli/batch.h"
+#include "cli/frame_writer.h"
 #include "cli/options.h"
 #include "cli/sequence.h"
 #include "core/allocator.h"
@@ -43,15 +46,38 @@ void check_output_path(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throw pbgi::InputError(path + ": cannot write: it is a folder");
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The stages of a frame the renderer does not time (README "--stats-json").
+struct FrameTimes {
+  double load_seconds = 0;          // reading the scene file: the first frame of a run only
+  double pose_seconds = 0;          // posing the scene at the frame's time
+  double tessellation_seconds = 0;  // subdivision surfaces into triangles
+  double encode_seconds = 0;        // encoding and writing the image
+};
+
+// The process's peak resident set so far, in bytes.
+long long peak_rss_bytes() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<long long>(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
 // One JSON line of per-frame statistics (--stats-json).
-std::string stats_json_line(int frame, float time, const std::string& output, const pbgi::shading::RenderStats& s) {
+std::string stats_json_line(int frame, float time, const std::string& output, const pbgi::shading::RenderStats& s,
+                            const FrameTimes& t) {
   char line[8192];
   std::snprintf(line, sizeof line,
                 "{\"frame\":%d,\"time\":%.6g,\"output\":\"%s\",\"samples\":%zu,\"triangles\":%zu,\"iterations\":%d,"
-                "\"residual\":%.6g,\"placement_s\":%.6f,\"solve_s\":%.6f,\"raster_s\":%.6f,\"warm\":%s,"
-                "\"reused_primitives\":%zu}\n",
-                frame, time, output.c_str(), s.samples, s.triangles, s.iterations, s.residual, s.placement_seconds,
-                s.solve_seconds, s.raster_seconds, s.warm_start ? "true" : "false", s.reused_primitives);
+                "\"residual\":%.6g,\"load_s\":%.6f,\"pose_s\":%.6f,\"tessellation_s\":%.6f,\"placement_s\":%.6f,"
+                "\"solve_s\":%.6f,\"gather_s\":%.6f,\"raster_s\":%.6f,\"shade_s\":%.6f,\"encode_s\":%.6f,"
+                "\"peak_rss_bytes\":%lld,\"warm\":%s,\"reused_primitives\":%zu}\n",
+                frame, time, output.c_str(), s.samples, s.triangles, s.iterations, s.residual, t.load_seconds,
+                t.pose_seconds, t.tessellation_seconds, s.placement_seconds, s.solve_seconds, s.gather_seconds,
+                s.raster_seconds, s.shade_seconds, t.encode_seconds, peak_rss_bytes(), s.warm_start ? "true" : "false",
+                s.reused_primitives);
   return line;
 }
 
@@ -62,24 +88,24 @@ pbgi::shading::RenderResult render_frame(const pbgi::cli::Options& options, cons
                                          const pbgi::shading::RenderSettings& settings, pbgi::ThreadPool& pool,
                                          pbgi::shading::FrameCoherence* coherence) {
   auto view = [&](const pbgi::gi::SampledScene& sampled, std::span<const pbgi::gi::SampleIrradiance> irradiance,
-                  std::span<const pbgi::gi::SampleIrradiance> solved) {
+                  std::span<const pbgi::gi::SampleIrradiance> solved, pbgi::shading::RenderStats* stats) {
     return options.view == pbgi::cli::View::Samples
                ? pbgi::shading::render_sample_view(sampled, irradiance, camera, settings, pool)
-               : pbgi::shading::shade_scene(scene, camera, sampled, irradiance, settings, pool, solved);
+               : pbgi::shading::shade_scene(scene, camera, sampled, irradiance, settings, pool, solved, stats);
   };
   pbgi::shading::SceneIterationCallback write_iteration;
   if (!options.iteration_images.empty())
     write_iteration = [&](int iteration, const pbgi::gi::SampledScene& sampled,
                           std::span<const pbgi::gi::SampleIrradiance> irradiance,
                           std::span<const pbgi::gi::SampleIrradiance> solved) {
-      pbgi::write_image(pbgi::cli::frame_output_name(options.iteration_images, iteration), view(sampled, irradiance, solved));
+      pbgi::write_image(pbgi::cli::frame_output_name(options.iteration_images, iteration), view(sampled, irradiance, solved, nullptr));
     };
   pbgi::shading::SolvedScene solved = pbgi::shading::solve_scene(scene, settings, pool, write_iteration, coherence);
   pbgi::shading::RenderResult result;
   result.stats = solved.stats;
   const auto start = std::chrono::steady_clock::now();
-  result.image = view(solved.sampled, solved.irradiance, solved.solve_irradiance);
-  result.stats.raster_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.image = view(solved.sampled, solved.irradiance, solved.solve_irradiance, &result.stats);
+  result.stats.raster_seconds = seconds_since(start);
   result.stats.triangles = pbgi::shading::rendered_triangles(solved.sampled);
   return result;
 }
@@ -100,12 +126,8 @@ pbgi::scenes::subdivision::CageShot cage_shot(const pbgi::cli::Options& options,
   return shot;
 }
 
-int run(int argc, char** argv) {
-  pbgi::cli::Options options = pbgi::cli::parse_options(argc, argv);
-  if (options.help) {
-    std::fputs(pbgi::cli::usage_text().c_str(), stdout);
-    return 0;
-  }
+// One render (a still or a sequence), as the command line asks.
+void run(const pbgi::cli::Options& options) {
   check_output_path(options.output);
   if (!options.iteration_images.empty()) check_output_path(pbgi::cli::frame_output_name(options.iteration_images, 1));
   if (!options.stats_json.empty()) check_output_path(options.stats_json + ".png");  // its folder must be writable
@@ -116,11 +138,16 @@ int run(int argc, char** argv) {
   pbgi::ThreadPool pool(options.threads);
   // An OBJ subdivision cage is tessellated once, for its framing camera (it does not move).
   std::optional<pbgi::scenes::subdivision::CageShot> cage;
+  FrameTimes first_times;  // what the first frame alone pays
+  auto start = std::chrono::steady_clock::now();
   if (pbgi::scenes::subdivision::is_obj_path(options.scene)) cage = cage_shot(options, aspect, pool);
+  first_times.tessellation_seconds = seconds_since(start);
   // Read a glTF file once; pose it per frame.
+  start = std::chrono::steady_clock::now();
   const pbgi::scenes::GltfAsset asset = cage ? pbgi::scenes::GltfAsset{}
                                         : options.scene.empty() ? pbgi::scenes::load_default_asset(warn)
                                                                 : pbgi::scenes::load_gltf_asset_file(options.scene, warn);
+  first_times.load_seconds = seconds_since(start);
   pbgi::scenes::SceneSelection selection;
   selection.scene = options.scene_selector;
   selection.camera = options.camera_selector;
@@ -184,14 +211,24 @@ int run(int argc, char** argv) {
     }
     return *bounds_at_zero;
   };
+  // Encoding and writing overlap the next frame (cli/frame_writer.h); the summary of a still
+  // comes after its image is written.
+  pbgi::cli::FrameWriter writer;
+  pbgi::shading::RenderStats last_stats;
+  std::string last_source;
   for (int frame = first; frame <= last; ++frame) {
+    FrameTimes times = frame == first ? first_times : FrameTimes{};
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
+    start = std::chrono::steady_clock::now();
     pbgi::scenes::Scene scene =
         cage ? cage->scene
              : pbgi::scenes::instantiate(asset, selection,
                                          selection.time == 0.0f ? std::nullopt : std::optional(zero_bounds()));
     if (!cage && selection.time == 0.0f && !bounds_at_zero) bounds_at_zero = scene.bounds();  // (before subdivision)
+    times.pose_seconds = seconds_since(start);
+    start = std::chrono::steady_clock::now();
     if (!cage) subdivision.apply(scene, &pool);  // glTF subdivision meshes; their topology is cached across frames
+    times.tessellation_seconds += seconds_since(start);
     if (frame == first && scene.primitives.empty()) warn(scene.source + ": the scene has no triangles; the image will be black");
     pbgi::scenes::Camera camera;
     if (scene.camera) {
@@ -213,23 +250,73 @@ int run(int argc, char** argv) {
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");
     const std::string output = options.sequence ? pbgi::cli::frame_output_name(options.output, frame) : options.output;
-    pbgi::write_image(output, result.image);
-    if (stats) {
-      std::fputs(stats_json_line(frame, selection.time, output, result.stats).c_str(), stats);
-      std::fflush(stats);
-    }
-    progress.frame_done(frame - first + 1, frame, selection.time, output);
-    if (!options.sequence && !options.quiet) {
-      const auto& s = result.stats;
-      std::fprintf(stderr,
-                   "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
-                   "bounded=%zu solve=%.3fs raster=%.3fs\n",
-                   scene.source.c_str(), output.c_str(), options.width, options.height, pool.size(), s.samples,
-                   s.triangles, s.iterations, s.residual, s.bounded_rows, s.solve_seconds, s.raster_seconds);
-    }
+    last_stats = result.stats;
+    last_source = scene.source;
+    writer.submit([&, frame, time = selection.time, output, times, image = std::move(result.image),
+                   render_stats = result.stats]() mutable {
+      const auto encode_start = std::chrono::steady_clock::now();
+      pbgi::write_image(output, image);
+      times.encode_seconds = seconds_since(encode_start);
+      if (stats) {
+        std::fputs(stats_json_line(frame, time, output, render_stats, times).c_str(), stats);
+        std::fflush(stats);
+      }
+      progress.frame_done(frame - first + 1, frame, time, output);
+    });
   }
+  writer.finish();
   progress.finish();
   if (stats) std::fclose(stats);
+  if (!options.sequence && !options.quiet) {
+    const auto& s = last_stats;
+    std::fprintf(stderr,
+                 "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
+                 "bounded=%zu solve=%.3fs raster=%.3fs\n",
+                 last_source.c_str(), options.output.c_str(), options.width, options.height, pool.size(), s.samples,
+                 s.triangles, s.iterations, s.residual, s.bounded_rows, s.solve_seconds, s.raster_seconds);
+  }
+}
+
+// --batch: every job of the file in this process (cli/batch.h); a job that fails is reported with
+// its line and the others still run.
+int run_batch(const pbgi::cli::Options& options, int argc, char** argv) {
+  std::vector<std::string> common;  // the command line's options besides --batch FILE
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--batch") ++i;
+    else common.push_back(argv[i]);
+  }
+  const std::vector<pbgi::cli::BatchJob> jobs = pbgi::cli::read_batch_file(options.batch);
+  int failed = 0;
+  for (const auto& job : jobs) {
+    try {
+      if (!job.error.empty()) throw pbgi::InputError(job.error);
+      std::vector<const char*> args{argv[0]};
+      for (const auto& a : common) args.push_back(a.c_str());
+      for (const auto& a : job.args) args.push_back(a.c_str());
+      const pbgi::cli::Options job_options = pbgi::cli::parse_options(static_cast<int>(args.size()), args.data());
+      if (!job_options.batch.empty()) throw pbgi::InputError("--batch: a job cannot run another batch file");
+      if (job_options.help) throw pbgi::InputError("--help: not a render job");
+      run(job_options);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "pbgi: error: %s:%d: %s\n", options.batch.c_str(), job.line, e.what());
+      ++failed;
+    }
+  }
+  if (failed > 0) {
+    std::fprintf(stderr, "pbgi: error: %s: %d of %zu jobs failed\n", options.batch.c_str(), failed, jobs.size());
+    return 1;
+  }
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  const pbgi::cli::Options options = pbgi::cli::parse_options(argc, argv);
+  if (options.help) {
+    std::fputs(pbgi::cli::usage_text().c_str(), stdout);
+    return 0;
+  }
+  if (!options.batch.empty()) return run_batch(options, argc, argv);
+  run(options);
   return 0;
 }
 

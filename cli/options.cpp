@@ -95,6 +95,9 @@ std::string usage_text() {
          "  --no-per-pixel        interpolate vertex GI on materials flagged extras.pbgi_per_pixel\n"
          "  --area-light          add an emitting square above the camera facing the scene\n"
          "                        (scenes/area_light.h), e.g. to light an asset that has no light\n"
+         "  --batch FILE          render one job per line of FILE, each line the arguments of one\n"
+         "                        command line (after the other options given here); errors name\n"
+         "                        the line, and the exit status is 1 if any job failed\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -161,6 +164,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--proxy-ratio") o.proxy_ratio = parse_number<float>(arg, value(), 0.0001f, 1.0f);
     else if (arg == "--no-per-pixel") o.per_pixel = false;
     else if (arg == "--area-light") o.area_light = true;
+    else if (arg == "--batch") o.batch = value();
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {

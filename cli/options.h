@@ -53,6 +53,7 @@ struct Options {
   bool per_pixel = true;            // --no-per-pixel: vertex GI on flagged materials too
   bool area_light = false;          // --area-light: scenes::add_area_light
   bool help = false;
+  std::string batch;                // --batch: a file of jobs, one command line each (cli/batch.h)
 };
 
 // Throws InputError with a one-line message for an unknown option, a missing or malformed value,

@@ -304,3 +304,64 @@ TEST_CASE("Program: a file with an artist proxy turns proxy meshes on by itself,
   // The other meshes (the room) are decimated at 0.5: another image, so the ratio is honoured.
   CHECK(image("ratio05.png") != image("ratio1.png"));
 }
+
+TEST_CASE("Program: --batch renders every job in one process, a failing job names its line, the exit is 1") {
+  fs::path dir = scratch("batch");
+  std::ofstream(dir / "jobs.txt") << "# two stills, two failures\n"
+                                     "-o a.png --width 24 --height 16\n"
+                                     "--width 0\n"
+                                     "missing.gltf -o c.png\n"
+                                     "-o b.png --width 16 --height 24\n";
+  Run r = run("--samples 200 --quiet --batch jobs.txt", dir);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err == "pbgi: error: jobs.txt:3: --width 0: must be an integer from 1 to 16384\n"
+                 "pbgi: error: jobs.txt:4: missing.gltf: no such file\n"
+                 "pbgi: error: jobs.txt: 2 of 4 jobs failed\n");
+  REQUIRE(fs::exists(dir / "a.png"));
+  REQUIRE(fs::exists(dir / "b.png"));
+  CHECK(!fs::exists(dir / "c.png"));
+  // A job gives the image of the same command line run alone.
+  REQUIRE(run("-o alone.png --width 16 --height 24 --samples 200 --quiet", dir).exit_code == 0);
+  CHECK(slurp(dir / "alone.png") == slurp(dir / "b.png"));
+  std::ofstream(dir / "good.txt") << "-o d.png --width 8 --height 8\n";
+  CHECK(run("--samples 100 --quiet --batch good.txt", dir).exit_code == 0);
+  CHECK(run("--batch absent.txt", dir).err == "pbgi: error: absent.txt: cannot read the batch file: No such file or directory\n");
+}
+
+TEST_CASE("Program: --stats-json gives every stage's time and the peak resident set, all plausible") {
+  fs::path dir = scratch("stats_keys");
+  REQUIRE(run("--frames 0:1 -o f.png --width 24 --height 24 --samples 200 --quiet --stats-json s.jsonl", dir).exit_code == 0);
+  std::istringstream stats(slurp(dir / "s.jsonl"));
+  std::string line;
+  int frame = 0;
+  while (std::getline(stats, line)) {
+    CAPTURE(line);
+    auto number = [&](const std::string& key) {
+      const std::size_t at = line.find("\"" + key + "\":");
+      REQUIRE(at != std::string::npos);
+      return std::strtod(line.c_str() + at + key.size() + 3, nullptr);
+    };
+    for (const char* key : {"load_s", "pose_s", "tessellation_s", "placement_s", "solve_s", "gather_s", "raster_s",
+                            "shade_s", "encode_s"})
+      CHECK(number(key) >= 0);
+    CHECK(number("gather_s") <= number("solve_s"));
+    CHECK(number("shade_s") <= number("raster_s"));
+    CHECK(number("encode_s") > 0);
+    CHECK(number("peak_rss_bytes") > 1e6);
+    if (frame == 0) CHECK(number("load_s") > 0);
+    else CHECK(number("load_s") == 0);  // the scene is read once per run
+    ++frame;
+  }
+  CHECK(frame == 2);
+}
+
+TEST_CASE("Program: a frame that cannot be written stops the sequence with one error line, earlier frames kept") {
+  fs::path dir = scratch("sequence_write_error");
+  fs::create_directories(dir / "f_0001.png");  // a folder where frame 1 goes
+  Run r = run("--frames 0:3 -o f.png --width 16 --height 16 --samples 100 --quiet", dir);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err == "pbgi: error: f_0001.png: cannot write image: Is a directory\n");
+  CHECK(fs::exists(dir / "f_0000.png"));
+  CHECK(!fs::exists(dir / "f_0002.png"));
+  CHECK(!fs::exists(dir / "f_0003.png"));
+}

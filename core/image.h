@@ -1,5 +1,5 @@
 // Images in memory: linear float RGB, and its sRGB-encoded 8-bit form. Reading and writing
-// files is core/image_io.h (kept apart so the renderer itself does not need OpenImageIO).
+// files is core/image_io.h (kept apart so the renderer links no file code).
 //
 // Conventions: row 0 is the top row; pixel (x, y) is pixels[y * width + x]; values are linear
 // radiance in the scene's units (1.0 = white at exposure 1).

@@ -103,6 +103,9 @@ std::string usage_text() {
          "                        (scenes/area_light.h), e.g. to light an asset that has no light\n"
          "  --max-memory SIZE     the memory budget, e.g. 512M, 4G, 1.5G or bytes: an input that would\n"
          "                        need more stops with one error before the work [half of physical memory]\n"
+         "  --batch FILE          render one job per line of FILE, each line the arguments of one\n"
+         "                        command line (after the other options given here); errors name\n"
+         "                        the line, and the exit status is 1 if any job failed\n"
          "  -h, --help            show this help\n"
          "\n"
          "The image is bit-identical for any --threads value, and a frame of a sequence is identical to\n"
@@ -171,6 +174,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--no-per-pixel") o.per_pixel = false;
     else if (arg == "--area-light") o.area_light = true;
     else if (arg == "--max-memory") o.max_memory = memory::parse_size(arg, value());
+    else if (arg == "--batch") o.batch = value();
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
     else if (have_scene) throw InputError(arg + ": only one scene file can be given (already have " + o.scene + ")");
     else {

@@ -58,6 +58,7 @@ struct Options {
   bool area_light = false;          // --area-light: scenes::add_area_light
   std::uint64_t max_memory = 0;     // --max-memory, bytes; 0: memory::default_budget()
   bool help = false;
+  std::string batch;                // --batch: a file of jobs, one command line each (cli/batch.h)
 };
 
 // Throws InputError with a one-line message for an unknown option, a missing or malformed value,

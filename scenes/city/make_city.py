@@ -969,7 +969,7 @@ def main(argv):
             else:
                 p.idx.extend((a, b, d))  # the top ring meets at the zenith
     emit(sky)
-    # The sun: behind the camera's left shoulder, about 27 degrees up.
+    # The sun: behind the camera's left shoulder, about 28 degrees up.
     sd = normalize(-0.55, 0.5, -0.75)
     distance = dome * 0.8
     radius = distance * SUN_RATIO

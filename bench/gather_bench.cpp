@@ -9,7 +9,8 @@
 // pairs) and scaled up to all, and the tree's error against brute force on those vertices
 // (gi/irradiance_error.h: RMS and max relative to their mean), and the size of a packet's cut.
 //
-// Usage: gather_bench [--threads T] [--samples N] [SCENE.gltf|.glb ...]
+// Usage: gather_bench [--threads T] [--samples N] [--error A] [--emitter-scale S] [SCENE.gltf|.glb ...]
+//   --error, --emitter-scale: HierarchyOptions::error and emitter_error_scale (defaults 0.45, 0.25)
 //   With no scene: the built-in Cornell box (its vertices are few: the gather is small there).
 #include <algorithm>
 #include <chrono>
@@ -38,7 +39,8 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
 
-void bench_scene(const std::string& name, const scenes::Scene& scene, std::size_t target, ThreadPool& pool) {
+void bench_scene(const std::string& name, const scenes::Scene& scene, std::size_t target,
+                 const gi::HierarchyOptions& hierarchy, ThreadPool& pool) {
   std::vector<scenes::Light> lights = scene.lights;
   if (!gi::scene_has_light(scene)) lights.push_back(gi::default_light());
   const gi::SampledScene sampled = gi::place_samples(scene, target, lights);
@@ -47,6 +49,7 @@ void bench_scene(const std::string& name, const scenes::Scene& scene, std::size_
     return;
   }
   gi::SolveOptions options;
+  options.hierarchy = hierarchy;
   options.dependencies = gi::group_dependencies(scene);
   gi::HierarchicalSolver tree;
   const std::span<const gi::Sample> sources = sampled.solve_samples;
@@ -113,18 +116,24 @@ void bench_scene(const std::string& name, const scenes::Scene& scene, std::size_
 int main(int argc, char** argv) {
   unsigned threads = 0;
   std::size_t samples = 4096;
+  gi::HierarchyOptions hierarchy;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = static_cast<unsigned>(std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--samples") && i + 1 < argc) samples = static_cast<std::size_t>(std::atol(argv[++i]));
+    else if (!std::strcmp(argv[i], "--error") && i + 1 < argc) hierarchy.error = std::strtof(argv[++i], nullptr);
+    else if (!std::strcmp(argv[i], "--emitter-scale") && i + 1 < argc)
+      hierarchy.emitter_error_scale = std::strtof(argv[++i], nullptr);
     else files.push_back(argv[i]);
   }
   ThreadPool pool(threads);
-  std::printf("gather_bench: %u threads, --samples %zu\n", pool.size(), samples);
+  std::printf("gather_bench: %u threads, --samples %zu, --error %g, --emitter-scale %g\n", pool.size(), samples,
+              hierarchy.error, hierarchy.emitter_error_scale);
   try {
-    if (files.empty()) bench_scene("default scene", scenes::load_default_scene([](const std::string&) {}), samples, pool);
+    if (files.empty()) bench_scene("default scene", scenes::load_default_scene([](const std::string&) {}), samples, hierarchy,
+                                    pool);
     for (const std::string& file : files)
-      bench_scene(file, scenes::load_gltf_file(file, [](const std::string&) {}), samples, pool);
+      bench_scene(file, scenes::load_gltf_file(file, [](const std::string&) {}), samples, hierarchy, pool);
   } catch (const InputError& e) {
     std::fprintf(stderr, "gather_bench: error: %s\n", e.what());
     return 1;

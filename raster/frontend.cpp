@@ -11,6 +11,16 @@ namespace {
 
 constexpr std::uint32_t kPlaneBits = (1u << kPlaneCount) - 1;
 
+// Tiles [tx0, tx1] x [ty0, ty1] under a pixel box.
+TileRange tiles_of(const PixelBox& box, const TileGrid& grid) {
+  if (grid.tile_shift >= 0)
+    return {static_cast<std::uint16_t>(box.x0 >> grid.tile_shift), static_cast<std::uint16_t>(box.y0 >> grid.tile_shift),
+            static_cast<std::uint16_t>(box.x1 >> grid.tile_shift), static_cast<std::uint16_t>(box.y1 >> grid.tile_shift)};
+  const int ts = grid.tile_size;
+  return {static_cast<std::uint16_t>(box.x0 / ts), static_cast<std::uint16_t>(box.y0 / ts),
+          static_cast<std::uint16_t>(box.x1 / ts), static_cast<std::uint16_t>(box.y1 / ts)};
+}
+
 // snap() for a clipper output, which may lie a rounding error outside a plane. Returns false for
 // a point that cannot be projected (w not positive, or far outside the fixed-point range: only
 // possible for triangles passing within rounding error of the eye point).
@@ -64,14 +74,20 @@ void project_vertices(std::span<const vec4> in, const Viewport& viewport, Projec
   }
 }
 
-void setup_chunk(std::span<const std::uint32_t> indices, std::span<const ProjectedVertex> vertices,
-                 std::span<const vec4> clip_positions, bool double_sided, std::size_t first, std::size_t count,
-                 std::uint32_t first_id, const Viewport& viewport, const TileGrid& grid, Chunk& chunk) {
-  // Set up the chunk's triangles in order.
-  chunk.triangles.clear();
+void bin_chunk(const DrawCall& draw, std::size_t draw_index, std::span<const ProjectedVertex> vertices,
+                 std::size_t first, std::size_t count, std::uint32_t first_id, const Viewport& viewport,
+                 const TileGrid& grid, BinScratch& scratch, Chunk& chunk) {
+  chunk.draw = draw_index;
+  chunk.indices = draw.indices;
+  chunk.vertices = vertices;
+  chunk.first = first;
+  chunk.first_id = first_id;
+  chunk.clipped.clear();
+  scratch.binned.clear();
+  // Find each triangle's (or piece's) tiles, in order.
   const std::size_t n = vertices.size();
   for (std::size_t tri = first; tri < first + count; ++tri) {
-    std::uint32_t i0 = indices[3 * tri], i1 = indices[3 * tri + 1], i2 = indices[3 * tri + 2];
+    std::uint32_t i0 = draw.indices[3 * tri], i1 = draw.indices[3 * tri + 1], i2 = draw.indices[3 * tri + 2];
     if (!(i0 < n && i1 < n && i2 < n)) {
       std::fprintf(stderr, "pbgi: triangle %zu has vertex indices %u %u %u, draw has %zu vertices\n", tri, i0, i1,
                    i2, n);
@@ -79,47 +95,51 @@ void setup_chunk(std::span<const std::uint32_t> indices, std::span<const Project
     }
     const ProjectedVertex &p0 = vertices[i0], &p1 = vertices[i1], &p2 = vertices[i2];
     std::uint32_t any = p0.code | p1.code | p2.code;
-    std::uint32_t id = first_id + static_cast<std::uint32_t>(tri - first);
+    const auto offset = static_cast<std::uint16_t>(tri - first);
     if (any == 0) {
+      // setup_triangle's acceptance: non-zero area, a facing that is drawn, a pixel in the box.
       const ScreenVertex s[3] = {p0.s, p1.s, p2.s};
       std::int64_t area2 = signed_area2(s[0], s[1], s[2]);
-      bool front = area2 < 0;
-      if (area2 == 0 || (!front && !double_sided)) continue;
-      SetupTriangle t;  // not value-initialised: setup fills every field
-      if (setup_triangle(s, nullptr, front, id, viewport.width, viewport.height, t)) chunk.triangles.push_back(t);
+      if (area2 == 0 || (area2 > 0 && !draw.double_sided)) continue;
+      const PixelBox box = pixel_box(s, viewport.width, viewport.height);
+      if (!box.empty()) scratch.binned.push_back({tiles_of(box, grid), offset});
     } else if (!(any & kNonFiniteBit) && (p0.code & p1.code & p2.code & kPlaneBits) == 0) {
-      setup_clipped(clip_positions[i0], clip_positions[i1], clip_positions[i2], any & kPlaneBits, double_sided, id,
-                    viewport, chunk.triangles);
+      const std::size_t pieces = chunk.clipped.size();
+      setup_clipped(draw.clip_positions[i0], draw.clip_positions[i1], draw.clip_positions[i2], any & kPlaneBits,
+                    draw.double_sided, first_id + static_cast<std::uint32_t>(offset), viewport, chunk.clipped);
+      for (std::size_t i = pieces; i < chunk.clipped.size(); ++i) {
+        const SetupTriangle& t = chunk.clipped[i];
+        scratch.binned.push_back({tiles_of({t.px0, t.py0, t.px1, t.py1}, grid),
+                                  static_cast<std::uint16_t>(kClippedEntry | i)});
+      }
     }
   }
+  chunk.binned = scratch.binned.size();
 
-  // Bin by bounding box: count per tile, prefix sum, fill (a counting sort that keeps order).
+  // Bin: count per tile, prefix sum, fill (a counting sort that keeps order).
   const int tiles = grid.count();
-  const int ts = grid.tile_size;
-  chunk.tile_ranges.resize(chunk.triangles.size());
   chunk.offsets.assign(static_cast<std::size_t>(tiles) + 1, 0);
-  for (std::size_t i = 0; i < chunk.triangles.size(); ++i) {
-    const SetupTriangle& t = chunk.triangles[i];
-    TileRange r;
-    if (grid.tile_shift >= 0) {
-      r = {static_cast<std::uint16_t>(t.px0 >> grid.tile_shift), static_cast<std::uint16_t>(t.py0 >> grid.tile_shift),
-           static_cast<std::uint16_t>(t.px1 >> grid.tile_shift), static_cast<std::uint16_t>(t.py1 >> grid.tile_shift)};
-    } else {
-      r = {static_cast<std::uint16_t>(t.px0 / ts), static_cast<std::uint16_t>(t.py0 / ts),
-           static_cast<std::uint16_t>(t.px1 / ts), static_cast<std::uint16_t>(t.py1 / ts)};
-    }
-    chunk.tile_ranges[i] = r;
-    for (int ty = r.ty0; ty <= r.ty1; ++ty)
-      for (int tx = r.tx0; tx <= r.tx1; ++tx) ++chunk.offsets[ty * grid.tiles_x + tx + 1];
-  }
+  for (const BinScratch::Binned& b : scratch.binned)
+    for (int ty = b.tiles.ty0; ty <= b.tiles.ty1; ++ty)
+      for (int tx = b.tiles.tx0; tx <= b.tiles.tx1; ++tx) ++chunk.offsets[ty * grid.tiles_x + tx + 1];
   for (int i = 0; i < tiles; ++i) chunk.offsets[i + 1] += chunk.offsets[i];
-  chunk.items.resize(chunk.offsets[tiles]);
-  chunk.cursor.assign(chunk.offsets.begin(), chunk.offsets.end() - 1);
-  for (std::uint32_t i = 0; i < chunk.triangles.size(); ++i) {
-    const TileRange r = chunk.tile_ranges[i];
-    for (int ty = r.ty0; ty <= r.ty1; ++ty)
-      for (int tx = r.tx0; tx <= r.tx1; ++tx) chunk.items[chunk.cursor[ty * grid.tiles_x + tx]++] = i;
+  chunk.entries.resize(chunk.offsets[tiles]);
+  scratch.cursor.assign(chunk.offsets.begin(), chunk.offsets.end() - 1);
+  for (const BinScratch::Binned& b : scratch.binned)
+    for (int ty = b.tiles.ty0; ty <= b.tiles.ty1; ++ty)
+      for (int tx = b.tiles.tx0; tx <= b.tiles.tx1; ++tx) chunk.entries[scratch.cursor[ty * grid.tiles_x + tx]++] = b.entry;
+}
+
+void chunk_triangle(const Chunk& chunk, std::uint16_t entry, const Viewport& viewport, SetupTriangle& out) {
+  if (entry & kClippedEntry) {
+    out = chunk.clipped[entry & ~kClippedEntry];
+    return;
   }
+  const std::uint32_t* v = &chunk.indices[3 * (chunk.first + entry)];
+  const ScreenVertex s[3] = {chunk.vertices[v[0]].s, chunk.vertices[v[1]].s, chunk.vertices[v[2]].s};
+  const bool front = signed_area2(s[0], s[1], s[2]) < 0;
+  const bool accepted = setup_triangle(s, nullptr, front, chunk.first_id + entry, viewport.width, viewport.height, out);
+  PBGI_ASSERT(accepted);  // as bin_chunk found
 }
 
 }  // namespace pbgi::raster

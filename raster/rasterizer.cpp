@@ -18,10 +18,17 @@ struct TileRasterizer::Scratch {
   struct VertexJob {
     std::size_t draw, first, count;
   };
+  struct Replayed {  // a bin entry a tile replayed
+    std::uint32_t chunk;
+    std::uint16_t entry;
+  };
   struct Worker {
+    BinScratch bins;
     std::vector<float> depth;
     std::vector<std::uint32_t> winner;
-    std::vector<const SetupTriangle*> replayed;
+    std::vector<Replayed> replayed;    // the tile's replay order
+    std::vector<std::uint32_t> slot;   // per replayed triangle: its place in winners, or kNoWinner
+    std::vector<SetupTriangle> winners;  // the tile's visible triangles, set up again for the resolve
     std::vector<Fragment> fragments;
     std::vector<std::uint32_t> count;
     double shade_seconds = 0;
@@ -113,16 +120,44 @@ static TileGrid run_front_end(TileRasterizer::Scratch& s, std::span<const DrawCa
     project_vertices(draws[job.draw].clip_positions.subspan(job.first, job.count), viewport,
                      s.vertices[s.draw_vertices[job.draw]].data() + job.first);
   });
-  // Set up and bin each chunk.
-  pool.parallel_for(s.chunk_jobs.size(), [&](std::size_t j, unsigned) {
+  // Bin each chunk.
+  s.workers.resize(std::max<std::size_t>(s.workers.size(), pool.size()));
+  pool.parallel_for(s.chunk_jobs.size(), [&](std::size_t j, unsigned worker) {
     const auto& job = s.chunk_jobs[j];
-    const DrawCall& draw = draws[job.draw];
-    setup_chunk(draw.indices, s.vertices[s.draw_vertices[job.draw]], draw.clip_positions, draw.double_sided,
-                job.first, job.count, job.first_id, viewport, grid, s.chunks[j]);
+    bin_chunk(draws[job.draw], job.draw, s.vertices[s.draw_vertices[job.draw]], job.first, job.count, job.first_id,
+                viewport, grid, s.workers[worker].bins, s.chunks[j]);
   });
   stats.setup_triangles = 0;
-  for (std::size_t j = 0; j < s.chunk_jobs.size(); ++j) stats.setup_triangles += s.chunks[j].triangles.size();
+  for (std::size_t j = 0; j < s.chunk_jobs.size(); ++j) stats.setup_triangles += s.chunks[j].binned;
   return grid;
+}
+
+// Calls fn(chunk index, entry) for the tile's bin entries in submission order.
+template <class Fn>
+static void for_each_entry(const TileRasterizer::Scratch& s, std::size_t tile, Fn&& fn) {
+  for (std::size_t c = 0; c < s.chunk_jobs.size(); ++c) {
+    const Chunk& chunk = s.chunks[c];
+    for (std::uint32_t i = chunk.offsets[tile]; i < chunk.offsets[tile + 1]; ++i)
+      fn(static_cast<std::uint32_t>(c), chunk.entries[i]);
+  }
+}
+
+// Points the tile's winners at w.winners, each visible triangle set up once.
+static void gather_winners(const TileRasterizer::Scratch& s, TileRasterizer::Scratch::Worker& w,
+                           const Viewport& viewport, std::size_t pixels) {
+  w.slot.assign(w.replayed.size(), kNoWinner);
+  w.winners.clear();
+  for (std::size_t i = 0; i < pixels; ++i) {
+    std::uint32_t& winner = w.winner[i];
+    if (winner == kNoWinner) continue;
+    std::uint32_t& slot = w.slot[winner];
+    if (slot == kNoWinner) {
+      slot = static_cast<std::uint32_t>(w.winners.size());
+      const TileRasterizer::Scratch::Replayed r = w.replayed[winner];
+      chunk_triangle(s.chunks[r.chunk], r.entry, viewport, w.winners.emplace_back());
+    }
+    winner = slot;
+  }
 }
 
 void TileRasterizer::render(std::span<const DrawCall> draws, const RasterOptions& options, ThreadPool& pool,
@@ -133,15 +168,14 @@ void TileRasterizer::render(std::span<const DrawCall> draws, const RasterOptions
   stats_.setup_seconds = seconds_since(t0);
 
   auto t1 = Clock::now();
+  const Viewport viewport = make_viewport(options.width, options.height);
   const std::size_t pixels = static_cast<std::size_t>(grid.tile_size) * grid.tile_size;
-  s.workers.resize(std::max<std::size_t>(s.workers.size(), pool.size()));
   for (auto& w : s.workers) {
     w.depth.resize(pixels + kBufferPadding);
     w.winner.resize(pixels + kBufferPadding);
     w.fragments.resize(pixels);
     w.shade_seconds = 0;
   }
-  const std::size_t chunk_count = s.chunk_jobs.size();
   pool.parallel_for(grid.count(), [&](std::size_t tile, unsigned worker) {
     Scratch::Worker& w = s.workers[worker];
     DepthTarget target{tile_rect(grid, tile, options), grid.tile_size, w.depth.data(), w.winner.data()};
@@ -149,20 +183,20 @@ void TileRasterizer::render(std::span<const DrawCall> draws, const RasterOptions
     std::fill(w.depth.begin(), w.depth.end(), 1.0f);
     std::fill(w.winner.begin(), w.winner.end(), kNoWinner);
     w.replayed.clear();
-    for (std::size_t c = 0; c < chunk_count; ++c) {
+    for_each_entry(s, tile, [&](std::uint32_t c, std::uint16_t entry) {
       const Chunk& chunk = s.chunks[c];
-      const DrawCall& draw = draws[s.chunk_jobs[c].draw];
-      for (std::uint32_t i = chunk.offsets[tile]; i < chunk.offsets[tile + 1]; ++i) {
-        const SetupTriangle& t = chunk.triangles[chunk.items[i]];
-        const auto id = static_cast<std::uint32_t>(w.replayed.size());
-        if (draw.keep)
-          rasterize_depth(t, id, target, draw.keep, draw.keep_context);
-        else
-          rasterize_depth(t, id, target);
-        w.replayed.push_back(&t);
-      }
-    }
-    resolve_tile(target, w.replayed.data(), w.fragments.data());
+      const DrawCall& draw = draws[chunk.draw];
+      SetupTriangle t;
+      chunk_triangle(chunk, entry, viewport, t);
+      const auto id = static_cast<std::uint32_t>(w.replayed.size());
+      if (draw.keep)
+        rasterize_depth(t, id, target, draw.keep, draw.keep_context);
+      else
+        rasterize_depth(t, id, target);
+      w.replayed.push_back({c, entry});
+    });
+    gather_winners(s, w, viewport, pixels);
+    resolve_tile(target, w.winners.data(), w.fragments.data());
     auto shade_start = Clock::now();
     const TileRect& r = target.rect;
     shade_tile(TileView{r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, w.fragments.data(), grid.tile_size}, worker);
@@ -180,17 +214,17 @@ std::vector<std::uint32_t> TileRasterizer::count_coverage(std::span<const DrawCa
   TileGrid grid = run_front_end(s, draws, options, pool, stats_);
   std::vector<std::uint32_t> image(static_cast<std::size_t>(options.width) * options.height, 0);
   const std::size_t pixels = static_cast<std::size_t>(grid.tile_size) * grid.tile_size;
-  s.workers.resize(std::max<std::size_t>(s.workers.size(), pool.size()));
+  const Viewport viewport = make_viewport(options.width, options.height);
   for (auto& w : s.workers) w.count.resize(pixels + kBufferPadding);
   pool.parallel_for(grid.count(), [&](std::size_t tile, unsigned worker) {
     Scratch::Worker& w = s.workers[worker];
     CountTarget target{tile_rect(grid, tile, options), grid.tile_size, w.count.data()};
     std::fill(w.count.begin(), w.count.end(), 0u);
-    for (std::size_t c = 0; c < s.chunk_jobs.size(); ++c) {
-      const Chunk& chunk = s.chunks[c];
-      for (std::uint32_t i = chunk.offsets[tile]; i < chunk.offsets[tile + 1]; ++i)
-        rasterize_count(chunk.triangles[chunk.items[i]], target);
-    }
+    for_each_entry(s, tile, [&](std::uint32_t c, std::uint16_t entry) {
+      SetupTriangle t;
+      chunk_triangle(s.chunks[c], entry, viewport, t);
+      rasterize_count(t, target);
+    });
     const TileRect& r = target.rect;
     for (int y = r.y0; y < r.y1; ++y)
       for (int x = r.x0; x < r.x1; ++x)

@@ -105,8 +105,8 @@ using ShadeTileFn = std::function<void(const TileView& tile, unsigned worker)>;
 // thread; the tile stage includes the shade_tile callbacks, reported separately as summed
 // per-tile time divided by the pool size).
 struct RasterStats {
-  double setup_seconds = 0;  // vertex projection, clipping, triangle setup and binning
-  double tiles_seconds = 0;  // tile rasterization + resolve + shading
+  double setup_seconds = 0;  // vertex projection, clipping and binning
+  double tiles_seconds = 0;  // tile triangle setup, rasterization, resolve and shading
   double shade_seconds = 0;  // approximate share of tiles_seconds spent in shade_tile
   std::size_t setup_triangles = 0;  // triangles (or clipped pieces) that reached a bin
 };

@@ -3,6 +3,25 @@
 #include <algorithm>
 
 namespace pbgi::raster {
+namespace {
+
+struct Bounds {
+  std::int32_t min_x, max_x, min_y, max_y;
+};
+
+Bounds bounds(const ScreenVertex v[3]) {
+  return {std::min({v[0].x, v[1].x, v[2].x}), std::max({v[0].x, v[1].x, v[2].x}), std::min({v[0].y, v[1].y, v[2].y}),
+          std::max({v[0].y, v[1].y, v[2].y})};
+}
+
+PixelBox box_of(const Bounds& b, int width, int height) {
+  return {std::max((b.min_x - 128 + 255) >> kSubpixelBits, 0), std::max((b.min_y - 128 + 255) >> kSubpixelBits, 0),
+          std::min((b.max_x - 128) >> kSubpixelBits, width - 1), std::min((b.max_y - 128) >> kSubpixelBits, height - 1)};
+}
+
+}  // namespace
+
+PixelBox pixel_box(const ScreenVertex v[3], int width, int height) { return box_of(bounds(v), width, height); }
 
 bool setup_triangle(const ScreenVertex vin[3], const float bary[3][3], bool front_facing, std::uint32_t triangle,
                     int width, int height, SetupTriangle& t) {
@@ -18,14 +37,10 @@ bool setup_triangle(const ScreenVertex vin[3], const float bary[3][3], bool fron
   }
   const ScreenVertex v[3] = {vin[order[0]], vin[order[1]], vin[order[2]]};
 
-  // Pixel bounding box: pixel centres 256 px + 128 inside [min, max] of the snapped vertices.
-  std::int32_t min_x = std::min({v[0].x, v[1].x, v[2].x}), max_x = std::max({v[0].x, v[1].x, v[2].x});
-  std::int32_t min_y = std::min({v[0].y, v[1].y, v[2].y}), max_y = std::max({v[0].y, v[1].y, v[2].y});
-  t.px0 = std::max((min_x - 128 + 255) >> kSubpixelBits, 0);
-  t.px1 = std::min((max_x - 128) >> kSubpixelBits, width - 1);
-  t.py0 = std::max((min_y - 128 + 255) >> kSubpixelBits, 0);
-  t.py1 = std::min((max_y - 128) >> kSubpixelBits, height - 1);
-  if (t.px0 > t.px1 || t.py0 > t.py1) return false;
+  const Bounds extent = bounds(v);
+  const PixelBox box = box_of(extent, width, height);
+  if (box.empty()) return false;
+  t.px0 = box.x0, t.py0 = box.y0, t.px1 = box.x1, t.py1 = box.y1;
 
   // Edge functions, with the top-left bias: edge k runs from vertex k+1 to vertex k+2.
   t.bias_mask = 0;
@@ -68,7 +83,7 @@ bool setup_triangle(const ScreenVertex vin[3], const float bary[3][3], bool fron
   t.flags = static_cast<std::uint8_t>((front_facing ? kFrontFacing : 0) | (identity ? kPermutedIdentity : 0) |
                                       (identity && order[1] == 2 ? kSwapped : 0) |
                                       (v[0].inv_w == v[1].inv_w && v[1].inv_w == v[2].inv_w ? kAffine : 0) |
-                                      (max_x - min_x < (1 << 14) && max_y - min_y < (1 << 14) ? kEdge32 : 0));
+                                      (extent.max_x - extent.min_x < (1 << 14) && extent.max_y - extent.min_y < (1 << 14) ? kEdge32 : 0));
   return true;
 }
 

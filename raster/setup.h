@@ -1,6 +1,7 @@
 // Triangle setup: from three snapped vertices to the integer edge functions, the pixel bounding
-// box, the depth plane and the data the resolve step needs for barycentrics. Done once per
-// triangle (or clipped piece) before binning; tiles only read the result.
+// box, the depth plane and the data the resolve step needs for barycentrics. A pure function of
+// its arguments: the front end bins by the box alone and each tile sets up the triangles it
+// replays (raster/frontend.h), so every tile sees the same bits.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +38,14 @@ struct SetupTriangle {
   float inv_w[3];
   float bary[3][3];
 };
+
+// The pixels whose centres (256 px + 128) lie within the snapped vertices' bounding box, clamped
+// to the image, inclusive; empty when x0 > x1 or y0 > y1. Binning needs only this of the setup.
+struct PixelBox {
+  std::int32_t x0, y0, x1, y1;
+  bool empty() const { return x0 > x1 || y0 > y1; }
+};
+PixelBox pixel_box(const ScreenVertex v[3], int width, int height);
 
 // Sets up the triangle (v0, v1, v2) with original-triangle barycentrics bary[k] for vertex k;
 // bary == nullptr means the identity (v is the original triangle, unclipped).

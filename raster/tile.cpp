@@ -217,7 +217,7 @@ void rasterize_count(const SetupTriangle& t, const CountTarget& target) {
   rasterize(t, target.rect, op);
 }
 
-void resolve_tile(const DepthTarget& target, const SetupTriangle* const* replayed, Fragment* fragments) {
+void resolve_tile(const DepthTarget& target, const SetupTriangle* triangles, Fragment* fragments) {
   const TileRect& r = target.rect;
   for (int y = r.y0; y < r.y1; ++y) {
     for (int x = r.x0; x < r.x1; ++x) {
@@ -227,7 +227,7 @@ void resolve_tile(const DepthTarget& target, const SetupTriangle* const* replaye
         f = Fragment{};
         continue;
       }
-      const SetupTriangle* t = replayed[target.winner[i]];
+      const SetupTriangle* t = &triangles[target.winner[i]];
       const std::uint8_t flags = t->flags;
       barycentrics_at(*t, x, y, f.b);
       f.triangle = t->triangle;

@@ -52,7 +52,7 @@ void rasterize_depth(const SetupTriangle& t, std::uint32_t id, const DepthTarget
 void rasterize_count(const SetupTriangle& t, const CountTarget& target);
 
 // Fragments for the tile from its final depth and winners (perspective-correct barycentrics);
-// replayed[id] is the triangle that rasterize_depth was given `id` for.
-void resolve_tile(const DepthTarget& target, const SetupTriangle* const* replayed, Fragment* fragments);
+// triangles[target.winner[i]] is pixel i's triangle.
+void resolve_tile(const DepthTarget& target, const SetupTriangle* triangles, Fragment* fragments);
 
 }  // namespace pbgi::raster

@@ -8,5 +8,6 @@ add_library(pbgi_shading
   per_pixel_gi.cpp
   projection.cpp
   renderer.cpp
-  sample_view.cpp)
+  sample_view.cpp
+  vertex_stream.cpp)
 target_link_libraries(pbgi_shading PUBLIC pbgi_core pbgi_scenes pbgi_raster pbgi_gi pbgi_shader)

@@ -18,6 +18,7 @@
 #include "shading/projection.h"
 #include "shading/shader.h"
 #include "shading/shader_lanes.h"
+#include "shading/vertex_stream.h"
 
 namespace pbgi::shading {
 namespace {
@@ -26,70 +27,6 @@ constexpr float kInvPi = 0.318309886183790671538f;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// Everything the pixel shader reads, concatenated over primitives; vertex i is sample i.
-struct VertexStream {
-  std::vector<vec3> positions, normals;
-  std::vector<vec4> tangents;
-  std::vector<gi::SampleIrradiance> irradiance;       // ir / pi: radiance off a white Lambertian surface
-  std::vector<gi::SampleIrradiance> back_irradiance;  // the same for the back of double-sided surfaces
-  std::vector<vec3> subsurface, back_subsurface;      // the fourth colour: dipole exitance M_o, W/m^2
-  std::vector<std::uint32_t> indices;             // global vertex ids, three per triangle
-  std::vector<std::uint32_t> triangle_material;
-  std::vector<std::uint32_t> triangle_group;  // the primitive's group, for per-pixel gathers
-  std::vector<vec4> clip;
-  std::size_t uv_sets = 0;             // the most any primitive has (at most kMaxUvSets)
-  std::vector<vec2> uvs[4];            // per set, zero where a primitive lacks the set
-  std::vector<vec4> colours;           // COLOR_0, white where absent
-};
-
-constexpr std::size_t kMaxUvSets = 4;
-
-VertexStream build_stream(const gi::SampledScene& sampled, std::span<const gi::SampleIrradiance> irradiance,
-                          const std::vector<vec3>& subsurface, const mat4& world_to_clip) {
-  VertexStream s;
-  for (std::size_t p = 0; p < sampled.primitives.size(); ++p) {
-    const scenes::Primitive& prim = sampled.primitives[p];
-    std::uint32_t base = sampled.first_sample[p];
-    s.positions.insert(s.positions.end(), prim.positions.begin(), prim.positions.end());
-    s.normals.insert(s.normals.end(), prim.normals.begin(), prim.normals.end());
-    s.tangents.insert(s.tangents.end(), prim.tangents.begin(), prim.tangents.end());
-    for (std::uint32_t index : prim.indices) s.indices.push_back(base + index);
-    s.triangle_material.insert(s.triangle_material.end(), prim.indices.size() / 3, prim.material);
-    s.triangle_group.insert(s.triangle_group.end(), prim.indices.size() / 3, prim.group);
-    s.uv_sets = std::max(s.uv_sets, std::min(prim.uvs.size(), kMaxUvSets));
-  }
-  // Texture coordinates and colours, padded so every vertex has every set.
-  for (std::size_t set = 0; set < s.uv_sets; ++set)
-    for (const auto& prim : sampled.primitives) {
-      if (set < prim.uvs.size()) s.uvs[set].insert(s.uvs[set].end(), prim.uvs[set].begin(), prim.uvs[set].end());
-      else s.uvs[set].resize(s.uvs[set].size() + prim.positions.size(), vec2(0.0f));
-    }
-  for (const auto& prim : sampled.primitives) {
-    if (!prim.colours.empty()) s.colours.insert(s.colours.end(), prim.colours.begin(), prim.colours.end());
-    else s.colours.resize(s.colours.size() + prim.positions.size(), vec4(1.0f));
-  }
-  // Per vertex: its front sample's values, and its back sample's (or the front's again).
-  for (std::size_t p = 0; p < sampled.primitives.size(); ++p)
-    for (std::size_t v = 0; v < sampled.primitives[p].positions.size(); ++v) {
-      const std::uint32_t front = sampled.first_sample[p] + static_cast<std::uint32_t>(v);
-      const std::uint32_t back = sampled.back_first_sample[p] == gi::kNoBackSamples
-                                     ? front
-                                     : sampled.back_first_sample[p] + static_cast<std::uint32_t>(v);
-      gi::SampleIrradiance f, b;
-      for (int k = 0; k < 3; ++k) {
-        f.ir[k] = irradiance[front].ir[k] * kInvPi;
-        b.ir[k] = irradiance[back].ir[k] * kInvPi;
-      }
-      s.irradiance.push_back(f);
-      s.back_irradiance.push_back(b);
-      s.subsurface.push_back(subsurface[front]);
-      s.back_subsurface.push_back(subsurface[back]);
-    }
-  s.clip.resize(s.positions.size());
-  for (std::size_t i = 0; i < s.positions.size(); ++i) s.clip[i] = world_to_clip * vec4(s.positions[i], 1.0f);
-  return s;
 }
 
 vec3 normalized(const vec3& v) {
@@ -101,14 +38,15 @@ std::size_t pixel_index(const raster::TileView& tile, int x, int y, int width) {
   return static_cast<std::size_t>(tile.y0 + y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(tile.x0 + x);
 }
 
-// A fragment's surface point and shading frame, interpolated from the vertex stream.
-SurfaceFrame surface_at(const VertexStream& stream, const raster::Fragment& f, vec3& position) {
-  const std::uint32_t* v = &stream.indices[3 * static_cast<std::size_t>(f.triangle)];
+// A fragment's surface point and shading frame, interpolated from its primitive's vertices.
+SurfaceFrame surface_at(const StreamTriangle& t, const raster::Fragment& f, vec3& position) {
+  const scenes::Primitive& prim = *t.prim;
+  const std::uint32_t* v = t.v;
   auto lerp3 = [&](const std::vector<vec3>& a) { return a[v[0]] * f.b[0] + a[v[1]] * f.b[1] + a[v[2]] * f.b[2]; };
-  position = lerp3(stream.positions);
-  vec3 normal = normalized(lerp3(stream.normals));
-  vec4 t4 = stream.tangents[v[0]] * f.b[0] + stream.tangents[v[1]] * f.b[1] + stream.tangents[v[2]] * f.b[2];
-  float handedness = stream.tangents[v[0]].w < 0 ? -1.0f : 1.0f;
+  position = lerp3(prim.positions);
+  vec3 normal = normalized(lerp3(prim.normals));
+  vec4 t4 = prim.tangents[v[0]] * f.b[0] + prim.tangents[v[1]] * f.b[1] + prim.tangents[v[2]] * f.b[2];
+  float handedness = prim.tangents[v[0]].w < 0 ? -1.0f : 1.0f;
   if (!f.front_facing) normal = -normal;  // the back of a double-sided surface
   SurfaceFrame frame;
   frame.normal = normal;
@@ -129,18 +67,20 @@ PixelGather per_pixel_pass(const scenes::Scene& scene, const gi::SampledScene& s
   std::vector<gi::Sample> receivers(count);
   std::vector<std::uint8_t> wanted(count, 0);
   rasterize(draws, settings, pool, [&](const raster::TileView& tile, unsigned) {
+    TriangleFinder find(stream);
     for (int y = 0; y < tile.height; ++y)
       for (int x = 0; x < tile.width; ++x) {
         const raster::Fragment& f = tile.fragments[y * tile.stride + x];
-        if (f.triangle == raster::kNoTriangle || !scene.materials[stream.triangle_material[f.triangle]].per_pixel_gi)
-          continue;
+        if (f.triangle == raster::kNoTriangle) continue;
+        const StreamTriangle t = find(f.triangle, f.front_facing);
+        if (!scene.materials[t.prim->material].per_pixel_gi) continue;
         const std::size_t p = pixel_index(tile, x, y, settings.width);
         gi::Sample& r = receivers[p];
-        const SurfaceFrame frame = surface_at(stream, f, r.position);
+        const SurfaceFrame frame = surface_at(t, f, r.position);
         r.normal = frame.normal;
         r.tangent = frame.tangent;
         r.bitangent = frame.bitangent;  // with the tangent's handedness, as the vertex samples
-        r.group = stream.triangle_group[f.triangle];
+        r.group = t.prim->group;
         wanted[p] = 1;
       }
   });
@@ -267,45 +207,49 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
   // The fourth colour: light diffused through translucent materials (gi/subsurface.h), from the
   // irradiance being shown (so iteration images show it at their iteration); on a cage's face
   // samples, carried to its vertices (gi/cage_samples.h).
-  const std::vector<vec3> subsurface = gi::subsurface_with_cages(scene, sampled, irradiance, solved, pool);
-  VertexStream stream = build_stream(sampled, irradiance, subsurface, projection.world_to_clip);
+  // Only translucent materials read it.
+  bool translucent = false;
+  for (const auto& m : scene.materials) translucent = translucent || m.subsurface;
+  const std::vector<vec3> subsurface =
+      translucent ? gi::subsurface_with_cages(scene, sampled, irradiance, solved, pool) : std::vector<vec3>{};
+  const VertexStream stream = build_stream(sampled, irradiance, subsurface, projection.world_to_clip);
   std::vector<raster::DrawCall> draws;
   // glTF alphaMode MASK: the rasterizer's alpha test keeps a fragment iff base colour factor alpha
   // x texture alpha x vertex colour alpha >= alphaCutoff, from the same interpolated uvs the
   // shader uses. BLEND is treated as MASK with cutoff 0.5 (PBGI samples are opaque).
-  struct AlphaMask {
+  struct AlphaMask {  // per draw
     const VertexStream* stream;
     const scenes::Scene* scene;
-    const scenes::Material* material;
+    const scenes::Primitive* prim;
+    std::uint32_t first_triangle;
     float cutoff;
     static bool keep(const void* context, std::uint32_t triangle, const float b[3]) {
       const AlphaMask& a = *static_cast<const AlphaMask*>(context);
-      const VertexStream& s = *a.stream;
-      const std::uint32_t* v = &s.indices[3 * static_cast<std::size_t>(triangle)];
+      const StreamTriangle t{a.prim, &a.prim->indices[3 * static_cast<std::size_t>(triangle - a.first_triangle)], {}};
       vec2 uvs[kMaxUvSets];
-      for (std::size_t set = 0; set < s.uv_sets; ++set)
-        uvs[set] = s.uvs[set][v[0]] * b[0] + s.uvs[set][v[1]] * b[1] + s.uvs[set][v[2]] * b[2];
-      const float vertex_alpha = s.colours[v[0]].w * b[0] + s.colours[v[1]].w * b[1] + s.colours[v[2]].w * b[2];
-      const float alpha = a.material->base_alpha *
-                          scenes::sample_ref(*a.scene, a.material->base_colour_texture, uvs, s.uv_sets).w * vertex_alpha;
-      return alpha >= a.cutoff;
+      uvs_at(t, b, a.stream->uv_sets, uvs);
+      const float vertex_alpha = interpolate(a.prim->colours, t.v, b, vec4(1.0f)).w;
+      const scenes::Material& m = a.scene->materials[a.prim->material];
+      return m.base_alpha * scenes::sample_ref(*a.scene, m.base_colour_texture, uvs, a.stream->uv_sets).w * vertex_alpha >=
+             a.cutoff;
     }
   };
-  std::vector<AlphaMask> masks;  // per material; draws point into it
-  for (const auto& m : scene.materials)
-    masks.push_back({&stream, &scene, &m, m.alpha_mode == scenes::Material::AlphaMode::Blend ? 0.5f : m.alpha_cutoff});
-  std::size_t offset = 0;
-  for (const auto& prim : sampled.primitives) {
+  std::vector<AlphaMask> masks(sampled.primitives.size());  // draws point into it
+  draws.reserve(sampled.primitives.size());
+  for (std::size_t p = 0; p < sampled.primitives.size(); ++p) {
+    const scenes::Primitive& prim = sampled.primitives[p];
+    const scenes::Material& m = scene.materials[prim.material];
     raster::DrawCall draw;
-    draw.clip_positions = stream.clip;
-    draw.indices = std::span<const std::uint32_t>(stream.indices).subspan(offset, prim.indices.size());
-    draw.double_sided = scene.materials[prim.material].double_sided;
-    if (scene.materials[prim.material].alpha_mode != scenes::Material::AlphaMode::Opaque) {
+    draw.clip_positions = std::span<const vec4>(stream.clip).subspan(sampled.first_sample[p], prim.positions.size());
+    draw.indices = prim.indices;
+    draw.double_sided = m.double_sided;
+    if (m.alpha_mode != scenes::Material::AlphaMode::Opaque) {
+      masks[p] = {&stream, &scene, &prim, stream.first_triangle[p],
+                  m.alpha_mode == scenes::Material::AlphaMode::Blend ? 0.5f : m.alpha_cutoff};
       draw.keep = AlphaMask::keep;
-      draw.keep_context = &masks[prim.material];
+      draw.keep_context = &masks[p];
     }
     draws.push_back(draw);
-    offset += prim.indices.size();
   }
   std::vector<ShadingMaterial> materials;
   for (const auto& m : scene.materials)
@@ -326,6 +270,7 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
     vec3 before_shader[kShadeLanes];
     vec3* targets[kShadeLanes];
     int count = 0;
+    TriangleFinder find(stream);
     auto flush = [&] {
       float shaded[3][kShadeLanes];
       shade_lanes(lanes, count, shaded);
@@ -344,24 +289,29 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
           pixel = vec3(0.0f);
           continue;
         }
-        const std::uint32_t* v = &stream.indices[3 * static_cast<std::size_t>(f.triangle)];
+        const StreamTriangle t = find(f.triangle, f.front_facing);
         vec3 position;
-        const SurfaceFrame frame = surface_at(stream, f, position);
+        const SurfaceFrame frame = surface_at(t, f, position);
         // The back of a double-sided surface shows its back samples' light; per-pixel GI its own.
-        const std::vector<gi::SampleIrradiance>& side = f.front_facing ? stream.irradiance : stream.back_irradiance;
         vec3 ir[3];
         const std::uint32_t slot = pixels.slot.empty() ? kNotGathered : pixels.slot[pixel_index(tile, x, y, settings.width)];
-        for (int k = 0; k < 3; ++k)
-          ir[k] = slot != kNotGathered ? pixels.irradiance[slot].ir[k]
-                                       : side[v[0]].ir[k] * f.b[0] + side[v[1]].ir[k] * f.b[1] + side[v[2]].ir[k] * f.b[2];
+        for (int k = 0; k < 3; ++k) {
+          if (slot != kNotGathered) {
+            ir[k] = pixels.irradiance[slot].ir[k];
+            continue;
+          }
+          // ir / pi: the radiance off a white Lambertian surface, at each vertex, then interpolated
+          const vec3 i0 = stream.irradiance[t.sample[0]].ir[k] * kInvPi, i1 = stream.irradiance[t.sample[1]].ir[k] * kInvPi,
+                     i2 = stream.irradiance[t.sample[2]].ir[k] * kInvPi;
+          ir[k] = i0 * f.b[0] + i1 * f.b[1] + i2 * f.b[2];
+        }
         vec3 view = projection.orthographic ? -projection.forward : normalized(projection.eye - position);
-        const std::uint32_t material = stream.triangle_material[f.triangle];
+        const std::uint32_t material = t.prim->material;
         const scenes::Material& m = scene.materials[material];
         // Textured colours at the pixel: factor x texture x vertex colour.
         vec2 uvs[kMaxUvSets];
-        for (std::size_t set = 0; set < stream.uv_sets; ++set)
-          uvs[set] = stream.uvs[set][v[0]] * f.b[0] + stream.uvs[set][v[1]] * f.b[1] + stream.uvs[set][v[2]] * f.b[2];
-        vec4 colour = stream.colours[v[0]] * f.b[0] + stream.colours[v[1]] * f.b[1] + stream.colours[v[2]] * f.b[2];
+        uvs_at(t, f.b, stream.uv_sets, uvs);
+        const vec4 colour = interpolate(t.prim->colours, t.v, f.b, vec4(1.0f));
         const std::size_t n_uv = stream.uv_sets;
         const bool varies = !settings.light_only && (m.base_colour_texture.texture >= 0 ||
                                                      m.metallic_roughness_texture.texture >= 0 || colour != vec4(1.0f));
@@ -381,8 +331,8 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
         }
         vec3 radiance = settings.light_only ? vec3(0.0f) : scenes::emission_at(scene, m, uvs, n_uv);
         if (m.subsurface && !settings.light_only) {  // translucent: the dipole replaces the diffuse term (shading/shader.h)
-          const auto& sss = f.front_facing ? stream.subsurface : stream.back_subsurface;
-          const vec3 exitance = sss[v[0]] * f.b[0] + sss[v[1]] * f.b[1] + sss[v[2]] * f.b[2];
+          const std::span<const vec3> sss = stream.subsurface;
+          const vec3 exitance = sss[t.sample[0]] * f.b[0] + sss[t.sample[1]] * f.b[1] + sss[t.sample[2]] * f.b[2];
           radiance += subsurface_radiance(exitance, frame, view, m.subsurface->eta);
           shading.diffuse = vec3(0.0f);
         }

@@ -1,6 +1,6 @@
 pbgi_add_test(NAME shading_tests SOURCES assets_test.cpp determinism_test.cpp furnace_render_test.cpp shader_test.cpp shader_lanes_test.cpp projection_test.cpp
                      light_only_test.cpp per_pixel_test.cpp sample_view_test.cpp solve_scene_test.cpp subsurface_render_test.cpp vertex_gather_test.cpp
-                     frame_coherence_test.cpp LIBS pbgi_shading)
+                     frame_coherence_test.cpp vertex_stream_test.cpp LIBS pbgi_shading)
 
 # Golden images: one test per line of golden/manifest.txt renders that scene and compares it
 # exactly, on decoded pixels, with golden/<name>.png. Regenerate all of them with

@@ -18,17 +18,15 @@ struct TileRasterizer::Scratch {
   struct VertexJob {
     std::size_t draw, first, count;
   };
-  struct Replayed {  // a bin entry a tile replayed
-    std::uint32_t chunk;
-    std::uint16_t entry;
-  };
   struct Worker {
     BinScratch bins;
     std::vector<float> depth;
     std::vector<std::uint32_t> winner;
-    std::vector<Replayed> replayed;    // the tile's replay order
-    std::vector<std::uint32_t> slot;   // per replayed triangle: its place in winners, or kNoWinner
-    std::vector<SetupTriangle> winners;  // the tile's visible triangles, set up again for the resolve
+    // The tile's set-up triangles, for the resolve (compact_replayed): the first `replayed_count`
+    // (the vector only grows, so that entries are not cleared each tile).
+    std::vector<SetupTriangle> replayed;
+    std::size_t replayed_count = 0;
+    std::vector<std::uint32_t> slot;      // compact_replayed's scratch
     std::vector<Fragment> fragments;
     std::vector<std::uint32_t> count;
     double shade_seconds = 0;
@@ -142,22 +140,23 @@ static void for_each_entry(const TileRasterizer::Scratch& s, std::size_t tile, F
   }
 }
 
-// Points the tile's winners at w.winners, each visible triangle set up once.
-static void gather_winners(const TileRasterizer::Scratch& s, TileRasterizer::Scratch::Worker& w,
-                           const Viewport& viewport, std::size_t pixels) {
-  w.slot.assign(w.replayed.size(), kNoWinner);
-  w.winners.clear();
-  for (std::size_t i = 0; i < pixels; ++i) {
-    std::uint32_t& winner = w.winner[i];
-    if (winner == kNoWinner) continue;
-    std::uint32_t& slot = w.slot[winner];
-    if (slot == kNoWinner) {
-      slot = static_cast<std::uint32_t>(w.winners.size());
-      const TileRasterizer::Scratch::Replayed r = w.replayed[winner];
-      chunk_triangle(s.chunks[r.chunk], r.entry, viewport, w.winners.emplace_back());
+// Keeps, in order, only the replayed triangles that win a pixel, and renumbers the winners. Run
+// when a tile has replayed kCompactReplayed more since the last time, so a tile's scratch holds at
+// most kCompactReplayed + its pixel count of triangles however many its bins hold. Ids only name
+// triangles (the depth test never compares them), so the renumbering changes no fragment.
+static void compact_replayed(TileRasterizer::Scratch::Worker& w, std::size_t pixels) {
+  w.slot.assign(w.replayed_count, kNoWinner);
+  for (std::size_t i = 0; i < pixels; ++i)
+    if (w.winner[i] != kNoWinner) w.slot[w.winner[i]] = 0;
+  std::uint32_t kept = 0;
+  for (std::size_t j = 0; j < w.replayed_count; ++j)
+    if (w.slot[j] != kNoWinner) {
+      w.slot[j] = kept;
+      w.replayed[kept++] = w.replayed[j];
     }
-    winner = slot;
-  }
+  w.replayed_count = kept;
+  for (std::size_t i = 0; i < pixels; ++i)
+    if (w.winner[i] != kNoWinner) w.winner[i] = w.slot[w.winner[i]];
 }
 
 void TileRasterizer::render(std::span<const DrawCall> draws, const RasterOptions& options, ThreadPool& pool,
@@ -182,21 +181,25 @@ void TileRasterizer::render(std::span<const DrawCall> draws, const RasterOptions
     // Clear, replay the bin in submission order, resolve, shade.
     std::fill(w.depth.begin(), w.depth.end(), 1.0f);
     std::fill(w.winner.begin(), w.winner.end(), kNoWinner);
-    w.replayed.clear();
+    w.replayed_count = 0;
+    std::size_t compact_at = kCompactReplayed;
     for_each_entry(s, tile, [&](std::uint32_t c, std::uint16_t entry) {
       const Chunk& chunk = s.chunks[c];
       const DrawCall& draw = draws[chunk.draw];
-      SetupTriangle t;
+      const auto id = static_cast<std::uint32_t>(w.replayed_count);
+      if (w.replayed.size() == w.replayed_count) w.replayed.emplace_back();
+      SetupTriangle& t = w.replayed[w.replayed_count++];
       chunk_triangle(chunk, entry, viewport, t);
-      const auto id = static_cast<std::uint32_t>(w.replayed.size());
       if (draw.keep)
         rasterize_depth(t, id, target, draw.keep, draw.keep_context);
       else
         rasterize_depth(t, id, target);
-      w.replayed.push_back({c, entry});
+      if (w.replayed_count == compact_at) {
+        compact_replayed(w, pixels);
+        compact_at = w.replayed_count + kCompactReplayed;
+      }
     });
-    gather_winners(s, w, viewport, pixels);
-    resolve_tile(target, w.winners.data(), w.fragments.data());
+    resolve_tile(target, w.replayed.data(), w.fragments.data());
     auto shade_start = Clock::now();
     const TileRect& r = target.rect;
     shade_tile(TileView{r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, w.fragments.data(), grid.tile_size}, worker);

@@ -20,6 +20,9 @@ namespace pbgi::raster {
 inline constexpr int kBlockSize = 8;
 inline constexpr int kSmallBox = 8;
 inline constexpr std::uint32_t kNoWinner = 0xffffffffu;
+// A tile compacts the set-up triangles it keeps for the resolve each time it has replayed this
+// many more (raster/rasterizer.cpp).
+inline constexpr std::size_t kCompactReplayed = 16384;
 // Buffers are allocated with this many extra entries: scan8's masked lanes may run past the end.
 inline constexpr int kBufferPadding = kBlockSize;
 

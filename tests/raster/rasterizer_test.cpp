@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "raster/tile.h"
 #include "raster_test_util.h"
 
 namespace {
@@ -146,4 +147,35 @@ TEST_CASE("Rasterizer: identical fragments for any thread count and tile size") 
       INFO("threads ", threads, " tile ", tile, " first mismatch at pixel ", first % w, ",", first / w);
       CHECK(mismatches == 0u);
     }
+}
+
+TEST_CASE("Rasterizer: a tile replaying more triangles than it keeps set up gives the fragments of small tiles") {
+  // Layers of small triangles at random depths over one 64-pixel tile: its bin holds several
+  // times kCompactReplayed, so it compacts what it keeps for the resolve; 8-pixel tiles hold a
+  // few hundred each and never do.
+  Rng rng(5);
+  std::vector<vec4> pos;
+  std::vector<std::uint32_t> idx;
+  const std::size_t count = 3 * kCompactReplayed + 1000;
+  for (std::size_t t = 0; t < count; ++t) {
+    const double cx = rng.uniform(0, W), cy = rng.uniform(0, H), z = rng.uniform(0.0, 1.0), w = rng.uniform(0.5, 2.0);
+    for (int k = 0; k < 3; ++k) {
+      idx.push_back(static_cast<std::uint32_t>(pos.size()));
+      pos.push_back(window_to_clip(cx + rng.uniform(-3, 3), cy + rng.uniform(-3, 3), W, H, z, w));
+    }
+  }
+  const DrawCall draw{pos, idx, true};
+  ThreadPool pool(1);
+  TileRasterizer counter;
+  counter.render(std::span(&draw, 1), RasterOptions{W, H, 64}, pool, [](const TileView&, unsigned) {});
+  REQUIRE(counter.last_stats().setup_triangles > 2 * kCompactReplayed);
+  const auto one_tile = render_fragments(draw, W, H, 1, 64);
+  const auto small_tiles = render_fragments(draw, W, H, 2, 8);
+  std::size_t mismatches = 0, covered = 0;
+  for (std::size_t i = 0; i < one_tile.size(); ++i) {
+    mismatches += !same_fragment(one_tile[i], small_tiles[i]);
+    covered += one_tile[i].triangle != kNoTriangle;
+  }
+  CHECK(mismatches == 0u);
+  CHECK(covered == one_tile.size());
 }

@@ -20,6 +20,9 @@ namespace pbgi::raster {
 inline constexpr int kBlockSize = 8;
 inline constexpr int kSmallBox = 8;
 inline constexpr std::uint32_t kNoWinner = 0xffffffffu;
+// A tile compacts the set-up triangles it keeps for the resolve each time it has replayed this
+// many more (raster/rasterizer.cpp).
+inline constexpr std::size_t kCompactReplayed = 16384;
 // Buffers are allocated with this many extra entries: scan8's masked lanes may run past the end.
 inline constexpr int kBufferPadding = kBlockSize;
 
@@ -52,7 +55,7 @@ void rasterize_depth(const SetupTriangle& t, std::uint32_t id, const DepthTarget
 void rasterize_count(const SetupTriangle& t, const CountTarget& target);
 
 // Fragments for the tile from its final depth and winners (perspective-correct barycentrics);
-// replayed[id] is the triangle that rasterize_depth was given `id` for.
-void resolve_tile(const DepthTarget& target, const SetupTriangle* const* replayed, Fragment* fragments);
+// triangles[target.winner[i]] is pixel i's triangle.
+void resolve_tile(const DepthTarget& target, const SetupTriangle* triangles, Fragment* fragments);
 
 }  // namespace pbgi::raster

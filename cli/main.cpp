@@ -268,6 +268,11 @@ void run(const pbgi::cli::Options& options) {
     pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");
+    if (frame == first && !options.quiet && !scene.primitives.empty() &&
+        std::none_of(result.image.pixels.begin(), result.image.pixels.end(),
+                     [](const pbgi::vec3& p) { return p.x > 0.0f || p.y > 0.0f || p.z > 0.0f; }))
+      warn(scene.source + ": the image has no lit pixel: the camera may be behind the surfaces or looking away, it may see " +
+           "only the backs of single-sided surfaces (culled), or no light reaches what it sees (try --view samples)");
     const std::string output = options.sequence ? pbgi::cli::frame_output_name(options.output, frame) : options.output;
     last_stats = result.stats;
     last_source = scene.source;

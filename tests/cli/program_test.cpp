@@ -484,3 +484,16 @@ TEST_CASE("Program: a frame that cannot be written stops the sequence with one e
   CHECK(!fs::exists(dir / "f_0002.png"));
   CHECK(!fs::exists(dir / "f_0003.png"));
 }
+
+TEST_CASE("Program: an image with no lit pixel gets a warning saying why it may be, a lit one none") {
+  fs::path dir = scratch("unlit");
+  // A flat cage seen from its back by the default camera: every face culled
+  const std::string cage = "'" PBGI_ASSETS_DIR "/obj/back_facing_quad.obj'";
+  Run r = run(cage + " -o back.png --width 32 --height 32 --samples 200", dir);
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("the image has no lit pixel") != std::string::npos);
+  r = run("-o lit.png --width 32 --height 32 --samples 200", dir);
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("no lit pixel") == std::string::npos);
+  CHECK(run(cage + " -o quiet.png --width 32 --height 32 --samples 200 --quiet", dir).err.empty());
+}

@@ -49,7 +49,7 @@ namespace pbgi::gi {
 // The most samples a leaf holds. A packet's cut opens a leaf into its members, which it sums
 // exactly, or uses it whole; larger leaves trade node visits and cluster terms (each a weight or
 // a far field for 16 lanes) for member terms, which cost about half a cluster's. Measured on the
-// default scene at 10 000 samples (bench/README.md, session 14), per packet and against 8: 16
+// default scene at 10 000 samples (bench/README.md, "Hierarchical solver"), per packet and against 8: 16
 // gave 455 visits / 311 clusters / 410 members instead of 567 / 409 / 198 and a moving frame
 // 0.91x, 32 gave 366 / 239 / 684 and 0.81x, 48 and 64 were slower again; a static frame (the
 // cached sums) the same at 32.

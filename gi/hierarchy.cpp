@@ -11,8 +11,8 @@
 namespace pbgi::gi {
 namespace {
 
-// -0 as +0. The traversal broadcasts table values to all lanes; it used to broadcast them as
-// 0 + x, which turns -0 into +0, so the tables store 0 + x and a plain broadcast keeps those bits.
+// -0 as +0. The traversal broadcasts table values to all lanes as they are stored; the tables
+// store 0 + x, which turns -0 into +0, so a plain broadcast gives the bits of broadcasting 0 + x.
 // (The node radiance sums need nothing: sums that start from +0 never give -0.)
 float plus_zero(float x) { return x + 0.0f; }
 vec3 plus_zero(vec3 x) { return x + vec3(0.0f); }

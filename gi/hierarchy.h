@@ -20,7 +20,7 @@
 // g(v) = (S . v) v phi(|v|^2), phi(q) = 1 / (q (q + a_m)), at v + d_j. The plain term above is g(v)
 // for the sum S; the next two orders of the expansion are the first moment (the members off the
 // centre, weighted by what they send) and the second (their spread, which raises the mean of
-// 1/r^4 over the cluster). Each alone made the error worse (session 9: they cancel in part);
+// 1/r^4 over the cluster). Each alone makes the error worse (they cancel in part);
 // together they halve it. The form kept costs about a third of a cluster term more, because it
 // folds into the vector each channel's x multiplies:
 //   - the moments are one set per node for all channels and both sides, weighted by the members'
@@ -35,7 +35,7 @@
 // Clusters whose normals spread beyond kSecondOrderConeSin keep the plain term: the planar model
 // misjudges them (CesiumMan's worst sample 4.2 % with it at error 0.45, 2.0 % without). The row
 // sums (gi/gather_scaling.h) keep the plain term too: with it the bounded receivers' scaling
-// came out worse (session 9: max 10-11 % on the short block's top). On the default scene at the
+// comes out worse (max 10-11 % on the short block's top). On the default scene at the
 // same setting the RMS error halves (error 0.4: 0.91 % -> 0.47 %; 0.36: 0.75 % -> 0.31 %), which
 // is what lets the default be 0.45 (bench/README.md).
 //
@@ -47,12 +47,12 @@
 //     (1 + kDistanceRamp) r_full^2), r_full = radius / error (HierarchyOptions::error, about the
 //     angle in radians that the cluster's bounding sphere may subtend for it to start standing
 //     alone). The narrower the ramp, the fewer clusters are summed together with their children,
-//     and the steeper (still continuous) the blend. Until session 9 it ran from r_full to
-//     1.32 r_full (a ramp of 0.75) with error 0.4: this ramp of 0.3 at error 0.36 is a little more
-//     accurate (RMS 0.75 % against 0.78 % on the default scene, bench/hierarchy_bench) with 12 %
-//     fewer clusters and 6 % fewer members, and a moving light's error changes as smoothly from
-//     step to step (tests/gi/hierarchy_test.cpp, "no popping": 0.029 of the largest error, 0.027
-//     before, 0.18 with a hard switch; with the second-order term below, whose error is smaller,
+//     and the steeper (still continuous) the blend. Against a ramp from r_full to 1.32 r_full
+//     (0.75) at error 0.4, this ramp of 0.3 at error 0.36 is a little more accurate (RMS 0.75 %
+//     against 0.78 % on the default scene, bench/hierarchy_bench) with 12 % fewer clusters and
+//     6 % fewer members, and a moving light's error changes as smoothly from step to step
+//     (tests/gi/hierarchy_test.cpp, "no popping": 0.029 of the largest error against 0.027, and
+//     0.18 with a hard switch; with the second-order term below, whose error is smaller,
 //     0.065 of it against 0.54 with a hard switch). With the second-order term, a ramp of 0.2 or
 //     0.15 costs 5-10 % fewer clusters and is less accurate (RMS 0.62 and 0.64 % at error 0.45,
 //     against 0.58 %): the same trade as before;

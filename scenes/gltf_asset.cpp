@@ -622,6 +622,10 @@ GltfAsset read_model(bool ok, const std::string& err, const std::string& warn_te
   };
   if (images.over_budget) throw memory::OverBudget(name + ": " + *images.over_budget);
   if (!ok) throw InputError(name + ": " + (err.empty() ? std::string("not a valid glTF file") : one_line(err)));
+  // glTF 1.0 (and any other major version) has another layout that tinygltf would misread.
+  const std::string& version = model.asset.version;
+  if (version.rfind("2.", 0) != 0)
+    throw InputError(name + ": asset.version \"" + version + "\": not a glTF 2.x file");
   if (!warn_text.empty()) warn(name + ": " + one_line(warn_text));
   return AssetReader(model, name, warn, images).read();
 }
@@ -656,6 +660,13 @@ GltfAsset load_gltf_asset_file(const std::string& path, const WarningFn& warn) {
   in.read(magic, 4);
   if (!in) throw InputError(path + ": cannot read the file (empty or unreadable)");
   bool binary = magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
+  if (binary) {  // GLB's container version (glTF 2.0 spec 4.4.2), which tinygltf does not check
+    unsigned char v[4] = {0, 0, 0, 0};
+    in.read(reinterpret_cast<char*>(v), 4);
+    const std::uint32_t container = v[0] | v[1] << 8 | v[2] << 16 | static_cast<std::uint32_t>(v[3]) << 24;
+    if (in && container != 2)
+      throw InputError(path + ": GLB container version " + std::to_string(container) + ": not a glTF 2.0 binary file");
+  }
   tinygltf::TinyGLTF gltf;
   DecodedImages images;
   gltf.SetImageLoader(decode_image, &images);

@@ -1,62 +1,24 @@
 // The `pbgi` program as a user runs it: exit codes, the one-line error, no partial output.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include "core/image_io.h"
 #include "core/memory_budget.h"
+#include "tests/cli/program_run.h"
 
 namespace fs = std::filesystem;
+using pbgi::test::files_in;
+using pbgi::test::lines;
+using pbgi::test::Run;
+using pbgi::test::run;
+using pbgi::test::scratch;
+using pbgi::test::slurp;
 
 namespace {
-
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A fresh, empty folder for one test's outputs.
-fs::path scratch(const std::string& name) {
-  fs::path dir = fs::path(PBGI_BINARY_DIR) / "cli-test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-Run run(const std::string& args, const fs::path& dir) {
-  std::string cmd = "cd '" + dir.string() + "' && '" PBGI_PROGRAM "' " + args + " > stdout.txt 2> stderr.txt";
-  int status = std::system(cmd.c_str());
-  Run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
-  fs::remove(dir / "stdout.txt");
-  fs::remove(dir / "stderr.txt");
-  return r;
-}
-
-int files_in(const fs::path& dir) {
-  int n = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) n += entry.is_regular_file() ? 1 : 0;
-  return n;
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
 
 template <typename T>
 void put(std::ofstream& out, T value) {  // little-endian hosts, as glTF's buffers are

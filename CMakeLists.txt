@@ -33,6 +33,19 @@ endforeach()
 # without OpenImageIO or doctest: what tests/determinism/matrix.sh cross-builds for aarch64.
 option(PBGI_RENDERER_ONLY "Build only the renderer libraries and render_hash" OFF)
 
+# PBGI_FUZZ builds the libFuzzer harnesses of fuzz/ (docs/fuzzing.md), with clang only: every
+# target is then compiled with AddressSanitizer, UndefinedBehaviorSanitizer (stopping at the first
+# report) and libFuzzer's coverage instrumentation. tests/sanitizers.sh runs the test suite in
+# such a build too.
+option(PBGI_FUZZ "Build the libFuzzer harnesses (clang), everything with ASan and UBSan" OFF)
+if(PBGI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR PBGI_RENDERER_ONLY)
+    message(FATAL_ERROR "PBGI_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++) and the full build")
+  endif()
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
@@ -60,4 +73,7 @@ else()
   add_subdirectory(cli)
   add_subdirectory(bench)
   add_subdirectory(tests)
+  if(PBGI_FUZZ)
+    add_subdirectory(fuzz)
+  endif()
 endif()

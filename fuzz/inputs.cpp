@@ -1,0 +1,123 @@
+#include "fuzz/inputs.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "cli/options.h"
+#include "cli/sequence.h"
+#include "core/error.h"
+#include "core/memory_budget.h"
+#include "core/thread_pool.h"
+#include "scenes/gltf_asset.h"
+#include "scenes/subdivision/gltf_subdivision.h"
+#include "scenes/subdivision/obj_cage.h"
+#include "scenes/texture.h"
+#include "shading/renderer.h"
+
+namespace pbgi::fuzz {
+
+namespace {
+
+void ignore_warning(const std::string&) {}
+
+// The input as a file of this process (in /dev/shm when it exists, a memory file system), for
+// the loaders, which take a path. Relative URIs resolve next to it, where there is nothing else.
+std::string write_input(const std::uint8_t* data, std::size_t size) {
+  static const std::string dir = [] {
+    const std::string d = (access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") + std::string("/pbgi-fuzz-") +
+                          std::to_string(getpid());
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  const std::string path = dir + "/input.gltf";
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  return path;
+}
+
+}  // namespace
+
+void gltf(const std::uint8_t* data, std::size_t size) {
+  const std::string path = write_input(data, size);
+  const scenes::GltfAsset asset = scenes::load_gltf_asset_file(path, ignore_warning);
+  memory::require(scenes::asset_bytes(asset), path);
+  scenes::instantiate(asset, {});
+}
+
+void obj(const std::uint8_t* data, std::size_t size) {
+  scenes::subdivision::parse_obj_cage(std::string(reinterpret_cast<const char*>(data), size), "input.obj", ignore_warning);
+}
+
+void texture(const std::uint8_t* data, std::size_t size) {
+  const scenes::TextureImage image = scenes::decode_texture(data, size, "input");
+  const scenes::Sampler sampler;
+  scenes::sample_texture(image, sampler, vec2(0.3f, 0.7f), scenes::ColourSpace::Srgb);
+  scenes::box_filter_texture(image, sampler, vec2(-0.5f), vec2(0.75f), scenes::ColourSpace::Srgb);
+  scenes::average_texture(image, scenes::ColourSpace::Linear);
+}
+
+void options(const std::uint8_t* data, std::size_t size) {
+  std::vector<std::string> words{"pbgi"};
+  std::string word;
+  for (std::size_t i = 0; i <= size; ++i) {
+    const char c = i < size ? static_cast<char>(data[i]) : ' ';
+    if (c == ' ' || c == '\t' || c == '\n') {
+      if (!word.empty()) words.push_back(word);
+      word.clear();
+    } else {
+      word += c;
+    }
+  }
+  std::vector<const char*> argv;
+  for (const std::string& w : words) argv.push_back(w.c_str());
+  const cli::Options parsed = cli::parse_options(static_cast<int>(argv.size()), argv.data());
+  if (parsed.sequence) cli::frame_output_name(parsed.output, parsed.last_frame);
+}
+
+void pipeline(const std::uint8_t* data, std::size_t size) {
+  static ThreadPool pool(2);
+  constexpr int kSide = 8;
+  // The program's memory checks (cli/main.cpp): the frame, then the frame and the file.
+  const std::uint64_t frame = memory::frame_bytes(kSide, kSide, false);
+  memory::set_held(frame);
+  const std::string path = write_input(data, size);
+  const scenes::GltfAsset asset = scenes::load_gltf_asset_file(path, ignore_warning);
+  memory::set_held(0);
+  memory::require(frame + scenes::asset_bytes(asset), path);
+  memory::set_held(frame + scenes::asset_bytes(asset));
+  scenes::Scene scene = scenes::instantiate(asset, {});
+  scenes::subdivision::GltfSubdivision subdivision;
+  subdivision.apply(scene, &pool);
+  const scenes::Camera camera = scene.camera ? *scene.camera : scenes::framing_camera(scene.bounds(), 1.0f);
+  shading::RenderSettings settings;
+  settings.width = settings.height = kSide;
+  settings.target_samples = 64;
+  settings.solve.fixed_iterations = 1;
+  shading::render(scene, camera, settings, pool);
+}
+
+void run(Input input, const std::uint8_t* data, std::size_t size) {
+  if (memory::budget() != kBudget) memory::set_budget(kBudget);
+  memory::set_held(0);
+  try {
+    input(data, size);
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    if (message.empty() || message.find('\n') != std::string::npos) {
+      std::fprintf(stderr, "fuzz: an InputError that is not one line: \"%s\"\n", message.c_str());
+      std::abort();
+    }
+  }
+}
+
+Input input_named(const std::string& name) {
+  return name == "gltf" ? gltf : name == "obj" ? obj : name == "texture" ? texture : name == "options" ? options
+         : name == "pipeline" ? pipeline : nullptr;
+}
+
+}  // namespace pbgi::fuzz

@@ -148,6 +148,40 @@ std::vector<double> axis_weights(double lo, double hi, int n, Wrap wrap) {
   return w;
 }
 
+// True when a JPEG has a Huffman table (DHT segment) of more than 256 codes, which the stb_image
+// of Debian 12 (2.27) writes past its tables while building (fixed in stb_image 2.28). Every
+// "FF C4" byte pair is read as the DHT segment stb would read there, so no DHT that stb could
+// reach is missed; where the segment runs out, the bytes read as 0, as stb reads them.
+bool jpeg_has_oversized_huffman_table(const unsigned char* bytes, std::size_t size) {
+  if (size < 2 || bytes[0] != 0xFF || bytes[1] != 0xD8) return false;  // not a JPEG (SOI)
+  auto at = [&](std::size_t i) { return i < size ? bytes[i] : 0; };
+  for (std::size_t m = 2; m + 1 < size; ++m) {
+    if (bytes[m] != 0xFF || bytes[m + 1] != 0xC4) continue;
+    std::size_t p = m + 2;
+    long left = (at(p) << 8 | at(p + 1)) - 2;
+    p += 2;
+    while (left > 0 && p < size) {
+      const int q = at(p);
+      if (q >> 4 > 1 || (q & 15) > 3) break;  // stb refuses this table before building it
+      int codes = 0;
+      for (int i = 0; i < 16; ++i) codes += at(p + 1 + i);
+      if (codes > 256) return true;
+      p += 17 + codes;
+      left -= 17 + codes;
+    }
+  }
+  return false;
+}
+
+// stb's failure reason as one printable line: for an unknown PNG chunk stb copies the chunk's
+// four type bytes into it, which may be anything, line breaks too.
+std::string printable(const char* reason) {
+  std::string s = reason != nullptr ? reason : "unknown error";
+  for (char& c : s)
+    if (c < 0x20 || c > 0x7E) c = '?';
+  return s;
+}
+
 }  // namespace
 
 TextureImage decode_texture(const unsigned char* bytes, std::size_t size, const std::string& what,
@@ -161,14 +195,15 @@ TextureImage decode_texture(const unsigned char* bytes, std::size_t size, const 
   if (const std::optional<ImageHeader> header = read_image_header(bytes, size))
     memory::require(other_bytes + memory::texture_decode_bytes(header->width, header->height, header->sixteen_bit),
                     what + ": " + std::to_string(header->width) + "x" + std::to_string(header->height) + " texels");
+  if (jpeg_has_oversized_huffman_table(bytes, size)) throw fail("corrupt JPEG: a Huffman table has more than 256 codes");
   int w = 0, h = 0, channels = 0;
-  if (!stbi_info_from_memory(bytes, len, &w, &h, &channels)) throw fail(stbi_failure_reason());
+  if (!stbi_info_from_memory(bytes, len, &w, &h, &channels)) throw fail(printable(stbi_failure_reason()));
   if (w <= 0 || h <= 0 || w > kMaxTextureSize || h > kMaxTextureSize)
     throw fail(std::to_string(w) + "x" + std::to_string(h) + " texels, more than " +
                std::to_string(kMaxTextureSize) + " per side");
   // Decode, forced to RGBA.
   stbi_uc* pixels = stbi_load_from_memory(bytes, len, &w, &h, &channels, 4);
-  if (pixels == nullptr) throw fail(stbi_failure_reason());
+  if (pixels == nullptr) throw fail(printable(stbi_failure_reason()));
   TextureImage image;
   image.width = w;
   image.height = h;

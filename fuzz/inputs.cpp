@@ -23,7 +23,9 @@ namespace pbgi::fuzz {
 
 namespace {
 
-void ignore_warning(const std::string&) {}
+std::vector<std::string> given_warnings;
+
+void warn(const std::string& message) { given_warnings.push_back(message); }
 
 // The input as a file of this process (in /dev/shm when it exists, a memory file system), for
 // the loaders, which take a path. Relative URIs resolve next to it, where there is nothing else.
@@ -43,17 +45,20 @@ std::string write_input(const std::uint8_t* data, std::size_t size) {
 }  // namespace
 
 void gltf(const std::uint8_t* data, std::size_t size) {
+  given_warnings.clear();
   const std::string path = write_input(data, size);
-  const scenes::GltfAsset asset = scenes::load_gltf_asset_file(path, ignore_warning);
+  const scenes::GltfAsset asset = scenes::load_gltf_asset_file(path, warn);
   memory::require(scenes::asset_bytes(asset), path);
   scenes::instantiate(asset, {});
 }
 
 void obj(const std::uint8_t* data, std::size_t size) {
-  scenes::subdivision::parse_obj_cage(std::string(reinterpret_cast<const char*>(data), size), "input.obj", ignore_warning);
+  given_warnings.clear();
+  scenes::subdivision::parse_obj_cage(std::string(reinterpret_cast<const char*>(data), size), "input.obj", warn);
 }
 
 void texture(const std::uint8_t* data, std::size_t size) {
+  given_warnings.clear();
   const scenes::TextureImage image = scenes::decode_texture(data, size, "input");
   const scenes::Sampler sampler;
   scenes::sample_texture(image, sampler, vec2(0.3f, 0.7f), scenes::ColourSpace::Srgb);
@@ -62,6 +67,7 @@ void texture(const std::uint8_t* data, std::size_t size) {
 }
 
 void options(const std::uint8_t* data, std::size_t size) {
+  given_warnings.clear();
   std::vector<std::string> words{"pbgi"};
   std::string word;
   for (std::size_t i = 0; i <= size; ++i) {
@@ -80,13 +86,14 @@ void options(const std::uint8_t* data, std::size_t size) {
 }
 
 void pipeline(const std::uint8_t* data, std::size_t size) {
+  given_warnings.clear();
   static ThreadPool pool(2);
   constexpr int kSide = 8;
   // The program's memory checks (cli/main.cpp): the frame, then the frame and the file.
   const std::uint64_t frame = memory::frame_bytes(kSide, kSide, false);
   memory::set_held(frame);
   const std::string path = write_input(data, size);
-  const scenes::GltfAsset asset = scenes::load_gltf_asset_file(path, ignore_warning);
+  const scenes::GltfAsset asset = scenes::load_gltf_asset_file(path, warn);
   memory::set_held(0);
   memory::require(frame + scenes::asset_bytes(asset), path);
   memory::set_held(frame + scenes::asset_bytes(asset));
@@ -114,6 +121,8 @@ void run(Input input, const std::uint8_t* data, std::size_t size) {
     }
   }
 }
+
+const std::vector<std::string>& warnings() { return given_warnings; }
 
 Input input_named(const std::string& name) {
   return name == "gltf" ? gltf : name == "obj" ? obj : name == "texture" ? texture : name == "options" ? options

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace pbgi::fuzz {
 
@@ -35,6 +36,9 @@ void options(const std::uint8_t* data, std::size_t size);
 void pipeline(const std::uint8_t* data, std::size_t size);
 
 using Input = void (*)(const std::uint8_t* data, std::size_t size);
+
+// The warnings the last input gave (each input clears them first), for the regression test.
+const std::vector<std::string>& warnings();
 
 // Sets the budget and runs `input`: returns normally when it returns or throws an InputError
 // whose message is one non-empty line; aborts with a message on an InputError of several lines.

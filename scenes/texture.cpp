@@ -153,9 +153,13 @@ std::vector<double> axis_weights(double lo, double hi, int n, Wrap wrap) {
 // "FF C4" byte pair is read as the DHT segment stb would read there, so no DHT that stb could
 // reach is missed; where the segment runs out, the bytes read as 0, as stb reads them.
 bool jpeg_has_oversized_huffman_table(const unsigned char* bytes, std::size_t size) {
-  if (size < 2 || bytes[0] != 0xFF || bytes[1] != 0xD8) return false;  // not a JPEG (SOI)
+  // stb takes the data for a JPEG when it starts with SOI, FF D8, after any number of FF fill
+  // bytes (JPEG's marker padding).
+  std::size_t soi = 0;
+  while (soi < size && bytes[soi] == 0xFF) ++soi;
+  if (soi == 0 || soi == size || bytes[soi] != 0xD8) return false;
   auto at = [&](std::size_t i) { return i < size ? bytes[i] : 0; };
-  for (std::size_t m = 2; m + 1 < size; ++m) {
+  for (std::size_t m = soi + 1; m + 1 < size; ++m) {
     if (bytes[m] != 0xFF || bytes[m + 1] != 0xC4) continue;
     std::size_t p = m + 2;
     long left = (at(p) << 8 | at(p + 1)) - 2;

@@ -1,4 +1,5 @@
-// Every glTF file in tests/assets loads, poses and renders: finite pixels, something lit.
+// Every glTF file in tests/assets loads, poses and renders: finite pixels, something lit. (But
+// the malformed inputs of bad/ and fuzz-regressions/, which must fail: tests/cli/program_test.cpp.)
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -15,6 +16,8 @@ using namespace pbgi;
 TEST_CASE("Assets: every glTF file in tests/assets loads and renders") {
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(PBGI_ASSETS_DIR)) {
+    const std::string top = *std::filesystem::relative(entry.path(), PBGI_ASSETS_DIR).begin();
+    if (top == "bad" || top == "fuzz-regressions") continue;
     std::string ext = entry.path().extension().string();
     if (ext == ".gltf" || ext == ".glb") files.push_back(entry.path().string());
   }

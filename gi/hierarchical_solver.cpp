@@ -266,8 +266,9 @@ HierarchicalSolver::CutUse HierarchicalSolver::prepare_cuts(std::span<const Samp
   ++(all_kept ? cut_reuses_ : cut_finds_);
   const bool same_dependencies =
       comparable && cut_dependencies_.weight.size() == options.dependencies.weight.size() &&
-      std::memcmp(cut_dependencies_.weight.data(), options.dependencies.weight.data(),
-                  options.dependencies.weight.size() * sizeof(float)) == 0;
+      (options.dependencies.weight.empty() ||  // memcmp's pointers must not be null, even for 0 bytes
+       std::memcmp(cut_dependencies_.weight.data(), options.dependencies.weight.data(),
+                   options.dependencies.weight.size() * sizeof(float)) == 0);
   cut_options_ = h;
   cut_dependencies_ = options.dependencies;
   cut_builds_ = builds_;

@@ -9,12 +9,14 @@
 # The build is $PBGI_FUZZ_BUILD (default build-fuzz/), configured here with clang when it has no
 # CMakeCache.txt: -DPBGI_FUZZ=ON, so every target has ASan, UBSan and libFuzzer's coverage, at
 # -O1 -g. tests/sanitizers.sh runs the test suite in the same build. Each harness keeps what it
-# learns in $BUILD/fuzz-corpus/HARNESS/ and starts from it and from the seeds, which are linked,
-# not copied, from the test assets (seed_files below); findings are written to
-# $BUILD/fuzz-findings/HARNESS/ (crash-*, leak-*, timeout-*, oom-*).
+# learns in $WORK/fuzz-corpus/HARNESS/ ($WORK is $PBGI_FUZZ_WORK, default the build folder) and
+# starts from it and from the seeds, which are linked, not copied, from the test assets
+# (seed_files below); findings are written to $WORK/fuzz-findings/HARNESS/ (crash-*, leak-*,
+# timeout-*, oom-*), libFuzzer's output to $WORK/fuzz-findings/HARNESS.log.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${PBGI_FUZZ_BUILD:-$root/build-fuzz}
+work=${PBGI_FUZZ_WORK:-$build}
 all="gltf obj texture options pipeline"
 
 configure_and_build() {
@@ -23,7 +25,7 @@ configure_and_build() {
       -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DNDEBUG" \
       "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g -DNDEBUG" >/dev/null
   fi
-  cmake --build "$build" -j2 "$@"
+  cmake --build "$build" -j2 "$@" >"$build/fuzz-build.log" 2>&1 || { cat "$build/fuzz-build.log" >&2; exit 1; }
 }
 
 # The seed files of a harness, one per line, from the repository.
@@ -58,7 +60,7 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:abort_on_error=1:detect_lea
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:abort_on_error=1:print_stacktrace=1}"
 status=0
 for h in $harnesses; do
-  corpus="$build/fuzz-corpus/$h" seeds="$build/fuzz-seeds/$h" findings="$build/fuzz-findings/$h"
+  corpus="$work/fuzz-corpus/$h" seeds="$work/fuzz-seeds/$h" findings="$work/fuzz-findings/$h"
   rm -rf "$seeds"
   mkdir -p "$corpus" "$seeds" "$findings"
   n=0
@@ -71,7 +73,7 @@ for h in $harnesses; do
     gltf | pipeline) dict="-dict=$root/fuzz/gltf.dict" ;;
     obj) dict="-dict=$root/fuzz/obj.dict" ;;
   esac
-  log="$build/fuzz-findings/$h.log"
+  log="$work/fuzz-findings/$h.log"
   # shellcheck disable=SC2086
   "$build/fuzz/fuzz_$h" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=120 -print_final_stats=1 \
     -artifact_prefix="$findings/" $dict "$corpus" "$seeds" >"$log" 2>&1 || true

@@ -179,14 +179,14 @@ TEST_CASE("Limit tessellation: holes leave holes") {
   CHECK(open_edges(tessellate_limit(whole, uniform_edge_rates(whole, 4))) == 0);
 }
 
-TEST_CASE("Limit tessellation: 1, 2 and 3 threads give the same mesh, bit for bit") {
-  pbgi::ThreadPool two(2), three(3);
+TEST_CASE("Limit tessellation: 1, 2, 3 and 4 threads give the same mesh, bit for bit") {
+  pbgi::ThreadPool two(2), three(3), four(4);
   for (const std::string& shape : kShapes) {
     CAPTURE(shape);
     const SubdivisionSurface surface(shape_cage(shape));
     const EdgeRates rates = mixed_rates(surface);
     const TessellatedMesh one = tessellate_limit(surface, rates);
-    for (pbgi::ThreadPool* pool : {&two, &three}) {
+    for (pbgi::ThreadPool* pool : {&two, &three, &four}) {
       const TessellatedMesh many = tessellate_limit(surface, rates, pool);
       CHECK(many.positions == one.positions);
       CHECK(many.normals == one.normals);

@@ -74,12 +74,14 @@ for h in $harnesses; do
     obj) dict="-dict=$root/fuzz/obj.dict" ;;
   esac
   log="$work/fuzz-findings/$h.log"
+  touch "$log.start"  # findings newer than it are this run's; earlier ones stay for inspection
   # shellcheck disable=SC2086
   "$build/fuzz/fuzz_$h" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=120 -print_final_stats=1 \
     -artifact_prefix="$findings/" $dict "$corpus" "$seeds" >"$log" 2>&1 || true
   executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
   coverage=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$log" | tail -n 1)
-  found=$(find "$findings" -type f | wc -l)
+  # (libFuzzer's slow-unit-* files, inputs over 10 s, are not findings.)
+  found=$(find "$findings" -type f -newer "$log.start" \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
   echo "fuzz_$h: ${executions:-?} executions in ${seconds} s, ${coverage:-no coverage line}, findings: $found ($findings/, log $log)"
   [ "$found" -eq 0 ] && [ -n "$executions" ] || status=1
 done

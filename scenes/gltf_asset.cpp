@@ -37,13 +37,26 @@ struct DecodedImages {
   std::vector<std::string> failures;
   std::uint64_t kept_bytes = 0;  // of the images decoded so far
   std::optional<std::string> over_budget;
+  std::optional<std::string> bad_view;  // an image's bufferView outside its buffer: thrown too
+  const tinygltf::Model* model = nullptr;  // the model tinygltf is filling
 };
 
-bool decode_image(tinygltf::Image*, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
+bool decode_image(tinygltf::Image* image, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
                   int size, void* user) {
   auto* decoded = static_cast<DecodedImages*>(user);
   if (index < 0) return true;
   if (decoded->images.size() <= static_cast<std::size_t>(index)) decoded->images.resize(index + 1);
+  // tinygltf (Debian 12's) passes an image's bufferView here without checking that it lies
+  // inside its buffer (it has checked both indices): stb would read past the buffer's end.
+  if (image != nullptr && image->bufferView >= 0 && decoded->model != nullptr) {
+    const tinygltf::BufferView& view = decoded->model->bufferViews[static_cast<std::size_t>(image->bufferView)];
+    const std::size_t bytes_in_buffer = decoded->model->buffers[static_cast<std::size_t>(view.buffer)].data.size();
+    if (view.byteOffset > bytes_in_buffer || view.byteLength > bytes_in_buffer - view.byteOffset) {
+      decoded->bad_view = "images[" + std::to_string(index) + "]: bufferViews[" + std::to_string(image->bufferView) +
+                          "] runs past the end of its buffer (" + std::to_string(bytes_in_buffer) + " bytes)";
+      return false;
+    }
+  }
   try {
     decoded->images[index] = std::make_shared<TextureImage>(decode_texture(
         bytes, size > 0 ? static_cast<std::size_t>(size) : 0, "images[" + std::to_string(index) + "]", decoded->kept_bytes));
@@ -621,6 +634,7 @@ GltfAsset read_model(bool ok, const std::string& err, const std::string& warn_te
     return s;
   };
   if (images.over_budget) throw memory::OverBudget(name + ": " + *images.over_budget);
+  if (images.bad_view) throw InputError(name + ": " + *images.bad_view);
   if (!ok) throw InputError(name + ": " + (err.empty() ? std::string("not a valid glTF file") : one_line(err)));
   // glTF 1.0 (and any other major version) has another layout that tinygltf would misread.
   const std::string& version = model.asset.version;
@@ -671,6 +685,7 @@ GltfAsset load_gltf_asset_file(const std::string& path, const WarningFn& warn) {
   DecodedImages images;
   gltf.SetImageLoader(decode_image, &images);
   tinygltf::Model model;
+  images.model = &model;
   std::string err, warn_text;
   bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn_text, path)
                    : gltf.LoadASCIIFromFile(&model, &err, &warn_text, path);
@@ -683,6 +698,7 @@ GltfAsset load_gltf_asset_text(const std::string& text, const std::string& name,
   DecodedImages images;
   gltf.SetImageLoader(decode_image, &images);
   tinygltf::Model model;
+  images.model = &model;
   std::string err, warn_text;
   bool ok = gltf.LoadASCIIFromString(&model, &err, &warn_text, text.data(), static_cast<unsigned>(text.size()), base_dir);
   return read_model(ok, err, warn_text, model, name, warn, images);

@@ -33,4 +33,9 @@ target_include_directories(pbgi_scenes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gener
 # stb_image (header only, compiled into texture.cpp): Debian's libstb-dev puts it in include/stb.
 find_path(STB_IMAGE_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 target_include_directories(pbgi_scenes PRIVATE ${STB_IMAGE_INCLUDE_DIR})
+if(PBGI_FUZZ)
+  # stb_image 2.27 copies a PNG's first IDAT chunk of length 0 with memcpy(NULL, data, 0):
+  # undefined on paper, no byte touched (docs/fuzzing.md). UBSan's check of it is off here only.
+  set_source_files_properties(texture.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+endif()
 target_link_libraries(pbgi_scenes PUBLIC pbgi_core TinyGLTF::TinyGLTF)

@@ -82,7 +82,7 @@ for h in $harnesses; do
   coverage=$(grep -o 'cov: [0-9]* ft: [0-9]*' "$log" | tail -n 1)
   # (libFuzzer's slow-unit-* files, inputs over 10 s, are not findings.)
   found=$(find "$findings" -type f -newer "$log.start" \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l)
-  echo "fuzz_$h: ${executions:-?} executions in ${seconds} s, ${coverage:-no coverage line}, findings: $found ($findings/, log $log)"
+  echo "fuzz_$h: ${executions:-?} executions (at most ${seconds} s: a finding stops it), ${coverage:-no coverage line}, findings: $found ($findings/, log $log)"
   [ "$found" -eq 0 ] && [ -n "$executions" ] || status=1
 done
 exit $status

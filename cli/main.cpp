@@ -34,9 +34,9 @@ namespace {
 
 void warn(const std::string& message) { std::fprintf(stderr, "pbgi: warning: %s\n", message.c_str()); }
 
-// Fails before any work is done when the output cannot be written.
-void check_output_path(const std::string& path) {
-  pbgi::image_format_for(path);
+// Fail before any work is done when `path` cannot be written in its folder (check_output_path:
+// and it names an image format).
+void check_writable_path(const std::string& path) {
   std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (parent.empty()) parent = ".";
   std::error_code ec;
@@ -45,6 +45,11 @@ void check_output_path(const std::string& path) {
   if (::access(parent.c_str(), W_OK) != 0)
     throw pbgi::InputError(path + ": cannot write: folder " + parent.string() + " is not writable");
   if (std::filesystem::is_directory(path, ec)) throw pbgi::InputError(path + ": cannot write: it is a folder");
+}
+
+void check_output_path(const std::string& path) {
+  pbgi::image_format_for(path);
+  check_writable_path(path);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -131,7 +136,7 @@ pbgi::scenes::subdivision::CageShot cage_shot(const pbgi::cli::Options& options,
 void run(const pbgi::cli::Options& options) {
   check_output_path(options.output);
   if (!options.iteration_images.empty()) check_output_path(pbgi::cli::frame_output_name(options.iteration_images, 1));
-  if (!options.stats_json.empty()) check_output_path(options.stats_json + ".png");  // its folder must be writable
+  if (!options.stats_json.empty()) check_writable_path(options.stats_json);
   std::string fp_problem = pbgi::floating_point_environment_problem();
   if (!fp_problem.empty()) throw std::runtime_error("floating-point environment: " + fp_problem + "; images would not be reproducible");
 

@@ -37,14 +37,8 @@ mkdir -p "$cache" "$out"
 rm -f "$out"/*.json "$out"/*.time
 
 metal="$root/tests/assets/khronos/MetalRoughSpheresNoTextures/glTF-Binary/MetalRoughSpheresNoTextures.glb"
-[[ -f "$metal" ]] || metal="$root/../shared/assets/khronos/MetalRoughSpheresNoTextures/glTF-Binary/MetalRoughSpheresNoTextures.glb"
 
-cases=()
-if [[ -f "$metal" ]]; then
-  cases+=("MetalRoughSpheres|$metal")
-else
-  echo "scale_bench.sh: MetalRoughSpheresNoTextures.glb not found (tests/assets/khronos or ../shared/assets/khronos): skipped" >&2
-fi
+cases=("MetalRoughSpheres|$metal")
 hash="$(sha256sum "$generator" | cut -c1-12)"
 for size in $sizes; do
   scene="$cache/city_${size}_seed${seed}_${hash}.glb"

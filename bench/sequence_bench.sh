@@ -14,7 +14,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 pbgi="${1:-$here/../build/cli/pbgi}"
 baseline="${2:-}"
 rounds="${3:-3}"
-scene="${SCENE:-$here/../../shared/assets/khronos/CesiumMan/glTF-Binary/CesiumMan.glb}"
+scene="${SCENE:-$here/../tests/assets/khronos/CesiumMan/glTF-Binary/CesiumMan.glb}"
 read -r width height <<< "${SIZE:-1280 720}"
 frames="${FRAMES:-0:47}"
 first=${frames%:*} last=${frames#*:}

@@ -39,13 +39,14 @@ namespace pbgi::shading {
 struct FrameCoherence;
 
 // The automatic solver choice is made per stage on the work it would do. Brute force costs one
-// transfer per (receiver, source) pair per pass; the hierarchy about receivers x log(sources)
-// plus its tree. Brute force is exact, and below kHierarchyFromPairs pairs per pass it is
-// affordable: the solve of the default scene's 4 054 samples takes 8.6 ms an iteration, the
-// hierarchy 2.4 ms with its 0.56 % RMS error (README "The hierarchical solver"), which would
-// change every golden image; from it on the hierarchy, 13x faster per iteration at 10 000
-// samples and 150x at 100 000 (bench/hierarchy_bench). So the solve of n samples takes the hierarchy from n = 8 192 on, and
-// the final gather at r render vertices from r x n pairs, as does per-pixel GI at its pixels.
+// transfer per (receiver, source) pair per pass; the hierarchy about receivers times the logarithm
+// of the sources, plus its tree. Brute force is exact, and below kHierarchyFromPairs pairs per pass
+// it is affordable: the solve of the default scene's 4 054 samples takes 8.6 ms an iteration, the
+// hierarchy 2.4 ms with its 0.56 % RMS error (README "The hierarchical solver"), which would change
+// every golden image; from it on the hierarchy, 13x faster per iteration at 10 000 samples and 150x
+// at 100 000 (bench/hierarchy_bench). So the solve of n samples takes the hierarchy from n = 8 192
+// on, and the final gather at r render vertices from r x n pairs, as does per-pixel GI at its
+// pixels.
 inline constexpr std::size_t kHierarchyFromSamples = 8192;
 inline constexpr std::uint64_t kHierarchyFromPairs = std::uint64_t{kHierarchyFromSamples} * kHierarchyFromSamples;
 

@@ -61,18 +61,19 @@ void bench_scene(const std::string& name, const scenes::Scene& scene, std::size_
   std::printf("%s: %zu vertices gather from %zu samples (%.3g pairs)\n", name.c_str(), receivers.size(),
               sources.size(), pairs);
 
-  // The size of the cut of every 97th packet in the gather's order: how much of the tree a
-  // packet opens (a leaf opened is its members summed exactly; a cut of every leaf is brute force)
+  // The size of the cut of every 97th packet of the gather (receivers in vertex order): how much
+  // of the tree a packet opens (a leaf opened is its members summed exactly; a cut of every leaf
+  // is brute force)
   {
     const gi::HierarchicalEmitters emitters(tree.tree(), sources, options.hierarchy, options.dependencies,
                                             options.vector_width);
-    const std::vector<std::uint32_t> order = gi::spatial_order(receivers);
     const std::size_t lanes = emitters.packet_size();
     double clusters = 0, leaves = 0, packets = 0;
     std::vector<gi::Sample> packet(lanes);
     gi::PacketCut cut;
-    for (std::size_t k = 0; k + lanes <= order.size(); k += lanes * 97) {
-      for (std::size_t l = 0; l < lanes; ++l) packet[l] = receivers[order[k + l]];
+    for (std::size_t k = 0; k + lanes <= receivers.size(); k += lanes * 97) {
+      const auto first = receivers.begin() + static_cast<std::ptrdiff_t>(k);
+      std::copy(first, first + static_cast<std::ptrdiff_t>(lanes), packet.begin());
       emitters.find_cut(packet, cut);
       clusters += static_cast<double>(cut.clusters.size());
       leaves += static_cast<double>(cut.leaves.size());

@@ -49,39 +49,7 @@ float add_cone_angles(float cos_a, float sin_a, float sin_b) {
   return std::min(1.0f, sin_a * cos_b + cos_a * sin_b);
 }
 
-// (normal bin, Morton code) of every sample: the low kMortonBits + 3 bits of the tree's key
-std::vector<std::uint64_t> spatial_keys(std::span<const Sample> samples) {
-  std::vector<std::uint64_t> key(samples.size());
-  if (samples.empty()) return key;
-  vec3 lo = samples[0].position, hi = lo;
-  for (const Sample& s : samples) {
-    lo = glm::min(lo, s.position);
-    hi = glm::max(hi, s.position);
-  }
-  const vec3 extent = hi - lo;
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Sample& s = samples[i];
-    const std::uint32_t morton = spread_bits(quantise(s.position.x, lo.x, extent.x)) |
-                                 (spread_bits(quantise(s.position.y, lo.y, extent.y)) << 1) |
-                                 (spread_bits(quantise(s.position.z, lo.z, extent.z)) << 2);
-    key[i] = (static_cast<std::uint64_t>(normal_bin(s.normal)) << kMortonBits) | morton;
-  }
-  return key;
-}
-
 }  // namespace
-
-std::vector<std::uint32_t> spatial_order(std::span<const Sample> samples) {
-  PBGI_ASSERT(samples.size() < 0xffffffffu);
-  const std::vector<std::uint64_t> key = spatial_keys(samples);
-  // (key, index) packed in one word: distinct, so an unstable sort gives the one order
-  std::vector<std::uint64_t> packed(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) packed[i] = key[i] << 32 | i;
-  std::sort(packed.begin(), packed.end());
-  std::vector<std::uint32_t> order(samples.size());
-  for (std::size_t k = 0; k < samples.size(); ++k) order[k] = static_cast<std::uint32_t>(packed[k]);
-  return order;
-}
 
 void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   const std::size_t n = samples.size();
@@ -94,14 +62,24 @@ void ClusterTree::build(std::span<const Sample> samples, std::size_t groups) {
   if (n == 0) return;
 
   // Sort keys: (group, moves, emissive, normal bin, Morton code of the position in the bounding box)
-  std::vector<std::uint64_t> key = spatial_keys(samples);
+  vec3 lo = samples[0].position, hi = lo;
+  for (const Sample& s : samples) {
+    lo = glm::min(lo, s.position);
+    hi = glm::max(hi, s.position);
+  }
+  const vec3 extent = hi - lo;
+  std::vector<std::uint64_t> key(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Sample& s = samples[i];
     PBGI_ASSERT(s.group < groups);
+    const std::uint32_t morton = spread_bits(quantise(s.position.x, lo.x, extent.x)) |
+                                 (spread_bits(quantise(s.position.y, lo.y, extent.y)) << 1) |
+                                 (spread_bits(quantise(s.position.z, lo.z, extent.z)) << 2);
     const bool emissive = s.emission.x > 0.0f || s.emission.y > 0.0f || s.emission.z > 0.0f;
-    key[i] |= (static_cast<std::uint64_t>(s.group) << (kMortonBits + 5)) |
-              (static_cast<std::uint64_t>(s.moves != 0) << (kMortonBits + 4)) |
-              (static_cast<std::uint64_t>(emissive) << (kMortonBits + 3));
+    key[i] = (static_cast<std::uint64_t>(s.group) << (kMortonBits + 5)) |
+             (static_cast<std::uint64_t>(s.moves != 0) << (kMortonBits + 4)) |
+             (static_cast<std::uint64_t>(emissive) << (kMortonBits + 3)) |
+             (static_cast<std::uint64_t>(normal_bin(s.normal)) << kMortonBits) | morton;
   }
   order_.resize(n);
   for (std::size_t i = 0; i < n; ++i) order_[i] = static_cast<std::uint32_t>(i);

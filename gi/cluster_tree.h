@@ -49,17 +49,12 @@ namespace pbgi::gi {
 // The most samples a leaf holds. A packet's cut opens a leaf into its members, which it sums
 // exactly, or uses it whole; larger leaves trade node visits and cluster terms (each a weight or
 // a far field for 16 lanes) for member terms, which cost about half a cluster's. Measured on the
-// default scene at 10 000 samples (bench/README.md, "Hierarchical solver"), per packet and against 8: 16
-// gave 455 visits / 311 clusters / 410 members instead of 567 / 409 / 198 and a moving frame
-// 0.91x, 32 gave 366 / 239 / 684 and 0.81x, 48 and 64 were slower again; a static frame (the
-// cached sums) the same at 32.
+// default scene at 10 000 samples (bench/README.md, "Hierarchical solver"), per packet and
+// against 8: 16 gave 455 visits / 311 clusters / 410 members instead of 567 / 409 / 198 and a
+// moving frame 0.91x, 32 gave 366 / 239 / 684 and 0.81x, 48 and 64 were slower again; a static
+// frame (the cached sums) the same at 32.
 inline constexpr std::uint32_t kLeafSize = 32;
 inline constexpr std::uint32_t kNoChild = 0xffffffffu;
-
-// An order of `samples` that keeps neighbours together: by (normal bin, Morton code of the
-// position in their bounding box), the tree's own key without groups, parts and emission, the
-// index breaking ties. Receivers gathered in packets in this order share most of their cut.
-std::vector<std::uint32_t> spatial_order(std::span<const Sample> samples);
 
 struct ClusterNode {
   vec3 centre{0};

@@ -477,10 +477,7 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   std::vector<SampleIrradiance> out(n);
   if (samples.empty()) return out;
   HierarchicalEmitters emitters(tree_, samples, options.hierarchy, options.dependencies, options.vector_width);
-  // Receivers in packets of neighbours (a packet's cut serves all its lanes, so neighbours make it
-  // small; a receiver's result does not depend on its packet, so the order changes no bit)
-  const std::vector<std::uint32_t> order = spatial_order(receivers);
-  auto in_order = [&](std::size_t k) { return std::size_t{order[k]}; };
+  auto identity = [](std::size_t k) { return k; };
   const std::vector<PacketRange> packets = fixed_packets(n, emitters.packet_size());
   // Every radiance set first, then one pass per packet: its cut found once, its row sums and its
   // gather summed together, and for a packet with a bounded receiver its direct light over the
@@ -494,7 +491,7 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
     SampleIrradiance gathered[kPacketSize];
     RowSums row_sums[kPacketSize];
     std::size_t packet_index[kPacketSize];
-    const PacketCut* cut = gather_packet_at(packets[p], receivers, in_order, emitters, gathered, packet_index, {},
+    const PacketCut* cut = gather_packet_at(packets[p], receivers, identity, emitters, gathered, packet_index, {},
                                             PacketSumsOf::row_sums_and_radiance, row_sums);
     bool any_bounded = false;
     for (std::size_t l = 0; l < packets[p].count; ++l) {
@@ -503,7 +500,7 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
     }
     if (any_bounded) {
       SampleIrradiance direct[kPacketSize];
-      gather_packet_at(packets[p], receivers, in_order, emitters, direct, packet_index, PacketCutUse::keep(cut),
+      gather_packet_at(packets[p], receivers, identity, emitters, direct, packet_index, PacketCutUse::keep(cut),
                        PacketSumsOf::emitters);
       for (std::size_t l = 0; l < packets[p].count; ++l)
         if (scaling.bounded(packet_index[l])) scaling.set_direct(packet_index[l], direct[l]);

@@ -62,8 +62,8 @@ std::size_t total_vertices(const std::vector<PrimitiveStats>& stats, float spaci
   std::size_t total = 0;
   for (const auto& s : stats) {
     const int n = split_count(s.longest, spacing);
-    PBGI_ASSERT(n == 1 || s.edges != kEdgesNotCounted);
-    total += s.sides * (n == 1 ? s.vertices : refined_vertex_count(s.vertices, s.edges, s.triangles, n));
+    PBGI_ASSERT(n == 1 || s.edges != kEdgesNotCounted);  // (at n = 1 the count multiplies them by 0)
+    total += s.sides * refined_vertex_count(s.vertices, s.edges, s.triangles, n);
   }
   return total;
 }
@@ -269,12 +269,15 @@ SampledScene place_samples(const scenes::Scene& scene, std::size_t target_sample
     vertices += prim.positions.size();
     triangles += prim.indices.size() / 3;
   }
-  memory::require(memory::scene_bytes(vertices, triangles) + memory::sample_bytes(std::min(total_vertices(stats, spacing), target_samples)),
-                  scene.source + ": " + std::to_string(target_samples) + " samples on " + std::to_string(triangles) + " triangles");
+  const std::size_t refined_vertices = total_vertices(stats, spacing);
+  memory::require(memory::scene_bytes(vertices, triangles) +
+                      memory::sample_bytes(std::min<std::uint64_t>(refined_vertices, target_samples)),
+                  scene.source + ": " + std::to_string(target_samples) + " samples on " + std::to_string(triangles) +
+                      " triangles");
 
   // Refine each primitive and make one sample per refined vertex (or copy last frame's); the
   // samples' array sized once (fronts, backs and the lights' few), not grown by copies.
-  out.samples.reserve(total_vertices(stats, spacing) + 64 * lights.size());
+  out.samples.reserve(refined_vertices + 64 * lights.size());
   for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
     const scenes::Primitive& source = scene.primitives[p];
     const int splits = split_count(stats[p].longest, spacing);

@@ -134,19 +134,15 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   // Cage primitives' vertices take the values carried from their face samples (gi/cage_samples.h).
   const std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
   const bool gather_brute_force = !uses_hierarchy(settings.solver, receivers.size(), solve_samples.size());
-  bool gather_tree_fitted = !brute_force;  // the solve builds the tree the gather uses
+  // The tree the gather uses: the solve's, or, after a brute-force solve, one fit to its samples
+  if (subset && brute_force && !gather_brute_force) hierarchical.fit(sampled.solve_samples, solve_options);
   auto gather_at_vertices = [&](std::span<const gi::SampleIrradiance> subset_irradiance) {
     if (sampled.proxy) return gi::upsample_to_vertices(sampled, subset_irradiance);  // proxy meshes
     std::vector<gi::SampleIrradiance> irradiance;
-    if (!gi::only_cage_vertices(sampled)) {
-      if (gather_brute_force) {
-        irradiance = gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies);
-      } else {
-        if (!gather_tree_fitted) hierarchical.fit(sampled.solve_samples, solve_options);
-        gather_tree_fitted = true;
-        irradiance = hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
-      }
-    }
+    if (!gi::only_cage_vertices(sampled))
+      irradiance = gather_brute_force
+                       ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies)
+                       : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
     irradiance.resize(sampled.samples.size());
     gi::carry_cage_irradiance(sampled, subset_irradiance, irradiance);
     return irradiance;

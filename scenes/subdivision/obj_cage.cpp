@@ -1,5 +1,6 @@
 #include "scenes/subdivision/obj_cage.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -44,7 +45,19 @@ std::vector<std::string> split_words(const std::string& text) {
 
 // "v", "v/vt", "v//vn", "v/vt/vn" -> the 0-based vertex index (negative: relative to the end).
 int face_vertex(const Line& line, std::size_t i, int vertex_count) {
-  std::string item = line.words[i].substr(0, line.words[i].find('/'));
+  const std::string& word = line.words[i];
+  std::string item = word.substr(0, word.find('/'));
+  // The cage reads only the vertex; a texture or normal index beside it must still be one
+  // (empty, or an integer), at most two of them.
+  std::size_t slashes = 0;
+  for (std::size_t at = word.find('/'); at != std::string::npos; at = word.find('/', at + 1)) {
+    const std::size_t next = std::min(word.find('/', at + 1), word.size());
+    const std::string part = word.substr(at + 1, next - at - 1);
+    int ignored = 0;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), ignored);
+    if (++slashes > 2 || (!part.empty() && (ec != std::errc() || end != part.data() + part.size())))
+      line.fail("malformed face vertex '" + word + "' (expected v, v/vt, v//vn or v/vt/vn)");
+  }
   Line one{line.source, line.number, {item}};
   const int index = one.number_at<int>(0, "vertex index");
   if (index == 0) line.fail("vertex index 0 (OBJ indices start at 1)");
@@ -174,6 +187,9 @@ Cage parse_obj_cage(const std::string& text, const std::string& name, const Warn
 }
 
 Cage read_obj_cage_file(const std::string& path, const WarningFn& warn, std::optional<Scheme> scheme) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the file");
   std::ostringstream text;

@@ -104,8 +104,9 @@ TEST_CASE("OBJ cage: tags out of range are one error naming the line") {
         "cube.obj:15: creasemethod 'sharp' is unknown (normal or chaikin)");
 }
 
-TEST_CASE("OBJ cage: a missing file is an error naming it") {
-  CHECK(error_of([] { read_obj_cage_file("/nonexistent/cage.obj", ignore_warning); }) == "/nonexistent/cage.obj: cannot read the file");
+TEST_CASE("OBJ cage: a missing file or a folder is an error naming it") {
+  CHECK(error_of([] { read_obj_cage_file("/nonexistent/cage.obj", ignore_warning); }) == "/nonexistent/cage.obj: no such file");
+  CHECK(error_of([] { read_obj_cage_file(PBGI_ASSETS_DIR "/bad", ignore_warning); }) == PBGI_ASSETS_DIR "/bad: is a folder, not a scene file");
 }
 
 TEST_CASE("OBJ cage: every OpenSubdiv shape in tests/assets reads") {

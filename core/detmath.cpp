@@ -20,7 +20,7 @@ constexpr double kLn2Lo = 1.90821492927058770002e-10;
 constexpr double kInvLn2 = 1.44269504088896338700e+00;
 // pi/2 in three parts (fdlibm's pio2_1, pio2_2, pio2_2t): the first two have 33 significant bits,
 // so k * part is exact for |k| < 2^20, and the three sum to pi/2 within 1e-31. (The middle part
-// was once pio2_1t, the tail of the first part alone, which made the sum pi/2 + 2e-21.)
+// is not pio2_1t, the tail of the first part alone: with it the sum would be pi/2 + 2e-21.)
 constexpr double kPio2Hi = 1.57079632673412561417e+00;
 constexpr double kPio2Mid = 6.07710050630396597660e-11;
 constexpr double kPio2Lo = 2.02226624879595063154e-21;

@@ -13,8 +13,8 @@
 // position (every v_ij taken as v) and the common distance term. That term keeps the members'
 // own disk size, a_m = sum a_j^2 / sum a_j (their a-weighted mean a), not the cluster's total
 // a_C: each member is a small disk, and r2 + a_C would dim a cluster by a_C / r2, about
-// error^2 (4 % at the default), which was most of the hierarchy's error (RMS 0.61 % -> 0.26 %
-// on the default scene at error 0.2, bench/hierarchy_bench).
+// error^2 (4 % at the default), which would be most of the hierarchy's error (RMS 0.61 % with
+// a_C against 0.26 % with a_m on the default scene at error 0.2, bench/hierarchy_bench).
 //
 // Second order. With d_j = p_j - centre_C, each member's term is the kernel
 // g(v) = (S . v) v phi(|v|^2), phi(q) = 1 / (q (q + a_m)), at v + d_j. The plain term above is g(v)
@@ -55,7 +55,7 @@
 //     0.18 with a hard switch; with the second-order term below, whose error is smaller,
 //     0.065 of it against 0.54 with a hard switch). With the second-order term, a ramp of 0.2 or
 //     0.15 costs 5-10 % fewer clusters and is less accurate (RMS 0.62 and 0.64 % at error 0.45,
-//     against 0.58 %): the same trade as before;
+//     against 0.58 %): the same trade as without it;
 //   - t_receiver: 0 for |n_i . v| <= radius, 1 for >= 2 radius: the cluster must lie clearly
 //     on one side of the receiver's tangent plane (the receiver's cosine is clamped per member);
 //   - t_emitter: for a cluster whose normals spread in a cone of half-angle theta, the receiver

@@ -1,6 +1,6 @@
 # pbgi: point-based global illumination (Bunnell 2010) on a deterministic CPU tile rasterizer.
 #
-# Targets and their one-way dependencies (see README "Modules"):
+# Targets and their one-way dependencies (see README "Code map"):
 #   pbgi_core    <- everything (math aliases, deterministic math, thread pool, images, errors)
 #   pbgi_scenes  <- core            (glTF loading, the embedded Cornell box)
 #   pbgi_subdivision <- scenes      (OpenSubdiv cages: OBJ input, refinement, limit tessellation)

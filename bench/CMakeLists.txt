@@ -28,7 +28,7 @@ target_link_libraries(coherence_bench PRIVATE pbgi_shading pbgi_core pbgi_test_a
 target_compile_definitions(coherence_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # proxy_bench: proxy meshes' GI error and solve time against GI on every render vertex, and the
-# cost of per-pixel GI per pixel (README "Proxy meshes and per-pixel GI").
+# cost of per-pixel GI per pixel (docs/proxies-and-per-pixel-gi.md).
 add_executable(proxy_bench proxy_bench.cpp)
 target_compile_definitions(proxy_bench PRIVATE PBGI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(proxy_bench PRIVATE pbgi_shading pbgi_subdivision pbgi_test_assets)

@@ -56,7 +56,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The stages of a frame the renderer does not time (README "--stats-json").
+// The stages of a frame the renderer does not time (docs/command-line.md, "Statistics").
 struct FrameTimes {
   double load_seconds = 0;          // reading the scene file: the first frame of a run only
   double pose_seconds = 0;          // posing the scene at the frame's time

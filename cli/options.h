@@ -1,4 +1,4 @@
-// The command line of `pbgi` (see usage_text() and the README).
+// The command line of `pbgi` (see usage_text() and docs/command-line.md).
 #pragma once
 
 #include <cstddef>

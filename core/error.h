@@ -1,4 +1,4 @@
-// Errors in three channels (see the README's "Errors"):
+// Errors in three channels (see docs/command-line.md, "Errors"):
 //  - bad input (a broken scene file, an absurd resolution, an unwritable path) throws InputError,
 //    whose message names the file or option and the problem; the program prints it as one line
 //    and exits non-zero, having written nothing;

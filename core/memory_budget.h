@@ -1,7 +1,7 @@
 // The memory budget: every allocation whose size an input drives (accessor counts times
 // instances, tessellation rates, texture sizes, the image, the sample count) is estimated and
 // checked here before it is made, so that no input can exhaust the machine: over the budget is
-// one InputError, at once, before the memory is touched (README "Memory budget").
+// one InputError, at once, before the memory is touched (docs/command-line.md, "Memory budget").
 //
 // Conventions:
 //  - One budget per process, set by the program before any work (--max-memory). Default: half of
@@ -51,7 +51,7 @@ std::string gigabytes(std::uint64_t bytes);
 void require(std::uint64_t bytes, const std::string& what);
 
 // The cost model. Each function is the peak the program reaches for its part; the checks add
-// them up. Fitted to runs at --threads 2 (README "Memory budget"), with about 15% to spare.
+// them up. Fitted to runs at --threads 2 (docs/command-line.md), with about 15% to spare.
 //
 // A frame: the program's own base (thread stacks, libraries, allocator arenas) and its
 // image-sized buffers; `per_pixel_gi`: some material gathers at every pixel

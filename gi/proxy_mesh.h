@@ -19,7 +19,7 @@
 //    the top bits of each collapse's float error, stable in edge order, so the same input bits
 //    give the same proxy -- provided every machine rounds the same operations: hence the copy
 //    built with -ffp-contract=off (Debian's arm64 binary fused multiply-adds and chose other
-//    collapses; README "Determinism of meshoptimizer").
+//    collapses; docs/proxies-and-per-pixel-gi.md).
 //  - Proxy vertex areas: sum over adjacent proxy triangles of area / 3 (pbgi.md section 1).
 #pragma once
 

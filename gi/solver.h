@@ -37,7 +37,7 @@
 //    BoxAnimated at 0 s has its inner box 0.014 from the outer box's inner walls, whose disks
 //    have radius 0.23: a wall sample gathers 1.84 from fronts and 2.06 from backs, N_i = 0.76
 //    but A_i = 3.9, 290 of 872 samples have A_i > 1, and the irradiance grew without bound
-//    (brute force and hierarchy alike; README "Frame-to-frame coherence"). So A_i is measured in
+//    (brute force and hierarchy alike; docs/solver.md, "Iterations"). So A_i is measured in
 //    the same gather as N_i (gi/gather_scaling.h; with max_c rho_j,c, an upper bound of every
 //    channel's sum), and where scale_i A_i > kRowSumBound = 1 - 1/64, scale_i = 1 / max(1, N_i),
 //    the receiver keeps its direct light scale_i D_i and multiplies the rest of its gather, the
@@ -52,7 +52,7 @@
 //    wherever A_i is large, not only where Jacobi would diverge: a receiver that sees an
 //    occluder's front and back over a fraction F of its view adds (rho + s) F, so rooms with
 //    objects in them have many bounded samples (golden two_rooms_0s: 515 of 1408, 7/255 darker
-//    on average; README "Frame-to-frame coherence"). Without negative light,
+//    on average; docs/solver.md). Without negative light,
 //    scale_i A_i <= max rho min(N_i, 1), so the bound touches such a receiver only if
 //    rho > 63/64: the furnace (rho = 0.5, tests/gi/furnace_test.cpp) stays exact. Where the
 //    bound does not apply nothing is multiplied: those receivers keep the bits of

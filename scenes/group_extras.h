@@ -1,4 +1,4 @@
-// Group dependencies from glTF `extras` (Bunnell 2010, slides 26-34; README "Group dependencies").
+// Group dependencies from glTF `extras` (Bunnell 2010, slides 26-34; docs/groups.md).
 //
 // Conventions:
 //  - A node joins a group with extras {"pbgi_group": "NAME"}; nodes without one take their

@@ -1,5 +1,5 @@
-// The glTF material extras that choose how pbgi computes a material's GI (README "Proxy meshes,
-// per-pixel GI and normal maps"):
+// The glTF material extras that choose how pbgi computes a material's GI (docs/gltf.md
+// lists every extra; docs/proxies-and-per-pixel-gi.md explains these):
 //   "extras": {"pbgi_per_pixel": true}      irradiance gathered at every pixel from the sample
 //                                            cloud (Bunnell 2010, slide 19) instead of
 //                                            interpolated from the vertices; default false;

@@ -39,8 +39,8 @@ struct Texture {
 };
 
 // A translucent material's medium, for the dipole diffusion profile (Jensen et al. 2001,
-// gi/dipole.h). Coefficients per colour channel, in 1 / scene unit. See the README's
-// "Subsurface scattering" for how glTF sets them.
+// gi/dipole.h). Coefficients per colour channel, in 1 / scene unit. See
+// docs/subsurface.md for how glTF sets them.
 struct Subsurface {
   vec3 sigma_a{0.0f};        // absorption coefficient
   vec3 sigma_s_prime{1.0f};  // reduced scattering coefficient (1 - g) sigma_s
@@ -63,7 +63,7 @@ struct Material {
   TextureRef occlusion_texture;           // linear R: baked occlusion (slide 35)
   float occlusion_strength = 1.0f;
   // glTF alphaMode: MASK discards fragments with alpha < alpha_cutoff; BLEND is rendered as MASK
-  // with cutoff 0.5 (PBGI samples are opaque disks; see README "glTF support").
+  // with cutoff 0.5 (PBGI samples are opaque disks; see docs/gltf.md).
   AlphaMode alpha_mode = AlphaMode::Opaque;
   float alpha_cutoff = 0.5f;
   float base_alpha = 1.0f;  // baseColorFactor's alpha

@@ -1,6 +1,6 @@
 // Translucency from glTF: a material's dipole medium (scenes/scene.h's Subsurface).
 //
-// Two sources, the first found wins (README "Subsurface scattering" documents both):
+// Two sources, the first found wins (docs/subsurface.md documents both):
 //  1. extras {"pbgi_subsurface": {"mean_free_path": [r,g,b], "albedo": [r,g,b], "ior": 1.3}}:
 //     mean_free_path = 1 / sigma_t' in scene units (> 0, finite), albedo = sigma_s' / sigma_t'
 //     in [0, 1] (Jensen & Buhler 2002's reduced albedo alpha'), ior = eta in [1, 3] (default 1.3).

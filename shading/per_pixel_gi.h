@@ -17,7 +17,7 @@
 //    otherwise from all samples. Per pixel the cost is then proportional to the marked samples.
 //  - Values are stored divided by pi, as the vertex stream carries them (shading/shader.h).
 //  - Cost: a second rasterization plus (pixels x samples) transfers by brute force, about
-//    (pixels x log samples) through the tree; see the README.
+//    (pixels x log samples) through the tree; see docs/proxies-and-per-pixel-gi.md.
 #pragma once
 
 #include <cstdint>

@@ -42,7 +42,7 @@ struct FrameCoherence;
 // transfer per (receiver, source) pair per pass; the hierarchy about receivers times the logarithm
 // of the sources, plus its tree. Brute force is exact, and below kHierarchyFromPairs pairs per pass
 // it is affordable: the solve of the default scene's 4 054 samples takes 8.6 ms an iteration, the
-// hierarchy 2.4 ms with its 0.56 % RMS error (README "The hierarchical solver"), which would change
+// hierarchy 2.4 ms with its 0.56 % RMS error (docs/hierarchy.md), which would change
 // every golden image; from it on the hierarchy, 13x faster per iteration at 10 000 samples and 150x
 // at 100 000 (bench/hierarchy_bench). So the solve of n samples takes the hierarchy from n = 8 192
 // on, and the final gather at r render vertices from r x n pairs, as does per-pixel GI at its
@@ -77,7 +77,7 @@ struct RenderSettings {
   std::shared_ptr<gi::ProxyCache> proxy_cache;
   // Per-pixel GI (slide 19) for materials with extras.pbgi_per_pixel; false (--no-per-pixel)
   // interpolates vertex values everywhere. Costs a second rasterization and one brute-force
-  // gather over every sample per such pixel (README "Per-pixel GI").
+  // gather over every sample per such pixel (docs/proxies-and-per-pixel-gi.md).
   bool per_pixel = true;
 };
 

@@ -7,9 +7,9 @@
 // order, on this thread. They call the system library's cosine and sine (Sdc's Loop vertex
 // weights; the limit tangent masks and Gregory patches that Bfr builds around extraordinary
 // vertices, cos and sin of multiples of 2 pi / valence), and nothing else transcendental. glibc's
-// FMA and plain variants of those differ in the last bit for some valences, so cages with
-// extraordinary vertices are only as reproducible as that; see the README's "Subdivision
-// surfaces (OBJ control cages)".
+// FMA and plain variants of those differ in the last bit for some valences, so every executable
+// that links this library defines them itself on core/detmath.h and the dynamic linker binds
+// OpenSubdiv's calls to those (scenes/subdivision/osd_trigonometry.h; docs/subdivision.md).
 #pragma once
 
 #include <memory>

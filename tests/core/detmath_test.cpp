@@ -1,6 +1,6 @@
 // Accuracy of the deterministic elementary functions against the system libm (which is correctly
 // rounded or within an ulp for these functions on glibc). Each case states its bound in float ulps
-// of the system result; the worst error seen is printed so the README's figures can be checked.
+// of the system result; the worst error seen is printed so docs/determinism.md's figures can be checked.
 #include "core/detmath.h"
 
 #include <doctest/doctest.h>

@@ -164,7 +164,7 @@ TEST_CASE("Cage samples: the pawn solved on its cage: sample count, threads, and
   std::printf("cage GI on catmark_pawn, rate 1: %zu cage samples against %zu vertex samples; mean |E_cage - E_vertices| / mean E = %.4f\n",
               faces, n, relative);
   CHECK(total > 0.0);
-  // Measured 0.16 at rate 2 and target 8000 (the README's figure): 588 disks resolve the
+  // Measured 0.16 at rate 2 and target 8000 (the figure in docs/subdivision.md): 588 disks resolve the
   // pawn's self-shadowing more coarsely than thousands. A wrong area or frame is far off.
   CHECK(relative < 0.25);
 }

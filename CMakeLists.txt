@@ -8,8 +8,10 @@
 #   pbgi_gi      <- core, scenes    (sample placement, PBGI solver)
 #   pbgi_shading <- core, raster, gi, scenes (the talk's shader, the frame renderer)
 #   pbgi         <- shading         (command-line program, cli/)
+# `cmake --install` installs every library but the program's as the CMake package pbgi, with
+# pbgi::pbgi for the whole renderer (cmake/install.cmake, docs/library.md).
 cmake_minimum_required(VERSION 3.25)
-project(pbgi LANGUAGES C CXX)
+project(pbgi VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -49,6 +51,7 @@ endif()
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
+include(cmake/opensubdiv.cmake)
 if(NOT PBGI_RENDERER_ONLY)
   find_package(PkgConfig REQUIRED)
   # Debian's OpenImageIOConfig.cmake lists /usr/include/opencv4 and fails without OpenCV: use pkg-config.
@@ -56,6 +59,8 @@ if(NOT PBGI_RENDERER_ONLY)
 endif()
 
 enable_testing()
+include(GNUInstallDirs)
+include(cmake/install.cmake)
 
 add_subdirectory(third_party/meshoptimizer)  # built here with our flags: see its CMakeLists.txt
 add_subdirectory(core)
@@ -64,6 +69,7 @@ add_subdirectory(scenes/subdivision)
 add_subdirectory(raster)
 add_subdirectory(gi)
 add_subdirectory(shading)
+pbgi_install_package()
 if(PBGI_RENDERER_ONLY)
   add_subdirectory(tests/determinism)
 else()

@@ -23,3 +23,7 @@ struct FloatImageModule {
 // What the module exports; dlsym looks this name up.
 extern "C" const pbgi::FloatImageModule* pbgi_float_image_module();
 inline constexpr const char* kFloatImageModuleSymbol = "pbgi_float_image_module";
+
+// The module's file: defined by core/float_image_module_path.cpp in each program that links
+// pbgi_image_io (the build tree's module, or the installed one).
+extern "C" const char* pbgi_float_image_module_path();

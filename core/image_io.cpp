@@ -61,13 +61,14 @@ const FloatImageModule& float_image_module(const std::string& path) {
   static const FloatImageModule* module = nullptr;
   static std::string problem;
   std::call_once(once, [] {
-    void* handle = ::dlopen(PBGI_FLOAT_IMAGE_MODULE, RTLD_NOW | RTLD_LOCAL);
+    const char* module_path = pbgi_float_image_module_path();
+    void* handle = ::dlopen(module_path, RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
       problem = ::dlerror();
       return;
     }
     auto entry = reinterpret_cast<const FloatImageModule* (*)()>(::dlsym(handle, kFloatImageModuleSymbol));
-    if (entry == nullptr) problem = std::string(PBGI_FLOAT_IMAGE_MODULE) + ": no " + kFloatImageModuleSymbol;
+    if (entry == nullptr) problem = std::string(module_path) + ": no " + kFloatImageModuleSymbol;
     else module = entry();
   });
   if (module == nullptr) throw InputError(path + ": cannot load the float image module (OpenImageIO): " + problem);

@@ -20,3 +20,4 @@ add_library(pbgi_gi
 # meshoptimizer's simplifier (proxy meshes, gi/proxy_mesh.h) is built from source in
 # third_party/meshoptimizer, with the project's floating-point flags.
 target_link_libraries(pbgi_gi PUBLIC pbgi_core pbgi_scenes PRIVATE pbgi_meshoptimizer)
+pbgi_install_module(pbgi_gi gi HEADERS)

@@ -6,3 +6,4 @@ add_library(pbgi_raster
   setup.cpp
   tile.cpp)
 target_link_libraries(pbgi_raster PUBLIC pbgi_core)
+pbgi_install_module(pbgi_raster raster HEADERS)

@@ -1,3 +1,5 @@
+// Public API (docs/library.md): InputError, what every call throws for bad input.
+//
 // Errors in three channels (see the README's "Errors"):
 //  - bad input (a broken scene file, an absurd resolution, an unwritable path) throws InputError,
 //    whose message names the file or option and the problem; the program prints it as one line

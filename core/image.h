@@ -1,3 +1,5 @@
+// Public API (docs/library.md): Image, the renderer's output.
+//
 // Images in memory: linear float RGB, and its sRGB-encoded 8-bit form. Reading and writing
 // files is core/image_io.h (kept apart so the renderer links no file code).
 //

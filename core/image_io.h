@@ -1,3 +1,5 @@
+// Public API (docs/library.md): write_image and the image readers.
+//
 // Image files: sRGB-encoded 8-bit PNG (core/png_codec.h, no image library) and linear float
 // EXR (OpenImageIO, in a module loaded on first use: core/float_image_module.h).
 //

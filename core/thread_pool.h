@@ -1,3 +1,5 @@
+// Public API (docs/library.md): the pool every render call runs on.
+//
 // A fixed pool of worker threads running index-parallel loops.
 //
 // Determinism contract: parallel_for(count, fn) calls fn(index, worker) exactly once for every

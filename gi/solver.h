@@ -1,3 +1,5 @@
+// Public API (docs/library.md): SolveOptions, the solver's settings in shading::RenderSettings.
+//
 // The brute-force PBGI solver: every sample gathers from every other sample, O(n^2) per iteration.
 //
 // Conventions (Bunnell 2010, slide 10; GPU Gems 2 ch. 14 for the transfer):

@@ -1,3 +1,5 @@
+// Public API (docs/library.md): the built-in Cornell box.
+//
 // The default scene: the Cornell box of scenes/cornell/, compiled into the program.
 #pragma once
 

@@ -1,3 +1,5 @@
+// Public API (docs/library.md): loading a glTF file and posing it.
+//
 // A glTF 2.0 file read once, ready to be posed at any time: the parsed, validated contents in
 // plain structures (no tinygltf types), with meshes in their own space. `instantiate` (below)
 // evaluates an animation at a time, morphs, skins and flattens the chosen scene into a Scene.

@@ -1,3 +1,5 @@
+// Public API (docs/library.md): Scene, Camera, SceneSelection, framing_camera.
+//
 // A scene as the renderer consumes it: triangle primitives already in world space, their
 // materials, and at most one camera. Loaders (scenes/gltf_loader.h) flatten the glTF node
 // hierarchy into this form.

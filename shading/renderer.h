@@ -1,3 +1,5 @@
+// Public API (docs/library.md): RenderSettings, solve_scene, shade_scene, render.
+//
 // One frame from a scene: place samples, solve PBGI, rasterize in tiles, shade every pixel.
 //
 // The pipeline, and who owns each step:

@@ -1,3 +1,5 @@
+// Public API (docs/library.md): subdivision surfaces of a posed glTF scene.
+//
 // glTF meshes marked as subdivision surfaces (scenes/subdivision_extras.h), tessellated per
 // posed frame with their topology built once.
 //

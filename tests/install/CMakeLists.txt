@@ -1,6 +1,7 @@
 # The installed package (docs/library.md): `cmake --install` of this build into a temporary
 # prefix, examples/render_scene configured and built against it alone, its images compared with
-# the program's. About 40 s on 2 cores, most of it compiling the example.
+# the program's. 12 s on a quiet 2-core Zen 5, Debian 12, 19 s at a load average of 13
+# (ctest --test-dir build -R Install), most of it compiling the example.
 set(example_flags "")
 if(PBGI_FUZZ)
   # (the installed libraries are instrumented: their user links the sanitizers' run-time)

@@ -184,6 +184,9 @@ void run(const pbgi::cli::Options& options) {
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;
   settings.solve.damping = options.damping;
+  settings.solve.row_sum_bound = options.row_sum_bound == "always" ? pbgi::gi::RowSumBound::Always
+                                 : options.row_sum_bound == "never" ? pbgi::gi::RowSumBound::Never
+                                                                    : pbgi::gi::RowSumBound::WhereDiverging;
   using Solver = pbgi::shading::RenderSettings::Solver;
   settings.solver = options.solver == "brute" ? Solver::brute_force
                     : options.solver == "hierarchy" ? Solver::hierarchy : Solver::automatic;
@@ -300,9 +303,11 @@ void run(const pbgi::cli::Options& options) {
     const auto& s = last_stats;
     std::fprintf(stderr,
                  "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
-                 "bounded=%zu solve=%.3fs raster=%.3fs\n",
+                 "bounded=%zu%s solve=%.3fs raster=%.3fs\n",
                  last_source.c_str(), options.output.c_str(), options.width, options.height, pool.size(), s.samples,
-                 s.triangles, s.iterations, s.residual, s.bounded_rows, s.solve_seconds, s.raster_seconds);
+                 s.triangles, s.iterations, s.residual, s.bounded_rows,
+                 s.discarded_iterations > 0 ? (" (after " + std::to_string(s.discarded_iterations) + " unbounded)").c_str() : "",
+                 s.solve_seconds, s.raster_seconds);
   }
 }
 

@@ -69,6 +69,9 @@ std::string usage_text() {
          "  --max-iterations N    cap on iterations when converging [200]\n"
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
          "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
+         "  --row-sum-bound B     bound the solve's absolute row sums (convergence where disks\n"
+         "                        nearly touch; darkens what it bounds): always, never, or\n"
+         "                        diverging: only if the solve diverges without it [diverging]\n"
          "  --solver S            for the solve and every gather: hierarchy, the cluster-tree solver;\n"
          "                        brute: every receiver gathers from every sample, the reference\n"
          "                        (exact); auto: per stage, brute below 8192^2 receiver-sample\n"
@@ -148,7 +151,11 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--max-iterations") o.max_iterations = parse_number<int>(arg, value(), 1, 100000);
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
     else if (arg == "--damping") o.damping = parse_number<float>(arg, value(), 0.01f, 1.0f);
-    else if (arg == "--solver") {
+    else if (arg == "--row-sum-bound") {
+      o.row_sum_bound = value();
+      if (o.row_sum_bound != "always" && o.row_sum_bound != "never" && o.row_sum_bound != "diverging")
+        throw InputError(arg + " " + o.row_sum_bound + ": must be always, never or diverging");
+    } else if (arg == "--solver") {
       o.solver = value();
       if (o.solver != "auto" && o.solver != "hierarchy" && o.solver != "brute")
         throw InputError(arg + " " + o.solver + ": must be auto, hierarchy or brute");

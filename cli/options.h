@@ -37,6 +37,7 @@ struct Options {
   float tolerance = 1e-4f;
   float damping = 1.0f;
   std::string solver = "auto";      // --solver auto|hierarchy|brute
+  std::string row_sum_bound = "diverging";  // --row-sum-bound always|never|diverging
   float hierarchy_error = -1.0f;    // --hierarchy-error; < 0: gi::HierarchyOptions' default
   std::size_t samples = 4096;
   float exposure = 1.0f;

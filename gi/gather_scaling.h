@@ -38,7 +38,8 @@ struct RowSums {
 
 class GatherScaling {
  public:
-  // bound_row_sums: SolveOptions::bound_row_sums (false: the net form-factor scaling only).
+  // bound_row_sums: whether the solve bounds the absolute row sums (SolveOptions::row_sum_bound;
+  // false: the net form-factor scaling only).
   GatherScaling(std::size_t receivers, bool bound_row_sums)
       : bound_row_sums_(bound_row_sums),
         scale_(receivers, 1.0f),

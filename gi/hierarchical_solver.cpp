@@ -304,6 +304,21 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
                                       const IterationCallback& on_iteration,
                                       std::span<const SampleIrradiance> initial) {
   const auto start = std::chrono::steady_clock::now();
+  SolveResult result = solve_attempt(samples, options, options.row_sum_bound == RowSumBound::Always,
+                                     options.row_sum_bound == RowSumBound::WhereDiverging, pool, on_iteration, initial);
+  if (const int discarded = result.stats.discarded_iterations; discarded > 0) {
+    result = solve_attempt(samples, options, true, false, pool, on_iteration, initial);
+    result.stats.discarded_iterations = discarded;
+  }
+  result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+SolveResult HierarchicalSolver::solve_attempt(std::span<const Sample> samples, const SolveOptions& options, bool bound,
+                                              bool stop_if_diverging, ThreadPool& pool,
+                                              const IterationCallback& on_iteration,
+                                              std::span<const SampleIrradiance> initial) {
+  const auto start = std::chrono::steady_clock::now();
   const std::size_t n = samples.size();
   // The parts whose samples changed since the last solve, any field, bit for bit (where the
   // tree holds as many samples as it kept); the tree and the emitter tables are fit again for
@@ -363,13 +378,13 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
   // (the same bits as three). Without kept cuts, a pass of its own measures it.
   static_assert(sizeof(Sample) == 22 * sizeof(float), "Sample has no padding: memcmp compares its fields");
   const bool keep_scaling = cut_use.all_kept && cut_use.same_dependencies && scaling_ &&
-                            scaling_bound_ == options.bound_row_sums && unchanged;
+                            scaling_bound_ == bound && unchanged;
   const bool measure_in_first_iteration = !keep_scaling && cuts;
   const std::size_t parts = cut_use.parts;
   if (keep_scaling) {
     ++scaling_reuses_;
   } else if (!cuts) {
-    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, options.bound_row_sums, pool);
+    scaling_ = measure_gather_scaling(samples, packets, tree_index, emitters, bound, pool);
   } else {
     // Each packet's row sums of a part are kept while its cut of the part and the part's
     // samples (every field) stay
@@ -381,12 +396,12 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
         for (std::size_t q = 0; q < parts; ++q)
           keep_part_sums_[p * parts + q] = cut_use.refresh[p] != Refresh::find_all && !cut_use.changed[p * parts + q] &&
                                            !part_samples_changed_[q];
-    scaling_.emplace(n, options.bound_row_sums);
+    scaling_.emplace(n, bound);
     emitters.set_unit_radiance(&pool);
     emitters.set_direct_radiance(&pool);
   }
   part_sums_valid_ = measure_in_first_iteration || (keep_scaling && part_sums_valid_);
-  scaling_bound_ = options.bound_row_sums;
+  scaling_bound_ = bound;
   // The samples kept for the next solve's comparison: only the changed ones copied, where the
   // others are the same bits already (in the samples' order, in chunks on the pool's threads)
   if (cuts && compared && builds_ == builds_before) {
@@ -445,7 +460,7 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
 
   int iteration = 0;
   SolveResult result = jacobi_solve(
-      n, packets.size(), options, pool, on_iteration, initial,
+      n, packets.size(), options, pool, on_iteration, initial, stop_if_diverging,
       [&](std::span<const SampleIrradiance> current) {
         ++iteration;
         emitters.set_radiance(current, &pool);
@@ -464,6 +479,7 @@ SolveResult HierarchicalSolver::solve(std::span<const Sample> samples, const Sol
         }
       });
   result.stats.bounded_rows = scaling.bounded_count();
+  result.stats.row_sums_bounded = bound;
   result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -483,9 +499,10 @@ std::vector<SampleIrradiance> HierarchicalSolver::gather_at(std::span<const Samp
   // gather summed together, and for a packet with a bounded receiver its direct light over the
   // same cut (the bits of measure_gather_scaling's two passes and the gather, which find the
   // cut three times).
-  GatherScaling scaling(n, options.bound_row_sums);
+  const bool bound = options.row_sum_bound == RowSumBound::Always;
+  GatherScaling scaling(n, bound);
   emitters.set_unit_radiance(&pool);
-  if (options.bound_row_sums) emitters.set_direct_radiance(&pool);
+  if (bound) emitters.set_direct_radiance(&pool);
   emitters.set_radiance(solved, &pool);
   pool.parallel_for(packets.size(), [&](std::size_t p, unsigned) {
     SampleIrradiance gathered[kPacketSize];

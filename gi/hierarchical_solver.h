@@ -70,6 +70,8 @@ class HierarchicalSolver {
   // solver did not solve (per-pixel GI's sources).
   void fit(std::span<const Sample> samples, const SolveOptions& options);
   // gi::gather_at through the tree of the last solve or fit (whose samples `samples` must be).
+  // It applies the row-sum bound when options.row_sum_bound is Always (pass the solve's choice,
+  // SolveStats::row_sums_bounded).
   std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::span<const Sample> samples,
                                           std::span<const SampleIrradiance> solved, const SolveOptions& options,
                                           ThreadPool& pool) const;
@@ -105,6 +107,11 @@ class HierarchicalSolver {
   int part_refits() const { return part_refits_; }
 
  private:
+  // One solve with the row-sum bound or without (solve() makes one or two, gi/solver.h
+  // "Divergence"), stopping at divergence with stop_if_diverging.
+  SolveResult solve_attempt(std::span<const Sample> samples, const SolveOptions& options, bool bound,
+                            bool stop_if_diverging, ThreadPool& pool, const IterationCallback& on_iteration,
+                            std::span<const SampleIrradiance> initial);
   // Builds the tree, or refits it (only the parts p with changed_parts[p] = 1 if not empty; on
   // the pool's threads if given)
   void prepare_tree(std::span<const Sample> samples, std::size_t groups,

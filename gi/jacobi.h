@@ -6,6 +6,10 @@
 // the receivers that block `block` owns and hands each one to store(i, value). Blocks run in
 // parallel; each receiver belongs to exactly one block, so each value has one writer, and the
 // residual is reduced over blocks in block order: the result is the same for any thread count.
+//
+// stop_if_diverging: watch for divergence as gi/solver.h "Divergence" says, and stop when it is
+// seen, with stats.discarded_iterations = the iterations run (the caller starts again with the
+// row-sum bound). Otherwise discarded_iterations stays 0.
 #pragma once
 
 #include <algorithm>
@@ -23,7 +27,7 @@ namespace pbgi::gi {
 template <class SetRadiance, class GatherBlock>
 SolveResult jacobi_solve(std::size_t n, std::size_t blocks, const SolveOptions& options, ThreadPool& pool,
                          const IterationCallback& on_iteration, std::span<const SampleIrradiance> initial,
-                         SetRadiance&& set_radiance, GatherBlock&& gather_block) {
+                         bool stop_if_diverging, SetRadiance&& set_radiance, GatherBlock&& gather_block) {
   const auto start = std::chrono::steady_clock::now();
   PBGI_ASSERT(options.damping > 0.0f && options.damping <= 1.0f);
   PBGI_ASSERT(initial.empty() || initial.size() == n);
@@ -40,6 +44,7 @@ SolveResult jacobi_solve(std::size_t n, std::size_t blocks, const SolveOptions& 
   std::vector<BlockStats> block_stats(blocks);
   const int iterations = options.fixed_iterations > 0 ? options.fixed_iterations : std::max(1, options.max_iterations);
   const float w = options.damping;
+  std::vector<float> changes;  // the largest change of each iteration, for stop_if_diverging
 
   for (int iteration = 1; iteration <= iterations; ++iteration) {
     std::vector<SampleIrradiance>& current = result.irradiance;
@@ -63,6 +68,7 @@ SolveResult jacobi_solve(std::size_t n, std::size_t blocks, const SolveOptions& 
     }
     result.stats.iterations = iteration;
     result.stats.residual = total.max_change / std::max(total.max_value, 1e-30f);
+    result.stats.magnitude = total.max_value;
     if (w == 1.0f) {
       current.swap(gathered);
     } else {
@@ -70,7 +76,13 @@ SolveResult jacobi_solve(std::size_t n, std::size_t blocks, const SolveOptions& 
         for (int k = 0; k < 3; ++k) current[i].ir[k] = w * gathered[i].ir[k] + (1.0f - w) * current[i].ir[k];
     }
     if (on_iteration) on_iteration(iteration, current);
-    if (options.fixed_iterations <= 0 && result.stats.residual < options.tolerance) break;
+    const bool converged = options.fixed_iterations <= 0 && result.stats.residual < options.tolerance;
+    if (converged) break;
+    changes.push_back(total.max_change);
+    if (stop_if_diverging && diverging(changes, result.stats.residual, options, iterations - iteration)) {
+      result.stats.discarded_iterations = iteration;
+      break;
+    }
   }
   result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

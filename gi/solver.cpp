@@ -25,6 +25,7 @@
 #include <cstring>
 #include <memory>
 
+#include "core/detmath.h"
 #include "core/error.h"
 #include "gi/form_factor.h"
 #include "gi/gather_scaling.h"
@@ -411,11 +412,29 @@ std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::
   return out;
 }
 
+bool diverging(std::span<const float> changes, float residual, const SolveOptions& options, int remaining) {
+  constexpr std::size_t kFirst = 8, kWindow = 4;
+  // Below this residual a change is float rounding (a few ulps of the largest value), which
+  // stops shrinking without diverging: a tolerance under it cannot be met either way.
+  constexpr float kRoundingResidual = 16.0f * 1.1920929e-7f;
+  if (changes.size() < kFirst) return false;
+  if (std::isnan(residual)) return true;
+  if (!(residual > kRoundingResidual)) return false;
+  const float now = changes.back(), before = changes[changes.size() - 1 - kWindow];
+  if (!(now < before)) return true;
+  if (options.fixed_iterations > 0 || !(residual >= options.tolerance)) return false;
+  // Iterations to the tolerance at the rate of the last four: k = 4 ln(tolerance / residual) / ln(now / before)
+  const double needed = static_cast<double>(kWindow) * detmath::log(static_cast<double>(options.tolerance) / residual) /
+                        detmath::log(static_cast<double>(now) / before);
+  return needed > remaining;
+}
+
 SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, ThreadPool& pool,
                   const IterationCallback& on_iteration, std::span<const SampleIrradiance> initial) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n = samples.size();
-  if (n == 0) return jacobi_solve(0, 0, options, pool, on_iteration, initial, [](auto) {}, [](std::size_t, auto&&) {});
+  if (n == 0)
+    return jacobi_solve(0, 0, options, pool, on_iteration, initial, false, [](auto) {}, [](std::size_t, auto&&) {});
 
   // Copy the emitter geometry into vector-friendly blocks
   Emitters emitters(samples);
@@ -424,25 +443,34 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
 
   // Net form-factor sums and absolute row sums: where the disk approximation lets a receiver see
   // more than its whole hemisphere (disks larger than their distance to it), scale its gather
-  // down to a net sum of 1, and its bounce down to an absolute row sum of kRowSumBound
-  const GatherScaling scaling =
-      measure_gather_scaling(samples, samples, emitters, light, kernel, options.bound_row_sums, pool);
-
-  SolveResult result = jacobi_solve(
-      n, (n + kReceiverBlock - 1) / kReceiverBlock, options, pool, on_iteration, initial,
-      [&](std::span<const SampleIrradiance> current) {
-        emitters.set_radiance(samples, current);
-        light.update(emitters.light);
-      },
-      [&](std::size_t block, auto&& store) {
-        const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
-        for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
-          SampleIrradiance gathered = gather(samples[i], emitters, light, kernel);
-          scaling.apply(i, gathered);
-          store(i, gathered);
-        }
-      });
-  result.stats.bounded_rows = scaling.bounded_count();
+  // down to a net sum of 1, and, with the bound, its bounce down to an absolute row sum of
+  // kRowSumBound (gi/solver.h "Divergence": only when the iteration diverges without it, by default)
+  auto attempt = [&](bool bound) {
+    const GatherScaling scaling = measure_gather_scaling(samples, samples, emitters, light, kernel, bound, pool);
+    SolveResult attempt_result = jacobi_solve(
+        n, (n + kReceiverBlock - 1) / kReceiverBlock, options, pool, on_iteration, initial,
+        !bound && options.row_sum_bound == RowSumBound::WhereDiverging,
+        [&](std::span<const SampleIrradiance> current) {
+          emitters.set_radiance(samples, current);
+          light.update(emitters.light);
+        },
+        [&](std::size_t block, auto&& store) {
+          const std::size_t end = std::min(n, (block + 1) * kReceiverBlock);
+          for (std::size_t i = block * kReceiverBlock; i < end; ++i) {
+            SampleIrradiance gathered = gather(samples[i], emitters, light, kernel);
+            scaling.apply(i, gathered);
+            store(i, gathered);
+          }
+        });
+    attempt_result.stats.bounded_rows = scaling.bounded_count();
+    attempt_result.stats.row_sums_bounded = bound;
+    return attempt_result;
+  };
+  SolveResult result = attempt(options.row_sum_bound == RowSumBound::Always);
+  if (const int discarded = result.stats.discarded_iterations; discarded > 0) {
+    result = attempt(true);
+    result.stats.discarded_iterations = discarded;
+  }
   result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -58,7 +58,21 @@
 //    scale_i A_i <= max rho min(N_i, 1), so the bound touches such a receiver only if
 //    rho > 63/64: the furnace (rho = 0.5, tests/gi/furnace_test.cpp) stays exact. Where the
 //    bound does not apply nothing is multiplied: those receivers keep the bits of
-//    SolveOptions::bound_row_sums = false.
+//    RowSumBound::Never.
+//  - Divergence (SolveOptions::row_sum_bound = WhereDiverging, the default). The bound costs
+//    light wherever row sums are large, also where Jacobi converges without it: on the default
+//    Cornell box (789 of 4 054 samples bounded) it takes a fifth of the converged brightness,
+//    against a path-traced reference, and the unbounded solve converges there. So the solve runs
+//    without the bound first and watches the largest change of an iteration, c_n: a converging
+//    iteration shrinks it (by the spectral radius per iteration, asymptotically); a diverging one
+//    does not. From iteration 8 on, if c_n >= c_(n-4) (no shrinking over four iterations), or if
+//    the shrinking over those four predicts more iterations to the tolerance than max_iterations
+//    leaves (a spectral radius so close to 1 that the unbounded solve cannot finish), and the
+//    residual is above float rounding (16 ulps: a change that stalls there has converged as far
+//    as float allows, tolerance or not), the solve
+//    starts again from its initial values with the bound (RowSumBound::Always). Both tests are
+//    on values the iteration computes in a fixed order, so the choice is the same on every
+//    machine and thread count. Fixed iteration counts (--iterations) watch the same way.
 //  - Groups (slides 33-34, gi/group_dependencies.h): a receiver of group g gathers emitter j's
 //    a_j B+_j and a_j B-_j times weight(g, group_j), in the iterations and in the row sums
 //    (net and absolute) alike (a group that sees nothing of another is not scaled down for it either). An empty
@@ -100,6 +114,13 @@ struct SampleIrradiance {
   vec3 ir[3];  // W/m^2 along d_1, d_2, d_3 (times sqrt(2), see above)
 };
 
+// When the solve bounds the absolute row sums (above):
+//  - Never: the net form-factor scaling only; diverges where thin gaps separate large disks.
+//  - Always: every receiver whose scaled row sum exceeds kRowSumBound is bounded.
+//  - WhereDiverging: solve without the bound; only if that iteration diverges (or converges too
+//    slowly to finish within max_iterations) start again with it (above, "Divergence").
+enum class RowSumBound { Never, WhereDiverging, Always };
+
 struct SolveOptions {
   int fixed_iterations = 0;  // > 0: run exactly this many iterations (teaching, slides 11-16)
   int max_iterations = 200;  // otherwise iterate until residual < tolerance or this count
@@ -113,9 +134,8 @@ struct SolveOptions {
   int vector_width = 0;
   // Who gathers from whom (gi/group_dependencies.h); empty: everyone from everyone.
   GroupDependencies dependencies;
-  // Bound the absolute row sums (above). false: the net form-factor scaling only, which diverges
-  // where thin gaps separate large disks; for tests and comparisons.
-  bool bound_row_sums = true;
+  // When to bound the absolute row sums (above, "Absolute row sums" and "Divergence").
+  RowSumBound row_sum_bound = RowSumBound::WhereDiverging;
   // Accuracy of the far-field approximation of gi::HierarchicalSolver (gi/hierarchy.h); the
   // brute-force solve() ignores it.
   HierarchyOptions hierarchy;
@@ -125,6 +145,12 @@ struct SolveStats {
   int iterations = 0;
   float residual = 0;  // of the last iteration
   std::size_t bounded_rows = 0;  // receivers whose bounce the absolute row-sum bound scales
+  // Whether the solve applied the row-sum bound (RowSumBound::WhereDiverging: it diverged
+  // without), and the iterations of the unbounded attempt it then discarded. Gathers from the
+  // solved samples (gather_at) apply the bound exactly when the solve did.
+  bool row_sums_bounded = false;
+  int discarded_iterations = 0;
+  float magnitude = 0;  // the largest |value| the last iteration computed (before damping)
   double seconds = 0;  // wall time of the whole solve
 };
 
@@ -141,6 +167,11 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
                   const IterationCallback& on_iteration = {},
                   std::span<const SampleIrradiance> initial = {});
 
+// gi/solver.h "Divergence": whether an iteration whose largest changes so far are `changes`
+// (one per iteration, the last one's residual `residual`, `remaining` iterations left) diverges.
+// NaN counts as diverging. Both solvers watch their iterations with it (gi/jacobi.h).
+bool diverging(std::span<const float> changes, float residual, const SolveOptions& options, int remaining);
+
 // The irradiance a solved sample cloud sends to other receivers (points that did not take part in
 // the solve, e.g. render vertices when a scene has more vertices than samples): one gather of
 // the converged B+ and B- of `samples` (`solved` their irradiance), with the same transfer and
@@ -149,7 +180,7 @@ SolveResult solve(std::span<const Sample> samples, const SolveOptions& options, 
 std::vector<SampleIrradiance> gather_at(std::span<const Sample> receivers, std::span<const Sample> samples,
                                         std::span<const SampleIrradiance> solved, ThreadPool& pool,
                                         const GroupDependencies& dependencies = {}, int vector_width = 0,
-                                        bool bound_row_sums = true);
+                                        bool bound_row_sums = false);
 
 // Irradiance along the sample's normal: the average of the three values (slide 23).
 inline vec3 received_along_normal(const SampleIrradiance& s) {

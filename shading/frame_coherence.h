@@ -12,6 +12,12 @@
 //  - A frame then depends on every frame before it in the same state, so it differs from the
 //    same frame rendered alone (or first in another shard); the images are still bit-identical
 //    for any thread count, as every step is.
+//  - The row-sum bound (gi/solver.h "Divergence"). A frame that converges decides for itself
+//    whether it needs the bound. A warm frame of N iterations cannot see divergence within
+//    itself, so it keeps the choice of the cold frame before it; and should its largest value
+//    exceed 64 times the cold frame's (an unbounded iteration running away as the geometry
+//    changes; the bound itself keeps values within 64 times the direct light), the next frame
+//    starts cold, converging and choosing again.
 //  - One state per sequence and per scene; it is not thread-safe (frames are solved in order).
 #pragma once
 
@@ -33,6 +39,10 @@ struct FrameCoherence {
   // The last solve's irradiance of the solved samples (the subset when the scene has one).
   std::vector<gi::SampleIrradiance> last;
   int frames = 0;  // frames solved with this state
+  // The last cold frame's row-sum bound, kept by the warm N-iteration frames after it, and its
+  // largest value (SolveStats::magnitude), which they are watched against (above).
+  bool row_sums_bounded = false;
+  float cold_magnitude = 0;
 };
 
 }  // namespace pbgi::shading

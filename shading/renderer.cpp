@@ -136,20 +136,29 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   const bool gather_brute_force = !uses_hierarchy(settings.solver, receivers.size(), solve_samples.size());
   // The tree the gather uses: the solve's, or, after a brute-force solve, one fit to its samples
   if (subset && brute_force && !gather_brute_force) hierarchical.fit(sampled.solve_samples, solve_options);
+  // The vertices gather with the row-sum bound exactly when the solve (its current attempt) has
+  // it: gi/solver.h "Divergence". A solve that starts again with the bound calls on_iteration
+  // again from iteration 1, which is how the per-iteration gathers see the change.
+  bool bounded = solve_options.row_sum_bound == gi::RowSumBound::Always;
   auto gather_at_vertices = [&](std::span<const gi::SampleIrradiance> subset_irradiance) {
     if (sampled.proxy) return gi::upsample_to_vertices(sampled, subset_irradiance);  // proxy meshes
     std::vector<gi::SampleIrradiance> irradiance;
+    gi::SolveOptions gather_options = solve_options;
+    gather_options.row_sum_bound = bounded ? gi::RowSumBound::Always : gi::RowSumBound::Never;
     if (!gi::only_cage_vertices(sampled))
-      irradiance = gather_brute_force
-                       ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies)
-                       : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
+      irradiance = gather_brute_force ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool,
+                                                      solve_options.dependencies, 0, bounded)
+                                      : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance,
+                                                               gather_options, pool);
     irradiance.resize(sampled.samples.size());
     gi::carry_cage_irradiance(sampled, subset_irradiance, irradiance);
     return irradiance;
   };
   gi::IterationCallback per_iteration;
   if (on_iteration)
-    per_iteration = [&](int iteration, std::span<const gi::SampleIrradiance> current) {
+    per_iteration = [&, last_iteration = 0](int iteration, std::span<const gi::SampleIrradiance> current) mutable {
+      if (iteration <= last_iteration) bounded = true;  // the solve started again, with the bound
+      last_iteration = iteration;
       if (subset) on_iteration(iteration, sampled, gather_at_vertices(current), current);
       else on_iteration(iteration, sampled, current, {});
     };
@@ -158,13 +167,27 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   if (coherence && coherence->last.size() == solve_samples.size() && !solve_samples.empty()) {
     initial = coherence->last;
     stats.warm_start = true;
-    if (coherence->iterations_per_frame > 0) solve_options.fixed_iterations = coherence->iterations_per_frame;
+    if (coherence->iterations_per_frame > 0) {
+      solve_options.fixed_iterations = coherence->iterations_per_frame;
+      if (solve_options.row_sum_bound == gi::RowSumBound::WhereDiverging)
+        solve_options.row_sum_bound = coherence->row_sums_bounded ? gi::RowSumBound::Always : gi::RowSumBound::Never;
+    }
   }
+  const bool watch_frames = coherence && settings.solve.row_sum_bound == gi::RowSumBound::WhereDiverging &&
+                            stats.warm_start && coherence->iterations_per_frame > 0;
+  bounded = solve_options.row_sum_bound == gi::RowSumBound::Always;
   gi::SolveResult solution = brute_force
                                  ? gi::solve(solve_samples, solve_options, pool, per_iteration, initial)
                                  : hierarchical.solve(solve_samples, solve_options, pool, per_iteration, initial);
+  bounded = solution.stats.row_sums_bounded;
   if (coherence) {
     coherence->last = solution.irradiance;
+    if (!watch_frames) {
+      coherence->row_sums_bounded = solution.stats.row_sums_bounded;
+      coherence->cold_magnitude = solution.stats.magnitude;
+    } else if (!(solution.stats.magnitude <= 64.0f * coherence->cold_magnitude)) {
+      coherence->last.clear();  // running away: the next frame starts cold
+    }
     ++coherence->frames;
   }
   if (!subset) {
@@ -181,6 +204,7 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   stats.iterations = solution.stats.iterations;
   stats.residual = solution.stats.residual;
   stats.bounded_rows = solution.stats.bounded_rows;
+  stats.discarded_iterations = solution.stats.discarded_iterations;
   return solved;
 }
 

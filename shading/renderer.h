@@ -92,6 +92,7 @@ struct RenderStats {
   int iterations = 0;
   float residual = 0;
   std::size_t bounded_rows = 0;  // samples whose bounce the row-sum bound scales (gi/solver.h)
+  int discarded_iterations = 0;  // of an unbounded attempt that diverged (gi/solver.h "Divergence")
   bool used_default_light = false;  // the scene emits no light: gi::default_light() lit it
   bool warm_start = false;          // the solve started from the last frame's (FrameCoherence)
   std::size_t reused_primitives = 0;  // primitives copied from the last frame's placement

@@ -71,7 +71,7 @@ TEST_CASE("Row-sum bound: a thin slab between two walls diverged without the bou
     CAPTURE(name);
     // Without the bound: the largest value grows by about 1.67 per iteration
     SolveOptions unbounded;
-    unbounded.bound_row_sums = false;
+    unbounded.row_sum_bound = RowSumBound::Never;
     unbounded.fixed_iterations = 60;
     const SolveResult diverged = solver(samples, unbounded, pool);
     SolveOptions one_iteration;
@@ -84,7 +84,9 @@ TEST_CASE("Row-sum bound: a thin slab between two walls diverged without the bou
 
     // With it: the floor and ceiling rows are bounded, the slab's are not (they see one front
     // each); Gershgorin with row sums <= 63/64 keeps every value within 64 times the direct light
-    const SolveResult converged = solver(samples, SolveOptions{}, pool);
+    SolveOptions always;
+    always.row_sum_bound = RowSumBound::Always;
+    const SolveResult converged = solver(samples, always, pool);
     MESSAGE(name << " with the bound: " << converged.stats.iterations << " iterations, residual "
                  << converged.stats.residual << ", bounded rows " << converged.stats.bounded_rows << " of "
                  << samples.size() << ", max |E| " << max_abs_value(converged.irradiance));
@@ -92,6 +94,51 @@ TEST_CASE("Row-sum bound: a thin slab between two walls diverged without the bou
     CHECK(converged.stats.bounded_rows == 50);
     CHECK(max_abs_value(converged.irradiance) < direct / (1.0f - kRowSumBound));
     for (const SampleIrradiance& s : converged.irradiance) CHECK(std::isfinite(received_along_normal(s).x));
+    CHECK(converged.stats.row_sums_bounded);
+    CHECK(converged.stats.discarded_iterations == 0);
+
+    // The default (WhereDiverging): the unbounded attempt is seen to diverge at iteration 8 and
+    // the solve starts again with the bound: the bits of Always
+    const SolveResult adaptive = solver(samples, SolveOptions{}, pool);
+    CHECK(adaptive.stats.row_sums_bounded);
+    CHECK(adaptive.stats.discarded_iterations == 8);
+    CHECK(adaptive.stats.iterations == converged.stats.iterations);
+    CHECK(bit_identical(adaptive.irradiance, converged.irradiance));
+  }
+}
+
+TEST_CASE("Row-sum bound: where the unbounded iteration converges, the default solve has no bound") {
+  // The Cornell box's case (gi/solver.h "Divergence"): rows above the bound in an iteration that
+  // converges without it. The sandwich at rho = 0.3 keeps the unbounded spectral radius below 1
+  // (the mode's eigenvalue (-rho - sqrt(rho^2 + 4 rho (rho + 1))) / 2 = -0.82): Always bounds
+  // its floor and ceiling, the default leaves them.
+  std::vector<Sample> samples = sandwich();
+  for (Sample& s : samples) s.reflectance = vec3(0.3f);
+  ThreadPool pool(2);
+  for (const auto& entry : kSolvers) {
+    const std::string& name = entry.first;
+    const Solver solver = entry.second;
+    CAPTURE(name);
+    SolveOptions always, never;
+    always.row_sum_bound = RowSumBound::Always;
+    never.row_sum_bound = RowSumBound::Never;
+    const SolveResult with = solver(samples, always, pool), without = solver(samples, never, pool);
+    const SolveResult adaptive = solver(samples, SolveOptions{}, pool);
+    MESSAGE(name << ": bounded " << with.stats.bounded_rows << " rows, " << with.stats.iterations
+                 << " iterations; unbounded " << without.stats.iterations << " iterations");
+    REQUIRE(with.stats.bounded_rows > 0);
+    REQUIRE(without.stats.residual < never.tolerance);
+    CHECK_FALSE(adaptive.stats.row_sums_bounded);
+    CHECK(adaptive.stats.discarded_iterations == 0);
+    CHECK(adaptive.stats.bounded_rows == 0);
+    CHECK(bit_identical(adaptive.irradiance, without.irradiance));
+    // The bound takes light from the floor: the unbounded (default) floor is brighter
+    double floor_with = 0, floor_without = 0;
+    for (std::size_t i = 0; i < 25; ++i) {
+      floor_with += received_along_normal(with.irradiance[i]).x;
+      floor_without += received_along_normal(without.irradiance[i]).x;
+    }
+    CHECK(floor_without > floor_with);
   }
 }
 
@@ -106,8 +153,9 @@ TEST_CASE("Row-sum bound: direct light is not scaled") {
     const Solver solver = entry.second;
     CAPTURE(name);
     SolveOptions bounded, unbounded;
+    bounded.row_sum_bound = RowSumBound::Always;
     bounded.fixed_iterations = unbounded.fixed_iterations = 1;
-    unbounded.bound_row_sums = false;
+    unbounded.row_sum_bound = RowSumBound::Never;
     const SolveResult with = solver(samples, bounded, pool), without = solver(samples, unbounded, pool);
     const double direct = max_abs_value(without.irradiance);
     REQUIRE(direct > 0.5);
@@ -139,7 +187,8 @@ TEST_CASE("Row-sum bound: where every row sum is within the bound the bits are t
   const std::vector<Sample> samples = within_bound_scene();
   ThreadPool pool(2);
   SolveOptions bounded, unbounded;
-  unbounded.bound_row_sums = false;
+  bounded.row_sum_bound = RowSumBound::Always;
+  unbounded.row_sum_bound = RowSumBound::Never;
   const SolveResult brute_with = solve(samples, bounded, pool), brute_without = solve(samples, unbounded, pool);
   CHECK(brute_with.stats.bounded_rows == 0);
   CHECK(brute_with.stats.iterations > 5);
@@ -151,7 +200,7 @@ TEST_CASE("Row-sum bound: where every row sum is within the bound the bits are t
   CHECK(bit_identical(hierarchy_with.irradiance, hierarchy_without.irradiance));
   // gather_at: the same
   const std::vector<Sample> receivers = random_scene(40, 12);
-  CHECK(bit_identical(gather_at(receivers, samples, brute_with.irradiance, pool),
+  CHECK(bit_identical(gather_at(receivers, samples, brute_with.irradiance, pool, {}, 0, true),
                       gather_at(receivers, samples, brute_with.irradiance, pool, {}, 0, false)));
   CHECK(bit_identical(tree_with.gather_at(receivers, samples, hierarchy_with.irradiance, bounded, pool),
                       tree_with.gather_at(receivers, samples, hierarchy_with.irradiance, unbounded, pool)));
@@ -166,9 +215,11 @@ TEST_CASE("Row-sum bound: one gather changes exactly the bounded receivers") {
     samples.push_back(s);
   }
   ThreadPool pool(2);
-  const SolveResult solved = solve(samples, SolveOptions{}, pool);
+  SolveOptions always;
+  always.row_sum_bound = RowSumBound::Always;
+  const SolveResult solved = solve(samples, always, pool);
   CHECK(solved.stats.bounded_rows == 50);
-  const std::vector<SampleIrradiance> with = gather_at(samples, samples, solved.irradiance, pool);
+  const std::vector<SampleIrradiance> with = gather_at(samples, samples, solved.irradiance, pool, {}, 0, true);
   const std::vector<SampleIrradiance> without = gather_at(samples, samples, solved.irradiance, pool, {}, 0, false);
   std::size_t changed = 0;
   for (std::size_t i = 0; i < samples.size(); ++i)

@@ -7,7 +7,8 @@
 #   pbgi_raster  <- core            (tile rasterizer: coverage, depth, barycentrics)
 #   pbgi_gi      <- core, scenes    (sample placement, PBGI solver)
 #   pbgi_shading <- core, raster, gi, scenes (the talk's shader, the frame renderer)
-#   pbgi         <- shading         (command-line program, cli/)
+#   pbgi_reference <- core, scenes, gi, shading (the path-traced ground truth, Embree 3)
+#   pbgi         <- shading, reference (command-line program, cli/)
 cmake_minimum_required(VERSION 3.25)
 project(pbgi LANGUAGES C CXX)
 
@@ -70,6 +71,7 @@ else()
   # The third-party files the tests and benchmarks read, in the repository (tests/assets/README.md).
   add_library(pbgi_test_assets INTERFACE)
   target_compile_definitions(pbgi_test_assets INTERFACE PBGI_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets")
+  add_subdirectory(reference)
   add_subdirectory(cli)
   add_subdirectory(bench)
   add_subdirectory(tests)

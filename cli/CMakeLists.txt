@@ -2,5 +2,5 @@
 add_library(pbgi_cli options.cpp sequence.cpp batch.cpp frame_writer.cpp)
 target_link_libraries(pbgi_cli PUBLIC pbgi_core)
 
-add_executable(pbgi main.cpp)
-target_link_libraries(pbgi PRIVATE pbgi_cli pbgi_shading pbgi_subdivision pbgi_image_io)
+add_executable(pbgi main.cpp reference_frame.cpp)
+target_link_libraries(pbgi PRIVATE pbgi_cli pbgi_shading pbgi_subdivision pbgi_image_io pbgi_reference)

@@ -12,6 +12,7 @@
 #include "cli/batch.h"
 #include "cli/frame_writer.h"
 #include "cli/options.h"
+#include "cli/reference_frame.h"
 #include "cli/sequence.h"
 #include "core/allocator.h"
 #include "core/error.h"
@@ -235,6 +236,7 @@ void run(const pbgi::cli::Options& options) {
   pbgi::cli::FrameWriter writer;
   pbgi::shading::RenderStats last_stats;
   std::string last_source;
+  std::string reference_summary;  // --reference pathtrace: the still's summary line
   for (int frame = first; frame <= last; ++frame) {
     FrameTimes times = frame == first ? first_times : FrameTimes{};
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
@@ -270,7 +272,17 @@ void run(const pbgi::cli::Options& options) {
       coherence.emplace();
       coherence->iterations_per_frame = options.coherence;
     }
-    pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
+    pbgi::shading::RenderResult result;
+    if (options.path_trace) {
+      // --reference pathtrace: the same posed scene and camera, path-traced
+      pbgi::cli::ReferenceFrame reference = pbgi::cli::render_reference(options, scene, camera, pool, !options.quiet && !options.sequence);
+      result.image = std::move(reference.image);
+      result.stats.used_default_light = reference.stats.used_default_light;
+      result.stats.triangles = scene.triangle_count();
+      reference_summary = pbgi::cli::reference_summary(options, scene.source, reference, pool.size());
+    } else {
+      result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
+    }
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");
     if (frame == first && !options.quiet && !scene.primitives.empty() &&
@@ -296,7 +308,9 @@ void run(const pbgi::cli::Options& options) {
   writer.finish();
   progress.finish();
   if (stats) std::fclose(stats);
-  if (!options.sequence && !options.quiet) {
+  if (!options.sequence && !options.quiet && options.path_trace) {
+    std::fputs(reference_summary.c_str(), stderr);
+  } else if (!options.sequence && !options.quiet) {
     const auto& s = last_stats;
     std::fprintf(stderr,
                  "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "

@@ -101,6 +101,10 @@ std::string usage_text() {
          "  --no-per-pixel        interpolate vertex GI on materials flagged extras.pbgi_per_pixel\n"
          "  --area-light          add an emitting square above the camera facing the scene\n"
          "                        (scenes/area_light.h), e.g. to light an asset that has no light\n"
+         "  --reference pathtrace  render a path-traced ground truth of the same posed scene, camera\n"
+         "                        and image instead of PBGI: Lambertian surfaces of the PBGI albedo,\n"
+         "                        exact visibility, any number of bounces (docs/reference.md)\n"
+         "  --spp N               path samples per pixel of --reference, 1..1048576 [64]\n"
          "  --max-memory SIZE     the memory budget, e.g. 512M, 4G, 1.5G or bytes: an input that would\n"
          "                        need more stops with one error before the work [half of physical memory]\n"
          "  --batch FILE          render one job per line of FILE, each line the arguments of one\n"
@@ -173,6 +177,12 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--proxy-ratio") o.proxy_ratio = parse_number<float>(arg, value(), 0.0001f, 1.0f);
     else if (arg == "--no-per-pixel") o.per_pixel = false;
     else if (arg == "--area-light") o.area_light = true;
+    else if (arg == "--reference") {
+      const std::string kind = value();
+      if (kind != "pathtrace") throw InputError(arg + " " + (kind.empty() ? "''" : kind) + ": must be pathtrace");
+      o.path_trace = true;
+    }
+    else if (arg == "--spp") o.spp = parse_number<int>(arg, value(), 1, kMaxSpp);
     else if (arg == "--max-memory") o.max_memory = memory::parse_size(arg, value());
     else if (arg == "--batch") o.batch = value();
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
@@ -191,6 +201,12 @@ Options parse_options(int argc, const char* const* argv) {
     throw InputError("--keyframe-interval: restarts --coherence's solve, so it needs --coherence");
   if (o.coherence >= 0 && o.iterations > 0)
     throw InputError("--iterations: cannot be combined with --coherence (--coherence N runs N iterations per frame)");
+  if (o.spp > 0 && !o.path_trace) throw InputError("--spp: sets the path tracer's samples, so it needs --reference pathtrace");
+  if (o.path_trace && o.view == View::Samples)
+    throw InputError("--view samples: shows the PBGI samples, which --reference pathtrace does not place");
+  if (o.path_trace && !o.iteration_images.empty())
+    throw InputError("--iteration-images: shows the PBGI solve, which --reference pathtrace does not run");
+  if (o.path_trace && o.coherence >= 0) throw InputError("--coherence: carries the PBGI solve, which --reference pathtrace does not run");
   if (!o.sequence && o.output.find('%') != std::string::npos)
     throw InputError(o.output + ": a numbered output pattern needs --frames");
   if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)

@@ -9,6 +9,8 @@ namespace pbgi::cli {
 
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
+inline constexpr int kDefaultSpp = 64;     // --spp
+inline constexpr int kMaxSpp = 1 << 20;
 
 // --view: what the image shows.
 enum class View {
@@ -57,6 +59,9 @@ struct Options {
   bool per_pixel = true;            // --no-per-pixel: vertex GI on flagged materials too
   bool area_light = false;          // --area-light: scenes::add_area_light
   std::uint64_t max_memory = 0;     // --max-memory, bytes; 0: memory::default_budget()
+  // --reference pathtrace (reference/path_tracer.h): the image path-traced instead of PBGI.
+  bool path_trace = false;
+  int spp = 0;                      // --spp: path samples per pixel; 0: kDefaultSpp
   bool help = false;
   std::string batch;                // --batch: a file of jobs, one command line each (cli/batch.h)
 };

@@ -33,7 +33,14 @@ vec3 sphere_direction(int i, int n) {
   return vec3(static_cast<float>(r * detmath::cos(phi)), static_cast<float>(r * detmath::sin(phi)), static_cast<float>(z));
 }
 
-// KHR_lights_punctual spot attenuation for the angle whose cosine is cos_angle.
+float bounding_radius(const scenes::Bounds& b) {
+  if (b.empty) return 1.0f;
+  vec3 half = (b.hi - b.lo) * 0.5f;
+  return std::max(std::sqrt(glm::dot(half, half)), 1e-6f);
+}
+
+}  // namespace
+
 float spot_attenuation(const scenes::Light& light, float cos_angle) {
   float cos_outer = static_cast<float>(detmath::cos(light.outer_cone));
   float cos_inner = static_cast<float>(detmath::cos(light.inner_cone));
@@ -42,14 +49,6 @@ float spot_attenuation(const scenes::Light& light, float cos_angle) {
   float t = std::clamp(cos_angle * scale + offset, 0.0f, 1.0f);
   return t * t;
 }
-
-float bounding_radius(const scenes::Bounds& b) {
-  if (b.empty) return 1.0f;
-  vec3 half = (b.hi - b.lo) * 0.5f;
-  return std::max(std::sqrt(glm::dot(half, half)), 1e-6f);
-}
-
-}  // namespace
 
 std::vector<Sample> light_samples(const scenes::Light& light, const scenes::Bounds& bounds) {
   std::vector<Sample> out;

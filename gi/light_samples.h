@@ -34,6 +34,10 @@ std::vector<Sample> light_samples(const scenes::Light& light, const scenes::Boun
 
 scenes::Light default_light();
 
+// KHR_lights_punctual's spot attenuation for a direction at cos_angle to the spot's axis: the
+// smooth falloff between the cones, squared (also used by the path-traced reference).
+float spot_attenuation(const scenes::Light& light, float cos_angle);
+
 // Whether the scene emits any light by itself (an emissive material in use, or a light).
 bool scene_has_light(const scenes::Scene& scene);
 

@@ -23,7 +23,7 @@ function(pbgi_add_test)
 endfunction()
 
 add_subdirectory(core)
-foreach(module raster gi shading scenes cli determinism fuzz)
+foreach(module raster gi shading scenes reference cli determinism fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -2,6 +2,7 @@
 // output streams, and the files it leaves in a folder.
 #pragma once
 
+#include <doctest/doctest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -53,6 +54,15 @@ inline int lines(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';
   return n;
+}
+
+// A run that must fail as bad input does: exit 1, one "pbgi: error: " line on stderr, and
+// `files` files in `dir` (nothing written, no temporary left behind).
+inline void check_one_error_line(const Run& r, const fs::path& dir, int files) {
+  CHECK(r.exit_code == 1);
+  CHECK(lines(r.err) == 1);
+  CHECK(r.err.rfind("pbgi: error: ", 0) == 0);
+  CHECK(files_in(dir) == files);
 }
 
 }  // namespace pbgi::test

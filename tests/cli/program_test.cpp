@@ -85,11 +85,7 @@ TEST_CASE("Program: bad input gives one error line, a non-zero exit and no outpu
   };
   for (const char* args : cases) {
     CAPTURE(args);
-    Run r = run(args, dir);
-    CHECK(r.exit_code == 1);
-    CHECK(lines(r.err) == 1);
-    CHECK(r.err.rfind("pbgi: error: ", 0) == 0);
-    CHECK(files_in(dir) == 1);  // only garbage.gltf: nothing written, no temporary left behind
+    pbgi::test::check_one_error_line(run(args, dir), dir, 1);  // only garbage.gltf is there
   }
   Run missing = run("missing.gltf", dir);
   CHECK(missing.err.find("missing.gltf: no such file") != std::string::npos);
@@ -271,11 +267,7 @@ TEST_CASE("Program: bad teaching options are one-line errors") {
                            "--iteration-images it.jpg", "--iteration-images it.png --frames 0:1",
                            "--iteration-images /nonexistent-folder/it.png"}) {
     CAPTURE(args);
-    Run r = run(std::string(args) + " --width 8 --height 8 --samples 50", dir);
-    CHECK(r.exit_code == 1);
-    CHECK(lines(r.err) == 1);
-    CHECK(r.err.rfind("pbgi: error: ", 0) == 0);
-    CHECK(files_in(dir) == 0);
+    pbgi::test::check_one_error_line(run(std::string(args) + " --width 8 --height 8 --samples 50", dir), dir, 0);
   }
 }
 

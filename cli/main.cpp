@@ -21,6 +21,7 @@
 #include "core/memory_budget.h"
 #include "core/thread_pool.h"
 #include "gi/proxy_placement.h"
+#include "reference/visibility_transfer.h"
 #include "scenes/area_light.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
@@ -237,6 +238,7 @@ void run(const pbgi::cli::Options& options) {
   pbgi::shading::RenderStats last_stats;
   std::string last_source;
   std::string reference_summary;  // --reference pathtrace: the still's summary line
+  std::uint64_t visibility_rays = 0;  // --transfer visibility: the last frame's rays
   for (int frame = first; frame <= last; ++frame) {
     FrameTimes times = frame == first ? first_times : FrameTimes{};
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
@@ -281,7 +283,13 @@ void run(const pbgi::cli::Options& options) {
       result.stats.triangles = scene.triangle_count();
       reference_summary = pbgi::cli::reference_summary(options, scene.source, reference, pool.size());
     } else {
+      // --transfer visibility: rays through this frame's posed scene
+      std::shared_ptr<const pbgi::reference::VisibilityTransfer> visibility;
+      if (options.visibility_transfer) visibility = std::make_shared<pbgi::reference::VisibilityTransfer>(scene);
+      settings.transfer = visibility;
       result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
+      settings.transfer.reset();
+      if (visibility) visibility_rays = visibility->rays();
     }
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");
@@ -312,11 +320,13 @@ void run(const pbgi::cli::Options& options) {
     std::fputs(reference_summary.c_str(), stderr);
   } else if (!options.sequence && !options.quiet) {
     const auto& s = last_stats;
+    const std::string transfer =
+        options.visibility_transfer ? " transfer=visibility visibility_rays=" + std::to_string(visibility_rays) : "";
     std::fprintf(stderr,
                  "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
-                 "bounded=%zu solve=%.3fs raster=%.3fs\n",
+                 "bounded=%zu%s solve=%.3fs raster=%.3fs\n",
                  last_source.c_str(), options.output.c_str(), options.width, options.height, pool.size(), s.samples,
-                 s.triangles, s.iterations, s.residual, s.bounded_rows, s.solve_seconds, s.raster_seconds);
+                 s.triangles, s.iterations, s.residual, s.bounded_rows, transfer.c_str(), s.solve_seconds, s.raster_seconds);
   }
 }
 

@@ -75,6 +75,10 @@ std::string usage_text() {
          "                        pairs, else hierarchy [auto]\n"
          "  --hierarchy-error A   largest angle (radians) a cluster may subtend and stand for its\n"
          "                        samples; smaller is slower and closer to brute force [0.45]\n"
+         "  --transfer pbgi|visibility  how the samples exchange light: pbgi, negative light instead\n"
+         "                        of visibility (the talk); visibility: the same disks and solve with a\n"
+         "                        ray cast between every pair of samples (brute force, Embree), to\n"
+         "                        measure what negative light costs (docs/reference.md) [pbgi]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
          "  --view shaded|samples|irradiance  what the image shows: the shaded scene; every sample as\n"
          "                        a disk coloured by the irradiance it received; or the scene in white\n"
@@ -177,6 +181,11 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--proxy-ratio") o.proxy_ratio = parse_number<float>(arg, value(), 0.0001f, 1.0f);
     else if (arg == "--no-per-pixel") o.per_pixel = false;
     else if (arg == "--area-light") o.area_light = true;
+    else if (arg == "--transfer") {
+      const std::string kind = value();
+      if (kind != "pbgi" && kind != "visibility") throw InputError(arg + " " + (kind.empty() ? "''" : kind) + ": must be pbgi or visibility");
+      o.visibility_transfer = kind == "visibility";
+    }
     else if (arg == "--reference") {
       const std::string kind = value();
       if (kind != "pathtrace") throw InputError(arg + " " + (kind.empty() ? "''" : kind) + ": must be pathtrace");
@@ -206,6 +215,8 @@ Options parse_options(int argc, const char* const* argv) {
     throw InputError("--view samples: shows the PBGI samples, which --reference pathtrace does not place");
   if (o.path_trace && !o.iteration_images.empty())
     throw InputError("--iteration-images: shows the PBGI solve, which --reference pathtrace does not run");
+  if (o.path_trace && o.visibility_transfer)
+    throw InputError("--transfer visibility: chooses the PBGI solve's transfer, which --reference pathtrace does not run");
   if (o.path_trace && o.coherence >= 0) throw InputError("--coherence: carries the PBGI solve, which --reference pathtrace does not run");
   if (!o.sequence && o.output.find('%') != std::string::npos)
     throw InputError(o.output + ": a numbered output pattern needs --frames");

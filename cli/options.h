@@ -59,6 +59,9 @@ struct Options {
   bool per_pixel = true;            // --no-per-pixel: vertex GI on flagged materials too
   bool area_light = false;          // --area-light: scenes::add_area_light
   std::uint64_t max_memory = 0;     // --max-memory, bytes; 0: memory::default_budget()
+  // --transfer visibility (reference/visibility_transfer.h): the solve's disks exchange light
+  // through ray-cast visibility instead of negative light.
+  bool visibility_transfer = false;
   // --reference pathtrace (reference/path_tracer.h): the image path-traced instead of PBGI.
   bool path_trace = false;
   int spp = 0;                      // --spp: path samples per pixel; 0: kDefaultSpp

@@ -64,14 +64,7 @@ struct Tracer {
   const RayScene& rays;
   const Emitters& emitters;
   const std::vector<scenes::Light>& lights;
-  float scene_radius;
   bool light_only;
-
-  vec3 offset_origin(const SurfacePoint& s) const {
-    const vec3& p = s.position;
-    const float scale = std::max(std::fabs(p.x), std::max(std::fabs(p.y), std::fabs(p.z))) + scene_radius;
-    return p + s.geometric * (kOffset * scale);
-  }
 
   // One emissive triangle's light at s, weighted against the lobe's sampling.
   vec3 sample_emitter(const SurfacePoint& s, const vec3& origin, PathRandom& random, std::uint64_t& traced) const {
@@ -148,7 +141,7 @@ struct Tracer {
       const vec3 albedo = white ? vec3(1.0f) : colours.albedo;
       if (is_black(albedo)) break;
       // Next-event estimation: one emissive triangle, every punctual light
-      const vec3 origin = offset_origin(s);
+      const vec3 origin = rays.offset(s.position, s.geometric);
       vec3 direct = punctual_light(s, origin, traced);
       if (!emitters.empty()) direct += sample_emitter(s, origin, random, traced);
       total += throughput * albedo * direct;
@@ -169,12 +162,6 @@ struct Tracer {
     return total;
   }
 };
-
-float bounding_radius(const scenes::Bounds& b) {
-  if (b.empty) return 1.0f;
-  const vec3 half = (b.hi - b.lo) * 0.5f;
-  return std::sqrt(glm::dot(half, half));
-}
 
 [[noreturn]] void non_finite(int x, int y, int sample) {
   std::fprintf(stderr, "pbgi: internal error: path tracer: a non-finite radiance at pixel (%d, %d), sample %d\n", x, y, sample);
@@ -200,7 +187,7 @@ Image path_trace(const scenes::Scene& scene, const scenes::Camera& camera, const
   st.emissive_triangles = emitters.size();
   st.build_seconds = seconds_since(start);
 
-  const Tracer tracer{rays, emitters, lights, bounding_radius(scene.bounds()), settings.light_only};
+  const Tracer tracer{rays, emitters, lights, settings.light_only};
   const CameraRays camera_rays(camera, settings.width, settings.height);
   Image image(settings.width, settings.height);
   // Per-worker ray counts (each worker writes only its own), summed for progress and at the end

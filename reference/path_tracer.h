@@ -26,12 +26,12 @@
 //    (reference/random.h) and one thread writes each pixel, so the image is the same bits for any
 //    thread count; across CPUs only Embree's choice of triangle at ties can differ
 //    (reference/ray_scene.h).
-//  - Ray offsets: a ray leaving a surface starts kOffset x (largest |coordinate| of the point +
-//    the scene's bounding radius) off it along the geometric normal; a shadow ray stops a fraction
-//    kShadowEnd of the way to its light, so the emitter itself does not block it. A point exactly
-//    on an edge where two surfaces meet at an angle (a set of zero area, met by a pixel centre's
-//    ray only in contrived symmetric set-ups) stays in the other surface's plane after the offset,
-//    and rays leaving through that plane can miss it: such a point is darker.
+//  - Ray offsets: a ray leaving a surface starts RayScene::offset off it along the geometric
+//    normal; a shadow ray stops a fraction kShadowEnd of the way to its light, so the emitter
+//    itself does not block it. A point exactly on an edge where two surfaces meet at an angle (a
+//    set of zero area, met by a pixel centre's ray only in contrived symmetric set-ups) stays in
+//    the other surface's plane after the offset, and rays leaving through that plane can miss
+//    it: such a point is darker.
 #pragma once
 
 #include <cstdint>
@@ -44,7 +44,6 @@
 namespace pbgi::reference {
 
 inline constexpr int kRouletteFromBounce = 3;
-inline constexpr float kOffset = 0x1.0p-17f;
 inline constexpr float kShadowEnd = 1.0f - 1.0e-4f;
 
 struct PathTraceSettings {

@@ -122,6 +122,11 @@ struct RayScene::Impl {
 };
 
 RayScene::RayScene(const scenes::Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
+  const scenes::Bounds bounds = scene.bounds();
+  if (!bounds.empty) {
+    const vec3 half = (bounds.hi - bounds.lo) * 0.5f;
+    radius_ = std::sqrt(glm::dot(half, half));
+  }
   for (const auto& prim : scene.primitives) uv_sets_ = std::max(uv_sets_, std::min<std::size_t>(prim.uvs.size(), 4));
   // One builder thread: the same BVH every run, whatever the machine's thread count.
   impl_->device = rtcNewDevice("threads=1");
@@ -153,6 +158,11 @@ RayScene::RayScene(const scenes::Scene& scene) : scene_(scene), impl_(std::make_
 }
 
 RayScene::~RayScene() = default;
+
+vec3 RayScene::offset(const vec3& p, const vec3& n) const {
+  const float scale = std::max(std::fabs(p.x), std::max(std::fabs(p.y), std::fabs(p.z))) + radius_;
+  return p + n * (kOffset * scale);
+}
 
 std::optional<Hit> RayScene::intersect(const Ray& ray, RayKind kind) const {
   RayContext context;

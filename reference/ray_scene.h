@@ -36,6 +36,8 @@
 
 namespace pbgi::reference {
 
+inline constexpr float kOffset = 0x1.0p-17f;  // RayScene::offset
+
 struct Ray {
   vec3 origin{0.0f};
   vec3 direction{0.0f, 0.0f, -1.0f};  // need not be unit: t is in units of its length
@@ -70,6 +72,11 @@ class RayScene {
   bool occluded(const Ray& ray) const;
 
   const scenes::Scene& scene() const { return scene_; }
+  // p moved off its surface along the unit normal n (to the side a ray leaves by), far enough
+  // that a ray from it does not meet that surface again: kOffset x (largest |coordinate| of p +
+  // the scene's bounding radius). A point exactly on an edge where two surfaces meet at an angle
+  // stays in the other surface's plane, and rays leaving through that plane can miss it.
+  vec3 offset(const vec3& p, const vec3& n) const;
   // The most uv sets any primitive has, at most 4: the count the shader interpolates
   // (shading/vertex_stream.h), primitives lacking a set reading zeros.
   std::size_t uv_sets() const { return uv_sets_; }
@@ -79,6 +86,7 @@ class RayScene {
  private:
   const scenes::Scene& scene_;
   std::size_t uv_sets_ = 0;
+  float radius_ = 1.0f;  // of the scene's bounds
   std::unique_ptr<Impl> impl_;
 };
 

@@ -38,7 +38,7 @@ PixelSources per_pixel_sources(const scenes::Scene& scene, const gi::SampledScen
 PixelGather gather_per_pixel(std::span<const gi::Sample> receivers, std::span<const std::uint8_t> wanted,
                              std::span<const gi::Sample> samples, std::span<const gi::SampleIrradiance> solved,
                              const gi::GroupDependencies& dependencies, ThreadPool& pool,
-                             const gi::SolveOptions* hierarchy) {
+                             const gi::SolveOptions* hierarchy, const gi::Transfer* transfer) {
   PBGI_ASSERT(receivers.size() == wanted.size());
   constexpr float kInvPi = 0.318309886183790671538f;
   PixelGather out;
@@ -50,8 +50,13 @@ PixelGather gather_per_pixel(std::span<const gi::Sample> receivers, std::span<co
       out.slot[p] = static_cast<std::uint32_t>(compact.size());
       compact.push_back(receivers[p]);
     }
-  // Gather from every sample (through a cluster tree over them when `hierarchy` is given).
-  if (hierarchy) {
+  // Gather from every sample (through the given transfer, or a cluster tree over them when
+  // `hierarchy` is given).
+  if (transfer) {
+    gi::SolveOptions options;
+    options.dependencies = dependencies;
+    out.irradiance = transfer->gather_at(compact, samples, solved, options, pool);
+  } else if (hierarchy) {
     gi::HierarchicalSolver tree;
     tree.fit(samples, *hierarchy);
     out.irradiance = tree.gather_at(compact, samples, solved, *hierarchy, pool);

@@ -29,6 +29,7 @@
 #include "gi/sample.h"
 #include "gi/sample_placement.h"
 #include "gi/solver.h"
+#include "gi/transfer.h"
 #include "scenes/scene.h"
 
 namespace pbgi::shading {
@@ -48,12 +49,12 @@ struct PixelSources {
 PixelSources per_pixel_sources(const scenes::Scene& scene, const gi::SampledScene& sampled,
                                std::span<const gi::SampleIrradiance> solved);
 
-// receivers[p] is pixel p's receiver where wanted[p] != 0. With `hierarchy` (its dependencies
-// and hierarchy options), through a tree built on the samples, else by brute force with
-// `dependencies`.
+// receivers[p] is pixel p's receiver where wanted[p] != 0. With `transfer`, through it (with
+// `dependencies`); else with `hierarchy` (its dependencies and hierarchy options), through a
+// tree built on the samples; else by brute force with `dependencies`.
 PixelGather gather_per_pixel(std::span<const gi::Sample> receivers, std::span<const std::uint8_t> wanted,
                              std::span<const gi::Sample> samples, std::span<const gi::SampleIrradiance> solved,
                              const gi::GroupDependencies& dependencies, ThreadPool& pool,
-                             const gi::SolveOptions* hierarchy = nullptr);
+                             const gi::SolveOptions* hierarchy = nullptr, const gi::Transfer* transfer = nullptr);
 
 }  // namespace pbgi::shading

@@ -93,7 +93,7 @@ PixelGather per_pixel_pass(const scenes::Scene& scene, const gi::SampledScene& s
   gi::SolveOptions tree_options = settings.solve;
   tree_options.dependencies = dependencies;
   return gather_per_pixel(receivers, wanted, sources.samples, sources.solved, dependencies, pool,
-                          hierarchy ? &tree_options : nullptr);
+                          hierarchy ? &tree_options : nullptr, settings.transfer.get());
 }
 
 }  // namespace
@@ -135,11 +135,13 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   const std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
   const bool gather_brute_force = !uses_hierarchy(settings.solver, receivers.size(), solve_samples.size());
   // The tree the gather uses: the solve's, or, after a brute-force solve, one fit to its samples
-  if (subset && brute_force && !gather_brute_force) hierarchical.fit(sampled.solve_samples, solve_options);
+  if (subset && brute_force && !gather_brute_force && !settings.transfer) hierarchical.fit(sampled.solve_samples, solve_options);
   auto gather_at_vertices = [&](std::span<const gi::SampleIrradiance> subset_irradiance) {
     if (sampled.proxy) return gi::upsample_to_vertices(sampled, subset_irradiance);  // proxy meshes
     std::vector<gi::SampleIrradiance> irradiance;
-    if (!gi::only_cage_vertices(sampled))
+    if (settings.transfer && !gi::only_cage_vertices(sampled))
+      irradiance = settings.transfer->gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
+    else if (!gi::only_cage_vertices(sampled))
       irradiance = gather_brute_force
                        ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool, solve_options.dependencies)
                        : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance, solve_options, pool);
@@ -160,9 +162,10 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     stats.warm_start = true;
     if (coherence->iterations_per_frame > 0) solve_options.fixed_iterations = coherence->iterations_per_frame;
   }
-  gi::SolveResult solution = brute_force
-                                 ? gi::solve(solve_samples, solve_options, pool, per_iteration, initial)
-                                 : hierarchical.solve(solve_samples, solve_options, pool, per_iteration, initial);
+  gi::SolveResult solution =
+      settings.transfer ? settings.transfer->solve(solve_samples, solve_options, pool, per_iteration, initial)
+      : brute_force     ? gi::solve(solve_samples, solve_options, pool, per_iteration, initial)
+                        : hierarchical.solve(solve_samples, solve_options, pool, per_iteration, initial);
   if (coherence) {
     coherence->last = solution.irradiance;
     ++coherence->frames;

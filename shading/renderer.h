@@ -31,6 +31,7 @@
 #include "gi/proxy_placement.h"
 #include "gi/sample_placement.h"
 #include "gi/solver.h"
+#include "gi/transfer.h"
 #include "raster/rasterizer.h"
 #include "scenes/scene.h"
 
@@ -75,6 +76,10 @@ struct RenderSettings {
   float proxy_ratio = 0.0f;
   // Keeps proxies and up-sampling data between frames (may be null: rebuilt every frame).
   std::shared_ptr<gi::ProxyCache> proxy_cache;
+  // Replaces the PBGI transfer (negative light) in the solve and in every gather, e.g. with
+  // reference/visibility_transfer.h's ray-cast visibility (--transfer visibility); `solver`
+  // then does not apply. Null: the PBGI transfer.
+  std::shared_ptr<const gi::Transfer> transfer;
   // Per-pixel GI (slide 19) for materials with extras.pbgi_per_pixel; false (--no-per-pixel)
   // interpolates vertex values everywhere. Costs a second rasterization and one brute-force
   // gather over every sample per such pixel (README "Per-pixel GI").

@@ -1,5 +1,6 @@
-// --reference pathtrace as a user runs it: a lit image in both formats with its summary, the
-// same bits for any thread count, and bad values as one error line with nothing written.
+// --reference pathtrace and --transfer visibility as a user runs them: lit images with their
+// summaries, the same bits for any thread count, and bad values as one error line with nothing
+// written.
 #include <doctest/doctest.h>
 
 #include <cstring>
@@ -37,7 +38,26 @@ TEST_CASE("Program: --reference pathtrace writes a lit EXR and PNG of the defaul
   for (std::size_t i = 0; i < a.pixels.size(); ++i) CHECK(c.pixels[i] == a.pixels[i] * 2.0f);
 }
 
-TEST_CASE("Program: bad --reference and --spp values are one error line, nothing written") {
+TEST_CASE("Program: --transfer visibility renders the default scene lit, the same for any thread count") {
+  fs::path dir = scratch("transfer");
+  Run one = run("--transfer visibility --samples 300 --width 32 --height 24 --threads 1 -o vis.exr", dir);
+  REQUIRE(one.exit_code == 0);
+  CHECK(one.err.find("transfer=visibility visibility_rays=") != std::string::npos);
+  Run three = run("--transfer visibility --samples 300 --width 32 --height 24 --threads 3 --quiet -o vis3.exr", dir);
+  REQUIRE(three.exit_code == 0);
+  Run pbgi = run("--transfer pbgi --samples 300 --width 32 --height 24 --quiet -o pbgi.exr", dir);
+  REQUIRE(pbgi.exit_code == 0);
+  const pbgi::Image a = pbgi::read_float_image((dir / "vis.exr").string());
+  const pbgi::Image b = pbgi::read_float_image((dir / "vis3.exr").string());
+  const pbgi::Image c = pbgi::read_float_image((dir / "pbgi.exr").string());
+  double sum = 0;
+  for (const auto& p : a.pixels) sum += p.x + p.y + p.z;
+  CHECK(sum / a.pixels.size() > 0.05);  // lit
+  CHECK(std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(pbgi::vec3)) == 0);
+  CHECK(std::memcmp(a.pixels.data(), c.pixels.data(), a.pixels.size() * sizeof(pbgi::vec3)) != 0);  // another transfer
+}
+
+TEST_CASE("Program: bad --reference, --spp and --transfer values are one error line, nothing written") {
   fs::path dir = scratch("reference-bad");
   const char* cases[] = {
       "--reference pathtrace --spp 0 -o out.exr",
@@ -50,6 +70,9 @@ TEST_CASE("Program: bad --reference and --spp values are one error line, nothing
       "--spp 16 -o out.exr",
       "--reference pathtrace --view samples -o out.exr",
       "--reference pathtrace --iteration-images it.png -o out.exr",
+      "--transfer shadows -o out.exr",
+      "--transfer",
+      "--transfer visibility --reference pathtrace -o out.exr",
   };
   for (const char* args : cases) {
     CAPTURE(args);

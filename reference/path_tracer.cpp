@@ -20,7 +20,6 @@
 namespace pbgi::reference {
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
 constexpr float kInvPi = 0.318309886183790671538f;
 constexpr float kFar = 3.0e38f;
 

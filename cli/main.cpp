@@ -12,6 +12,7 @@
 #include "cli/batch.h"
 #include "cli/frame_writer.h"
 #include "cli/options.h"
+#include "cli/reference_frame.h"
 #include "cli/sequence.h"
 #include "core/allocator.h"
 #include "core/error.h"
@@ -20,6 +21,7 @@
 #include "core/memory_budget.h"
 #include "core/thread_pool.h"
 #include "gi/proxy_placement.h"
+#include "reference/visibility_transfer.h"
 #include "scenes/area_light.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
@@ -238,6 +240,8 @@ void run(const pbgi::cli::Options& options) {
   pbgi::cli::FrameWriter writer;
   pbgi::shading::RenderStats last_stats;
   std::string last_source;
+  std::string reference_summary;  // --reference pathtrace: the still's summary line
+  std::uint64_t visibility_rays = 0;  // --transfer visibility: the last frame's rays
   for (int frame = first; frame <= last; ++frame) {
     FrameTimes times = frame == first ? first_times : FrameTimes{};
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
@@ -273,7 +277,23 @@ void run(const pbgi::cli::Options& options) {
       coherence.emplace();
       coherence->iterations_per_frame = options.coherence;
     }
-    pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
+    pbgi::shading::RenderResult result;
+    if (options.path_trace) {
+      // --reference pathtrace: the same posed scene and camera, path-traced
+      pbgi::cli::ReferenceFrame reference = pbgi::cli::render_reference(options, scene, camera, pool, !options.quiet && !options.sequence);
+      result.image = std::move(reference.image);
+      result.stats.used_default_light = reference.stats.used_default_light;
+      result.stats.triangles = scene.triangle_count();
+      reference_summary = pbgi::cli::reference_summary(options, scene.source, reference, pool.size());
+    } else {
+      // --transfer visibility: rays through this frame's posed scene
+      std::shared_ptr<const pbgi::reference::VisibilityTransfer> visibility;
+      if (options.visibility_transfer) visibility = std::make_shared<pbgi::reference::VisibilityTransfer>(scene);
+      settings.transfer = visibility;
+      result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
+      settings.transfer.reset();
+      if (visibility) visibility_rays = visibility->rays();
+    }
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");
     if (frame == first && !options.quiet && !scene.primitives.empty() &&
@@ -299,15 +319,19 @@ void run(const pbgi::cli::Options& options) {
   writer.finish();
   progress.finish();
   if (stats) std::fclose(stats);
-  if (!options.sequence && !options.quiet) {
+  if (!options.sequence && !options.quiet && options.path_trace) {
+    std::fputs(reference_summary.c_str(), stderr);
+  } else if (!options.sequence && !options.quiet) {
     const auto& s = last_stats;
+    const std::string transfer =
+        options.visibility_transfer ? " transfer=visibility visibility_rays=" + std::to_string(visibility_rays) : "";
     std::fprintf(stderr,
                  "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
                  "bounded=%zu%s solve=%.3fs raster=%.3fs\n",
                  last_source.c_str(), options.output.c_str(), options.width, options.height, pool.size(), s.samples,
                  s.triangles, s.iterations, s.residual, s.bounded_rows,
                  s.discarded_iterations > 0 ? (" (after " + std::to_string(s.discarded_iterations) + " unbounded)").c_str() : "",
-                 s.solve_seconds, s.raster_seconds);
+                 transfer.c_str(), s.solve_seconds, s.raster_seconds);
   }
 }
 

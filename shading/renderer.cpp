@@ -93,7 +93,7 @@ PixelGather per_pixel_pass(const scenes::Scene& scene, const gi::SampledScene& s
   gi::SolveOptions tree_options = settings.solve;
   tree_options.dependencies = dependencies;
   return gather_per_pixel(receivers, wanted, sources.samples, sources.solved, dependencies, pool,
-                          hierarchy ? &tree_options : nullptr);
+                          hierarchy ? &tree_options : nullptr, settings.transfer.get());
 }
 
 }  // namespace
@@ -135,7 +135,7 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   const std::span<const gi::Sample> receivers(sampled.samples.data(), sampled.light_sample_begin);
   const bool gather_brute_force = !uses_hierarchy(settings.solver, receivers.size(), solve_samples.size());
   // The tree the gather uses: the solve's, or, after a brute-force solve, one fit to its samples
-  if (subset && brute_force && !gather_brute_force) hierarchical.fit(sampled.solve_samples, solve_options);
+  if (subset && brute_force && !gather_brute_force && !settings.transfer) hierarchical.fit(sampled.solve_samples, solve_options);
   // The vertices gather with the row-sum bound exactly when the solve (its current attempt) has
   // it: gi/solver.h "Divergence". A solve that starts again with the bound calls on_iteration
   // again from iteration 1, which is how the per-iteration gathers see the change.
@@ -145,7 +145,9 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
     std::vector<gi::SampleIrradiance> irradiance;
     gi::SolveOptions gather_options = solve_options;
     gather_options.row_sum_bound = bounded ? gi::RowSumBound::Always : gi::RowSumBound::Never;
-    if (!gi::only_cage_vertices(sampled))
+    if (settings.transfer && !gi::only_cage_vertices(sampled))
+      irradiance = settings.transfer->gather_at(receivers, sampled.solve_samples, subset_irradiance, gather_options, pool);
+    else if (!gi::only_cage_vertices(sampled))
       irradiance = gather_brute_force ? gi::gather_at(receivers, sampled.solve_samples, subset_irradiance, pool,
                                                       solve_options.dependencies, 0, bounded)
                                       : hierarchical.gather_at(receivers, sampled.solve_samples, subset_irradiance,
@@ -176,9 +178,10 @@ SolvedScene solve_scene(const scenes::Scene& scene, const RenderSettings& settin
   const bool watch_frames = coherence && settings.solve.row_sum_bound == gi::RowSumBound::WhereDiverging &&
                             stats.warm_start && coherence->iterations_per_frame > 0;
   bounded = solve_options.row_sum_bound == gi::RowSumBound::Always;
-  gi::SolveResult solution = brute_force
-                                 ? gi::solve(solve_samples, solve_options, pool, per_iteration, initial)
-                                 : hierarchical.solve(solve_samples, solve_options, pool, per_iteration, initial);
+  gi::SolveResult solution =
+      settings.transfer ? settings.transfer->solve(solve_samples, solve_options, pool, per_iteration, initial)
+      : brute_force     ? gi::solve(solve_samples, solve_options, pool, per_iteration, initial)
+                        : hierarchical.solve(solve_samples, solve_options, pool, per_iteration, initial);
   bounded = solution.stats.row_sums_bounded;
   if (coherence) {
     coherence->last = solution.irradiance;

@@ -327,7 +327,7 @@ void run(const pbgi::cli::Options& options) {
         options.visibility_transfer ? " transfer=visibility visibility_rays=" + std::to_string(visibility_rays) : "";
     std::fprintf(stderr,
                  "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
-                 "bounded=%zu%s solve=%.3fs raster=%.3fs\n",
+                 "bounded=%zu%s%s solve=%.3fs raster=%.3fs\n",
                  last_source.c_str(), options.output.c_str(), options.width, options.height, pool.size(), s.samples,
                  s.triangles, s.iterations, s.residual, s.bounded_rows,
                  s.discarded_iterations > 0 ? (" (after " + std::to_string(s.discarded_iterations) + " unbounded)").c_str() : "",

@@ -272,6 +272,9 @@ void run(const pbgi::cli::Options& options) {
       camera = *framing;
     }
     if (options.area_light) pbgi::scenes::add_area_light(scene, camera);
+    if (options.shadow_intensity)  // the default of every material that sets none
+      for (pbgi::scenes::Material& m : scene.materials)
+        if (!m.shadow_intensity) m.shadow_intensity = *options.shadow_intensity;
     // A key frame starts cold, as the first frame of a run that starts at it would
     if (coherence && options.keyframe_interval > 0 && frame != first && frame % options.keyframe_interval == 0) {
       coherence.emplace();

@@ -69,6 +69,9 @@ std::string usage_text() {
          "  --max-iterations N    cap on iterations when converging [200]\n"
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
          "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
+         "  --shadow-intensity S  the talk's shadow intensity, 0..4: negative light is -S times the\n"
+         "                        light a sample receives, for every material without its own\n"
+         "                        (glTF extras pbgi_shadow_intensity, docs/gltf.md) [1]\n"
          "  --row-sum-bound B     bound the solve's absolute row sums (convergence where disks\n"
          "                        nearly touch; darkens what it bounds): always, never, or\n"
          "                        diverging: only if the solve diverges without it [diverging]\n"
@@ -159,6 +162,7 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--max-iterations") o.max_iterations = parse_number<int>(arg, value(), 1, 100000);
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
     else if (arg == "--damping") o.damping = parse_number<float>(arg, value(), 0.01f, 1.0f);
+    else if (arg == "--shadow-intensity") o.shadow_intensity = parse_number<float>(arg, value(), 0.0f, 4.0f);
     else if (arg == "--row-sum-bound") {
       o.row_sum_bound = value();
       if (o.row_sum_bound != "always" && o.row_sum_bound != "never" && o.row_sum_bound != "diverging")

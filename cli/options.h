@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace pbgi::cli {
@@ -43,6 +44,7 @@ struct Options {
   float hierarchy_error = -1.0f;    // --hierarchy-error; < 0: gi::HierarchyOptions' default
   std::size_t samples = 4096;
   float exposure = 1.0f;
+  std::optional<float> shadow_intensity;  // --shadow-intensity: materials' default s
   View view = View::Shaded;
   std::string iteration_images;     // --iteration-images: a pattern for the image after each iteration
   // OBJ subdivision cages (scenes/subdivision/cage_scene.h):

@@ -16,7 +16,7 @@ struct Sample {
   vec3 normal{0, 0, 1}, tangent{1, 0, 0}, bitangent{0, 1, 0};  // unit, right-handed: t x b = n
   float area = 0;                                             // disk area, scene units^2
   vec3 reflectance{0};                                        // rho, the "reflection colour"
-  float shadow = 1;                                           // s in [0,1], "shadow intensity"
+  float shadow = 1;  // s >= 0, the talk's "shadow intensity" (Material::shadow_intensity)
   vec3 emission{0};  // E: radiant exitance of an area light, 0 for other surfaces
   std::uint32_t group = 0;  // index into gi/group_dependencies.h's table; 0 by default
   // 1: the sample may move from frame to frame (it lies on an animated or skinned node), 0: static.

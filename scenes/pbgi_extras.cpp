@@ -29,6 +29,25 @@ void read_pbgi_extras(const tinygltf::Material& source, Material& material, cons
       throw InputError(where + ": extras.pbgi_proxy_ratio must be a number in (0, 1]");
     material.proxy_ratio = static_cast<float>(ratio);
   }
+  if (extras.Has("pbgi_shadow_intensity")) {
+    const tinygltf::Value& v = extras.Get("pbgi_shadow_intensity");
+    const double s = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
+    if (!(s >= 0.0 && s <= 4.0)) throw InputError(where + ": extras.pbgi_shadow_intensity must be a number in [0, 4]");
+    material.shadow_intensity = static_cast<float>(s);
+  }
+  if (extras.Has("pbgi_reflection_colour")) {
+    const tinygltf::Value& v = extras.Get("pbgi_reflection_colour");
+    const std::string message = where + ": extras.pbgi_reflection_colour must be three numbers in [0, 1]";
+    if (!v.IsArray() || v.ArrayLen() != 3) throw InputError(message);
+    vec3 colour;
+    for (int c = 0; c < 3; ++c) {
+      const tinygltf::Value& e = v.Get(c);
+      const double x = e.IsNumber() ? e.GetNumberAsDouble() : -1.0;
+      if (!(x >= 0.0 && x <= 1.0)) throw InputError(message);
+      colour[c] = static_cast<float>(x);
+    }
+    material.reflection_colour = colour;
+  }
 }
 
 int read_proxy_mesh(const tinygltf::Value& primitive_extras, std::size_t own_mesh, std::size_t mesh_count,

@@ -12,6 +12,15 @@
 //   "extras": {"pbgi_proxy_ratio": 0.25}     with proxy meshes on (--proxy-ratio), meshes with
 //                                            this material keep about this fraction of their
 //                                            triangles in their proxy; a number in (0, 1].
+//   "extras": {"pbgi_shadow_intensity": 1.5}  the artist's shadow intensity s of the talk
+//                                            (slides 10, 35): the negative light the material's
+//                                            samples send backward is -s times what they
+//                                            receive; a number in [0, 4]; default 1 (or
+//                                            --shadow-intensity);
+//   "extras": {"pbgi_reflection_colour": [0.8, 0.2, 0.2]}  the colour the material's samples
+//                                            reflect (slide 35's "reflection color": light
+//                                            emitted forward = light received * it) in place of
+//                                            the albedo the shader shows; three numbers in [0, 1].
 // and the glTF mesh primitive extras that give a primitive an artist-made proxy mesh (Bunnell
 // 2010, slide 36; gi/proxy_placement.h):
 //   "extras": {"pbgi_proxy_mesh": 3}         proxy meshes on (the program's ratio 1 unless
@@ -23,7 +32,8 @@
 //                                            weights when the proxy has as many targets) and
 //                                            up-sampled onto this primitive. A mesh named as a
 //                                            proxy is never drawn.
-// Anything else under those names (a string, a ratio of 0 or above 1, a proxy index that is not
+// Anything else under those names (a string, a ratio of 0 or above 1, a colour not of three
+// numbers in [0, 1], a proxy index that is not
 // a mesh, the primitive's own mesh, a mesh with no triangles or that has a proxy itself) is an
 // InputError naming the file, the element and the property.
 #pragma once
@@ -36,7 +46,8 @@
 
 namespace pbgi::scenes {
 
-// Sets material.per_pixel_gi and material.proxy_ratio from `source`'s extras.
+// Sets material.per_pixel_gi, per_pixel_source, proxy_ratio, shadow_intensity and
+// reflection_colour from `source`'s extras.
 void read_pbgi_extras(const tinygltf::Material& source, Material& material, const std::string& where);
 
 // A primitive's extras.pbgi_proxy_mesh of mesh `own_mesh`: the proxy's mesh index, or -1 when

@@ -79,6 +79,11 @@ struct Material {
   // extras.pbgi_proxy_ratio in (0, 1]: the proxy ratio of meshes with this material when proxy
   // meshes are on (gi/proxy_placement.h); 0: the --proxy-ratio.
   float proxy_ratio = 0.0f;
+  // extras.pbgi_shadow_intensity (slide 35): the s of the samples' negative light, -s times what
+  // they receive (gi/solver.h); unset: the program's --shadow-intensity, else 1.
+  std::optional<float> shadow_intensity;
+  // extras.pbgi_reflection_colour (slide 35): what the samples reflect, in place of the albedo.
+  std::optional<vec3> reflection_colour;
 };
 
 // A material from its factors alone (no textures), for code and tests that build scenes.

@@ -27,7 +27,9 @@ bool same_sample_material(const scenes::Material& a, const scenes::Material& b) 
          same_bytes(a.roughness, b.roughness) && same_bytes(a.emission, b.emission) &&
          a.double_sided == b.double_sided && same_texture_ref(a.base_colour_texture, b.base_colour_texture) &&
          same_texture_ref(a.emissive_texture, b.emissive_texture) &&
-         same_texture_ref(a.metallic_roughness_texture, b.metallic_roughness_texture);
+         same_texture_ref(a.metallic_roughness_texture, b.metallic_roughness_texture) &&
+         a.phong.has_value() == b.phong.has_value() &&
+         (!a.phong || (same_bytes(a.phong->specular, b.phong->specular) && same_bytes(a.phong->smoothness, b.phong->smoothness)));
 }
 
 bool same_materials(const scenes::Scene& scene, const std::vector<scenes::Material>& materials,

@@ -74,7 +74,7 @@ void set_surface(Sample& s, const scenes::Scene& scene, const scenes::Primitive&
                  std::size_t uv_count, const vec4& colour) {
   const scenes::Material& material = scene.materials[source.material];
   const vec2 mr = scenes::metallic_roughness_at(scene, material, uvs, uv_count);
-  s.reflectance = scenes::lobe_model(scenes::base_colour_at(scene, material, uvs, uv_count, colour), mr.x, mr.y).diffuse;
+  s.reflectance = scenes::lobe_model(scenes::base_colour_at(scene, material, uvs, uv_count, colour), mr.x, mr.y, material.phong).diffuse;
   s.emission = scenes::emission_at(scene, material, uvs, uv_count) * kPi;
   s.shadow = 1.0f;
   s.group = source.group;

@@ -20,7 +20,13 @@ add_library(pbgi_scenes
   gltf_loader.cpp
   group_extras.cpp
   image_header.cpp
+  mtl_material.cpp
+  obj_line.cpp
+  obj_mesh.cpp
+  obj_scan.cpp
+  obj_scene.cpp
   pbgi_extras.cpp
+  polygon_triangulation.cpp
   scene.cpp
   skinning.cpp
   subdivision_extras.cpp
@@ -28,6 +34,7 @@ add_library(pbgi_scenes
   tangent_frame.cpp
   tangent_generation.cpp
   texture.cpp
+  tinyobj_implementation.cpp
   ${cornell_header})
 target_include_directories(pbgi_scenes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # stb_image (header only, compiled into texture.cpp): Debian's libstb-dev puts it in include/stb.
@@ -38,4 +45,9 @@ if(PBGI_FUZZ)
   # undefined on paper, no byte touched (docs/fuzzing.md). UBSan's check of it is off here only.
   set_source_files_properties(texture.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
 endif()
+# tinyobjloader (OBJ + MTL): Debian's libtinyobjloader-dev header only; its implementation is
+# compiled into tinyobj_implementation.cpp under this project's flags (docs/dependencies.md), so
+# its shared library and CMake targets are not used.
+find_path(TINYOBJLOADER_INCLUDE_DIR tiny_obj_loader.h REQUIRED)
+target_include_directories(pbgi_scenes SYSTEM PRIVATE ${TINYOBJLOADER_INCLUDE_DIR})
 target_link_libraries(pbgi_scenes PUBLIC pbgi_core TinyGLTF::TinyGLTF)

@@ -11,9 +11,14 @@
 // scene's roughness-1 walls are purely Lambertian, and a fully rough metal (the glTF default
 // material) reflects its colour diffusely instead of rendering black.
 // The exponent is capped at 10^4 (a mirror-like lobe).
+//
+// OBJ's MTL materials (scenes/mtl_material.h) give the lobe in the talk's own terms instead
+// (Material::phong): diffuse colour = base_colour (Kd), specular colour = Ks, smoothness = Ns,
+// with the same cap, and below smoothness 1 the specular colour added to the diffuse one.
 #pragma once
 
 #include <algorithm>
+#include <optional>
 
 #include "core/math.h"
 
@@ -38,6 +43,26 @@ inline LobeModel lobe_model(const vec3& base_colour, float metallic, float rough
     out.specular = vec3(0.0f);
   }
   return out;
+}
+
+struct PhongLobe {
+  vec3 specular{0.0f};
+  float smoothness = 1.0f;  // the Phong exponent
+};
+
+inline LobeModel lobe_model(const vec3& base_colour, const PhongLobe& phong) {
+  LobeModel out{base_colour, phong.specular, std::min(phong.smoothness, 1.0e4f)};
+  if (out.smoothness < 1.0f) {
+    out.smoothness = 1.0f;
+    out.diffuse += out.specular;
+    out.specular = vec3(0.0f);
+  }
+  return out;
+}
+
+// A material's lobe: its Phong lobe when it has one, else its metallic-roughness one.
+inline LobeModel lobe_model(const vec3& base_colour, float metallic, float roughness, const std::optional<PhongLobe>& phong) {
+  return phong ? lobe_model(base_colour, *phong) : lobe_model(base_colour, metallic, roughness);
 }
 
 }  // namespace pbgi::scenes

@@ -17,6 +17,7 @@
 
 #include "core/math.h"
 #include "scenes/cage_gi.h"
+#include "scenes/material_model.h"
 #include "scenes/subdivision_extras.h"
 #include "scenes/texture.h"
 #include "scenes/texture_transform.h"
@@ -53,6 +54,10 @@ struct Material {
   vec3 base_colour{1.0f};  // glTF baseColorFactor (rgb)
   float metallic = 1.0f;   // glTF defaults
   float roughness = 1.0f;
+  // Set (OBJ's Ks and Ns, scenes/mtl_material.h): the shading lobe's specular colour and
+  // smoothness as given, in place of the ones metallic and roughness make
+  // (scenes/material_model.h); base_colour is then the diffuse colour.
+  std::optional<PhongLobe> phong;
   vec3 emission{0.0f};     // radiance
   bool double_sided = false;
   TextureRef base_colour_texture;  // sRGB, multiplies base_colour

@@ -1,4 +1,5 @@
-// glTF metallic-roughness as the shader's material: scenes/material_model.h's lobe model.
+// A material as the shader's: scenes/material_model.h's lobe model (glTF metallic-roughness, or
+// OBJ's Phong lobe).
 #pragma once
 
 #include "scenes/material_model.h"
@@ -9,8 +10,9 @@ namespace pbgi::shading {
 
 // The values at a point: base colour (factor x texture x vertex colour), metallic and roughness
 // (factors x the metallic-roughness texture's B and G).
-inline ShadingMaterial shading_material(const vec3& base_colour, float metallic, float roughness) {
-  scenes::LobeModel lobe = scenes::lobe_model(base_colour, metallic, roughness);
+inline ShadingMaterial shading_material(const vec3& base_colour, float metallic, float roughness,
+                                       const std::optional<scenes::PhongLobe>& phong = std::nullopt) {
+  scenes::LobeModel lobe = scenes::lobe_model(base_colour, metallic, roughness, phong);
   ShadingMaterial out;
   out.diffuse = lobe.diffuse;
   out.specular = lobe.specular;
@@ -19,7 +21,7 @@ inline ShadingMaterial shading_material(const vec3& base_colour, float metallic,
 }
 
 inline ShadingMaterial shading_material(const scenes::Material& m) {
-  return shading_material(m.base_colour, m.metallic, m.roughness);
+  return shading_material(m.base_colour, m.metallic, m.roughness, m.phong);
 }
 
 }  // namespace pbgi::shading

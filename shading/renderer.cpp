@@ -316,7 +316,7 @@ Image shade_scene(const scenes::Scene& scene, const scenes::Camera& camera, cons
         ShadingMaterial shading = materials[material];
         if (varies) {
           vec2 mr = scenes::metallic_roughness_at(scene, m, uvs, n_uv);
-          shading = shading_material(scenes::base_colour_at(scene, m, uvs, n_uv, colour), mr.x, mr.y);
+          shading = shading_material(scenes::base_colour_at(scene, m, uvs, n_uv, colour), mr.x, mr.y, m.phong);
         }
         // Normal map: its tangent-space normal picks the irradiance coefficients (slide 23).
         const vec3 coefficients = m.normal_texture.texture >= 0

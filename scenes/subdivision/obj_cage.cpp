@@ -1,57 +1,22 @@
 #include "scenes/subdivision/obj_cage.h"
 
-#include <charconv>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "core/error.h"
+#include "scenes/obj_line.h"
 #include "scenes/subdivision/cage_validation.h"
 
 namespace pbgi::scenes::subdivision {
 namespace {
 
-// One line being parsed: its whitespace-separated words and where it came from.
-struct Line {
-  const std::string& source;
-  int number;
-  std::vector<std::string> words;
-
-  [[noreturn]] void fail(const std::string& problem) const {
-    throw InputError(source + ":" + std::to_string(number) + ": " + problem);
-  }
-  template <typename T>
-  T number_at(std::size_t i, const char* what) const {
-    if (i >= words.size()) fail(std::string("missing ") + what);
-    const std::string& w = words[i];
-    T value{};
-    auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    if (ec != std::errc() || end != w.data() + w.size()) fail(std::string("malformed ") + what + " '" + w + "'");
-    if constexpr (std::is_floating_point_v<T>)
-      if (!std::isfinite(value)) fail(std::string(what) + " '" + w + "' is not finite");
-    return value;
-  }
-};
-
-std::vector<std::string> split_words(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<std::string> words;
-  for (std::string w; in >> w;) words.push_back(w);
-  return words;
-}
+using Line = ObjLine;
 
 // "v", "v/vt", "v//vn", "v/vt/vn" -> the 0-based vertex index (negative: relative to the end).
 int face_vertex(const Line& line, std::size_t i, int vertex_count) {
-  std::string item = line.words[i].substr(0, line.words[i].find('/'));
-  Line one{line.source, line.number, {item}};
-  const int index = one.number_at<int>(0, "vertex index");
-  if (index == 0) line.fail("vertex index 0 (OBJ indices start at 1)");
-  const int resolved = index > 0 ? index - 1 : vertex_count + index;
-  if (resolved < 0 || resolved >= vertex_count)
-    line.fail("vertex index " + std::to_string(index) + " is out of range (" + std::to_string(vertex_count) + " vertices so far)");
-  return resolved;
+  return obj_index(line, line.words[i].substr(0, line.words[i].find('/')), vertex_count, "vertex index", "vertices");
 }
 
 // A tag line's arguments, checked against its I/F/S counts.
@@ -152,7 +117,7 @@ Cage parse_obj_cage(const std::string& text, const std::string& name, const Warn
   std::istringstream in(text);
   std::string raw;
   for (int number = 1; std::getline(in, raw); ++number) {
-    Line line{name, number, split_words(raw.substr(0, raw.find('#')))};
+    Line line{name, number, obj_words(raw)};
     if (line.words.empty()) continue;
     const std::string& kind = line.words[0];
     if (kind == "v") {

@@ -1,4 +1,4 @@
-pbgi_add_test(NAME scenes_tests SOURCES gltf_loader_test.cpp default_scene_test.cpp animation_test.cpp skinning_test.cpp texture_test.cpp tangent_generation_test.cpp subsurface_material_test.cpp group_extras_test.cpp pbgi_extras_test.cpp LIBS pbgi_scenes)
+pbgi_add_test(NAME scenes_tests SOURCES gltf_loader_test.cpp default_scene_test.cpp animation_test.cpp skinning_test.cpp texture_test.cpp tangent_generation_test.cpp subsurface_material_test.cpp group_extras_test.cpp pbgi_extras_test.cpp obj_scene_test.cpp polygon_triangulation_test.cpp LIBS pbgi_scenes)
 add_subdirectory(subdivision)
 
 # The generated city (scenes/city/make_city.py, the scale benchmark's scene): deterministic, a valid

@@ -23,9 +23,11 @@
 #include "scenes/area_light.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
+#include "scenes/obj_scene.h"
 #include "scenes/subdivision/cage_scene.h"
 #include "scenes/subdivision/gltf_subdivision.h"
 #include "scenes/subdivision/obj_cage.h"
+#include "scenes/subdivision/obj_kind.h"
 #include "shading/frame_coherence.h"
 #include "shading/renderer.h"
 #include "shading/sample_view.h"
@@ -50,6 +52,12 @@ void check_writable_path(const std::string& path) {
 void check_output_path(const std::string& path) {
   pbgi::image_format_for(path);
   check_writable_path(path);
+}
+
+std::uint64_t vertex_count(const pbgi::scenes::Scene& scene) {
+  std::uint64_t n = 0;
+  for (const auto& primitive : scene.primitives) n += primitive.positions.size();
+  return n;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -117,19 +125,44 @@ pbgi::shading::RenderResult render_frame(const pbgi::cli::Options& options, cons
 }
 
 // The tessellated cage and its framing camera, as the --subdiv-* options ask.
-pbgi::scenes::subdivision::CageShot cage_shot(const pbgi::cli::Options& options, float aspect, pbgi::ThreadPool& pool) {
+pbgi::scenes::subdivision::CageShot cage_shot(const pbgi::cli::Options& options, const std::string& why, float aspect,
+                                              pbgi::ThreadPool& pool) {
   pbgi::scenes::subdivision::CageSceneOptions cage_options;
   pbgi::scenes::subdivision::Scheme scheme;
   if (pbgi::scenes::subdivision::parse_scheme(options.subdiv_scheme, scheme)) cage_options.scheme = scheme;
   cage_options.uniform_rate = options.subdiv_rate;
   cage_options.adaptive.pixels_per_segment = options.subdiv_pixels;
+  cage_options.single_sided = options.single_sided;
   pbgi::scenes::subdivision::CageShot shot = pbgi::scenes::subdivision::cage_shot(options.scene, aspect, options.height, cage_options, warn, &pool);
   if (!options.quiet) {
     const pbgi::vec3 eye(shot.camera.camera_to_world[3]);
-    std::fprintf(stderr, "pbgi: %s is a subdivision cage: %zu limit-surface triangles, seen by a default three-quarter camera at (%g, %g, %g), +z up, that frames the cage\n",
-                 options.scene.c_str(), shot.scene.triangle_count(), eye.x, eye.y, eye.z);
+    std::fprintf(stderr, "pbgi: %s is a subdivision cage (%s; --obj-as polygons reads its faces as they are): %zu limit-surface triangles, seen by a default three-quarter camera at (%g, %g, %g), +z up, that frames the cage\n",
+                 options.scene.c_str(), why.c_str(), shot.scene.triangle_count(), eye.x, eye.y, eye.z);
   }
   return shot;
+}
+
+// An OBJ file read as the command line asks (scenes/subdivision/obj_kind.h): a tessellated cage
+// into `cage`, or polygons with their materials into `polygons`.
+void read_obj(const pbgi::cli::Options& options, float aspect, pbgi::ThreadPool& pool,
+              std::optional<pbgi::scenes::subdivision::CageShot>& cage, std::optional<pbgi::scenes::Scene>& polygons) {
+  namespace sd = pbgi::scenes::subdivision;
+  const std::string text = pbgi::scenes::read_text_file(options.scene);
+  std::optional<sd::ObjKind> forced;
+  sd::ObjKind kind;
+  if (sd::parse_obj_kind(options.obj_as, kind)) forced = kind;
+  const sd::ObjKindChoice choice = sd::choose_obj_kind(options.scene, text, forced, options.subdiv_given);
+  if (choice.kind == sd::ObjKind::Cage) {
+    cage = cage_shot(options, choice.reason, aspect, pool);
+    return;
+  }
+  pbgi::scenes::ObjSceneOptions obj_options;
+  obj_options.single_sided = options.single_sided;
+  polygons = pbgi::scenes::parse_obj_scene(text, options.scene, std::filesystem::path(options.scene).parent_path().string(),
+                                           obj_options, warn);
+  if (!options.quiet)
+    std::fprintf(stderr, "pbgi: %s is a polygon scene (%s; --obj-as cage reads it as a subdivision cage): %zu triangles, %zu materials\n",
+                 options.scene.c_str(), choice.reason.c_str(), polygons->triangle_count(), polygons->materials.size());
 }
 
 // One render (a still or a sequence), as the command line asks.
@@ -149,24 +182,32 @@ void run(const pbgi::cli::Options& options) {
 
   const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
   pbgi::ThreadPool pool(options.threads);
-  // An OBJ subdivision cage is tessellated once, for its framing camera (it does not move).
+  // An OBJ file does not move: a subdivision cage is tessellated once, for its framing camera;
+  // a polygon scene is read once.
   std::optional<pbgi::scenes::subdivision::CageShot> cage;
+  std::optional<pbgi::scenes::Scene> polygons;
   FrameTimes first_times;  // what the first frame alone pays
   auto start = std::chrono::steady_clock::now();
-  if (pbgi::scenes::subdivision::is_obj_path(options.scene)) cage = cage_shot(options, aspect, pool);
-  first_times.tessellation_seconds = seconds_since(start);
+  const bool obj = pbgi::scenes::subdivision::is_obj_path(options.scene);
+  if (!obj && (!options.obj_as.empty() || options.single_sided))
+    throw pbgi::InputError(std::string(options.obj_as.empty() ? "--single-sided" : "--obj-as") + ": " +
+                           (options.scene.empty() ? std::string("the default scene") : options.scene) +
+                           " is not an OBJ file (glTF materials say whether they are double-sided)");
+  if (obj) read_obj(options, aspect, pool, cage, polygons);
+  (polygons ? first_times.load_seconds : first_times.tessellation_seconds) = seconds_since(start);
   // Read a glTF file once; pose it per frame.
   start = std::chrono::steady_clock::now();
-  const pbgi::scenes::GltfAsset asset = cage ? pbgi::scenes::GltfAsset{}
+  const pbgi::scenes::GltfAsset asset = obj ? pbgi::scenes::GltfAsset{}
                                         : options.scene.empty() ? pbgi::scenes::load_default_asset(warn)
                                                                 : pbgi::scenes::load_gltf_asset_file(options.scene, warn);
   const bool per_pixel_gi = options.per_pixel && std::any_of(asset.materials.begin(), asset.materials.end(),
                                                              [](const pbgi::scenes::Material& m) { return m.per_pixel_gi; });
-  const std::uint64_t held = pbgi::memory::frame_bytes(options.width, options.height, per_pixel_gi) + pbgi::scenes::asset_bytes(asset);
+  const std::uint64_t held = pbgi::memory::frame_bytes(options.width, options.height, per_pixel_gi) + pbgi::scenes::asset_bytes(asset) +
+                             (polygons ? pbgi::memory::scene_bytes(vertex_count(*polygons), polygons->triangle_count()) : 0);
   pbgi::memory::set_held(0);
   pbgi::memory::require(held, (options.scene.empty() ? std::string("the default scene") : options.scene) + " and a " + image_size);
   pbgi::memory::set_held(held);
-  first_times.load_seconds = seconds_since(start);
+  first_times.load_seconds += seconds_since(start);
   pbgi::scenes::SceneSelection selection;
   selection.scene = options.scene_selector;
   selection.camera = options.camera_selector;
@@ -197,7 +238,7 @@ void run(const pbgi::cli::Options& options) {
     settings.proxy_cache = std::make_shared<pbgi::gi::ProxyCache>();
     pbgi::scenes::SceneSelection at_zero = selection;
     at_zero.time = 0.0f;
-    const pbgi::scenes::Scene rest = cage ? cage->scene : pbgi::scenes::instantiate(asset, at_zero);
+    const pbgi::scenes::Scene rest = cage ? cage->scene : polygons ? *polygons : pbgi::scenes::instantiate(asset, at_zero);
     pbgi::gi::place_proxy_samples(rest, settings.proxy_ratio, {}, pool, settings.proxy_cache.get());
   }
 
@@ -226,7 +267,7 @@ void run(const pbgi::cli::Options& options) {
     if (!bounds_at_zero) {
       pbgi::scenes::SceneSelection at_zero = selection;
       at_zero.time = 0.0f;
-      bounds_at_zero = pbgi::scenes::instantiate(asset, at_zero).bounds();
+      bounds_at_zero = polygons ? polygons->bounds() : pbgi::scenes::instantiate(asset, at_zero).bounds();
     }
     return *bounds_at_zero;
   };
@@ -241,8 +282,9 @@ void run(const pbgi::cli::Options& options) {
     start = std::chrono::steady_clock::now();
     pbgi::scenes::Scene scene =
         cage ? cage->scene
-             : pbgi::scenes::instantiate(asset, selection,
-                                         selection.time == 0.0f ? std::nullopt : std::optional(zero_bounds()));
+        : polygons ? *polygons
+                   : pbgi::scenes::instantiate(asset, selection,
+                                               selection.time == 0.0f ? std::nullopt : std::optional(zero_bounds()));
     if (!cage && selection.time == 0.0f && !bounds_at_zero) bounds_at_zero = scene.bounds();  // (before subdivision)
     times.pose_seconds = seconds_since(start);
     start = std::chrono::steady_clock::now();
@@ -277,7 +319,8 @@ void run(const pbgi::cli::Options& options) {
         std::none_of(result.image.pixels.begin(), result.image.pixels.end(),
                      [](const pbgi::vec3& p) { return p.x > 0.0f || p.y > 0.0f || p.z > 0.0f; }))
       warn(scene.source + ": the image has no lit pixel: the camera may be behind the surfaces or looking away, it may see " +
-           "only the backs of single-sided surfaces (culled), or no light reaches what it sees (try --view samples)");
+           "only the backs of single-sided surfaces (culled; OBJ files are double-sided unless --single-sided), or no " +
+           "light reaches what it sees (try --view samples)");
     const std::string output = options.sequence ? pbgi::cli::frame_output_name(options.output, frame) : options.output;
     last_stats = result.stats;
     last_source = scene.source;

@@ -46,9 +46,9 @@ int parse_coherence(const std::string& option, const std::string& text) {
 }  // namespace
 
 std::string usage_text() {
-  return "usage: pbgi [SCENE.gltf|SCENE.glb|CAGE.obj] [options]\n"
-         "Renders a glTF 2.0 scene or an OBJ subdivision cage with point-based global illumination\n"
-         "(Bunnell 2010) on the CPU.\n"
+  return "usage: pbgi [SCENE.gltf|SCENE.glb|SCENE.obj] [options]\n"
+         "Renders a glTF 2.0 scene, an OBJ scene with MTL materials or an OBJ subdivision cage with\n"
+         "point-based global illumination (Bunnell 2010) on the CPU.\n"
          "With no SCENE, renders the built-in Cornell box.\n"
          "\n"
          "  -o, --output FILE     output image, .png (sRGB, 8-bit) or .exr (linear float) [render.png]\n"
@@ -85,6 +85,12 @@ std::string usage_text() {
          "  --subdiv-scheme S     an OBJ cage's scheme: catmark, loop or bilinear [the file's, else catmark]\n"
          "  --subdiv-rate N       cut every cage edge into N segments, 1..64 [adaptive]\n"
          "  --subdiv-pixels P     adaptive: cut cage edges into segments of about P pixels [4]\n"
+         "  --obj-as cage|polygons  read an OBJ file as a subdivision cage or as polygons with MTL\n"
+         "                        materials [a cage when it has OpenSubdiv tag lines (t ...), is named\n"
+         "                        catmark_*, loop_* or bilinear_*, or a --subdiv-* option is given;\n"
+         "                        else polygons] (docs/obj.md)\n"
+         "  --single-sided        OBJ surfaces are seen, lit and emit from their front only (back faces\n"
+         "                        culled) [both sides, as OBJ viewers draw them]\n"
          "  --no-groups           ignore the scene's group dependencies: every sample sees every other\n"
          "  --coherence warm|N|off  with --frames: each frame's solve starts from the last frame's\n"
          "                        result and unchanged primitives keep their samples; warm iterates\n"
@@ -164,9 +170,15 @@ Options parse_options(int argc, const char* const* argv) {
       o.subdiv_scheme = value();
       if (o.subdiv_scheme != "catmark" && o.subdiv_scheme != "loop" && o.subdiv_scheme != "bilinear")
         throw InputError(arg + " " + o.subdiv_scheme + ": must be catmark, loop or bilinear");
+      o.subdiv_given = true;
     }
-    else if (arg == "--subdiv-rate") o.subdiv_rate = parse_number<int>(arg, value(), 1, 64);
-    else if (arg == "--subdiv-pixels") o.subdiv_pixels = parse_number<float>(arg, value(), 0.25f, 10000.0f);
+    else if (arg == "--subdiv-rate") o.subdiv_rate = parse_number<int>(arg, value(), 1, 64), o.subdiv_given = true;
+    else if (arg == "--subdiv-pixels") o.subdiv_pixels = parse_number<float>(arg, value(), 0.25f, 10000.0f), o.subdiv_given = true;
+    else if (arg == "--obj-as") {
+      o.obj_as = value();
+      if (o.obj_as != "cage" && o.obj_as != "polygons") throw InputError(arg + " " + o.obj_as + ": must be cage or polygons");
+    }
+    else if (arg == "--single-sided") o.single_sided = true;
     else if (arg == "--no-groups") o.use_groups = false;
     else if (arg == "--coherence") o.coherence = parse_coherence(arg, value());
     else if (arg == "--keyframe-interval") o.keyframe_interval = parse_number<int>(arg, value(), 1, 1000000);
@@ -193,6 +205,8 @@ Options parse_options(int argc, const char* const* argv) {
     throw InputError("--iterations: cannot be combined with --coherence (--coherence N runs N iterations per frame)");
   if (!o.sequence && o.output.find('%') != std::string::npos)
     throw InputError(o.output + ": a numbered output pattern needs --frames");
+  if (o.obj_as == "polygons" && o.subdiv_given)
+    throw InputError("--obj-as polygons: the --subdiv-* options are for cages, so they cannot be combined");
   if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)
     throw InputError(std::to_string(o.width) + "x" + std::to_string(o.height) + ": more than " +
                      std::to_string(kMaxImagePixels) + " pixels");

@@ -46,6 +46,10 @@ struct Options {
   std::string subdiv_scheme;        // --subdiv-scheme: catmark, loop or bilinear; empty: the file's
   int subdiv_rate = 0;              // --subdiv-rate: segments per cage edge; 0: adaptive
   float subdiv_pixels = 4.0f;       // --subdiv-pixels: adaptive target segment length on screen
+  bool subdiv_given = false;        // any --subdiv-* option given: an OBJ file is a cage
+  // OBJ files (scenes/subdivision/obj_kind.h, docs/obj.md):
+  std::string obj_as;               // --obj-as cage|polygons; empty: chosen from the file
+  bool single_sided = false;        // --single-sided: OBJ surfaces seen, lit and emitting from the front only
   bool use_groups = true;           // --no-groups: ignore the scene's group dependencies
   // --coherence (shading/frame_coherence.h): -1 off (every frame cold), 0 warm (converge from the
   // last frame), N > 0 exactly N iterations per frame from the last frame.

@@ -15,9 +15,11 @@
 #include "scenes/area_light.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_loader.h"
+#include "scenes/obj_scene.h"
 #include "scenes/subdivision/cage_scene.h"
 #include "scenes/subdivision/gltf_subdivision.h"
 #include "scenes/subdivision/obj_cage.h"
+#include "scenes/subdivision/obj_kind.h"
 #include "shading/renderer.h"
 
 namespace pbgi::testing {
@@ -73,10 +75,19 @@ inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
   settings.proxy_ratio = g.proxy_ratio;
   ThreadPool pool(threads);
   float aspect = static_cast<float>(g.width) / static_cast<float>(g.height);
-  // As the program does: an OBJ subdivision cage, tessellated for its own framing camera.
+  // As the program does: an OBJ subdivision cage, tessellated for its own framing camera, or an
+  // OBJ polygon scene, framed by the default camera (scenes/subdivision/obj_kind.h decides).
   if (scenes::subdivision::is_obj_path(g.scene)) {
-    const scenes::subdivision::CageShot shot = scenes::subdivision::cage_shot(g.scene, aspect, g.height, {}, quiet, &pool);
-    return shading::render(shot.scene, shot.camera, settings, pool).image;
+    const scenes::subdivision::ObjKind kind =
+        scenes::subdivision::choose_obj_kind(g.scene, scenes::read_text_file(g.scene), std::nullopt, false).kind;
+    if (kind == scenes::subdivision::ObjKind::Cage) {
+      const scenes::subdivision::CageShot shot = scenes::subdivision::cage_shot(g.scene, aspect, g.height, {}, quiet, &pool);
+      return shading::render(shot.scene, shot.camera, settings, pool).image;
+    }
+    scenes::Scene scene = scenes::load_obj_scene(g.scene, {}, quiet);
+    const scenes::Camera camera = scenes::framing_camera(scene.bounds(), aspect);
+    if (g.area_light) scenes::add_area_light(scene, camera);
+    return shading::render(scene, camera, settings, pool).image;
   }
   scenes::SceneSelection selection;
   selection.time = g.time;

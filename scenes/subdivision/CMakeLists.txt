@@ -20,6 +20,7 @@ add_library(pbgi_subdivision
   gltf_subdivision.cpp
   limit_tessellation.cpp
   obj_cage.cpp
+  obj_kind.cpp
   subdivision_surface.cpp)
 target_link_libraries(pbgi_subdivision PUBLIC pbgi_scenes pbgi_opensubdiv)
 

@@ -10,7 +10,11 @@
 
 namespace pbgi::scenes::subdivision {
 
-Material cage_material() { return plain_material("subdivision cage", vec3(0.8f), 0.0f, 0.5f); }
+Material cage_material(bool single_sided) {
+  Material m = plain_material("subdivision cage", vec3(0.8f), 0.0f, 0.5f);
+  m.double_sided = !single_sided;
+  return m;
+}
 
 Bounds cage_bounds(const Cage& cage) {
   Bounds bounds;
@@ -80,7 +84,7 @@ CageShot cage_shot(const std::string& path, float aspect, int height, const Cage
                       (options.uniform_rate > 0 ? " at --subdiv-rate " + std::to_string(options.uniform_rate) : std::string()) +
                       ", " + std::to_string(size.triangles) + " triangles");
   shot.scene.source = path;
-  shot.scene.materials.push_back(cage_material());
+  shot.scene.materials.push_back(cage_material(options.single_sided));
   const TessellatedMesh mesh = tessellate_limit(surface, rates, pool);
   Primitive primitive = to_primitive(mesh, std::string(scheme_name(surface.cage().scheme)) + " limit surface", 0);
   if (options.gi_on_cage) primitive.cage_gi = std::make_shared<const CageGi>(build_cage_gi(surface, mesh));

@@ -24,11 +24,14 @@ struct CageSceneOptions {
   int uniform_rate = 0;          // > 0: every cage edge cut into this many segments; 0: adaptive
   AdaptiveRateOptions adaptive;
   bool gi_on_cage = true;
+  // OBJ has no culling flag and OBJ viewers draw both sides: the cage's surface receives, emits
+  // and is seen from both sides unless single_sided (--single-sided).
+  bool single_sided = false;
 };
 
 // The cage's surface: base colour 0.8 grey, dielectric, roughness 0.5 (a clay-like look; glTF's
-// default material is a rough metal, which PBGI renders dark).
-Material cage_material();
+// default material is a rough metal, which PBGI renders dark); double-sided unless `single_sided`.
+Material cage_material(bool single_sided = false);
 
 Bounds cage_bounds(const Cage& cage);
 

@@ -24,6 +24,7 @@ const std::string kSmall = " --width 8 --height 8 --samples 64 --iterations 1 --
 struct Case {
   int line;
   std::string input;     // a file under tests/assets/bad/, "args: ..." for a command line
+  std::string options;   // after the file: options of its command line (e.g. --obj-as cage)
   std::string expected;  // a substring of the error (or warning) line
   bool warning = false;  // "warning: FILE": rendered, with one warning line
 };
@@ -39,7 +40,13 @@ std::vector<Case> read_manifest() {
     REQUIRE_MESSAGE(bar != std::string::npos, "manifest.txt:" << line << ": expected INPUT | SUBSTRING");
     const bool warning = text.rfind("warning: ", 0) == 0;
     const std::size_t from = warning ? 9 : 0;
-    cases.push_back({line, text.substr(from, bar - from), text.substr(bar + 3), warning});
+    std::string input = text.substr(from, bar - from), options;
+    const std::size_t space = input.find(' ');
+    if (input.rfind("args: ", 0) != 0 && space != std::string::npos) {
+      options = " " + input.substr(space + 1);
+      input.resize(space);
+    }
+    cases.push_back({line, input, options, text.substr(bar + 3), warning});
   }
   return cases;
 }
@@ -69,7 +76,7 @@ void check_cases(const std::string& prefix) {
     } else {
       named = kBad + c.input;
       REQUIRE_MESSAGE(fs::exists(named), "manifest.txt:" << c.line << ": no file " << named);
-      args = "'" + named + "' -o out.png" + kSmall;
+      args = "'" + named + "' -o out.png" + kSmall + c.options;
     }
     const Run r = run(args, dir);
     if (c.warning) {
@@ -90,7 +97,7 @@ void check_cases(const std::string& prefix) {
     CHECK(files_in(dir) == 2);  // nothing written beside them, no temporary left behind
     if (!is_args) {
       // With no earlier file, none is created.
-      CHECK(run("'" + named + "' -o fresh.exr" + kSmall, dir).exit_code == 1);
+      CHECK(run("'" + named + "' -o fresh.exr" + kSmall + c.options, dir).exit_code == 1);
       CHECK_FALSE(fs::exists(dir / "fresh.exr"));
     }
   }
@@ -120,6 +127,6 @@ TEST_CASE("Bad input: the manifest lists every file of the corpus once, at least
 // One test per kind of input, so that ctest runs them side by side.
 TEST_CASE("Bad input: glTF files of the manifest") { check_cases("gltf/"); }
 TEST_CASE("Bad input: GLB files of the manifest") { check_cases("glb/"); }
-TEST_CASE("Bad input: OBJ cages of the manifest") { check_cases("obj/"); }
+TEST_CASE("Bad input: OBJ files of the manifest, cages and polygons") { check_cases("obj/"); }
 TEST_CASE("Bad input: glTF files with broken images of the manifest") { check_cases("images/"); }
 TEST_CASE("Bad input: command lines of the manifest") { check_cases("args: "); }

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/image.h"
+
 namespace pbgi::test {
 
 namespace fs = std::filesystem;
@@ -52,6 +54,13 @@ inline int files_in(const fs::path& dir) {
 inline int lines(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';
+  return n;
+}
+
+// Pixels with any channel above 0.
+inline int lit_pixels(const Image8& image) {
+  int n = 0;
+  for (std::size_t p = 0; p + 2 < image.rgb.size(); p += 3) n += image.rgb[p] > 0 || image.rgb[p + 1] > 0 || image.rgb[p + 2] > 0;
   return n;
 }
 

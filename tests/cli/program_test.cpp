@@ -449,13 +449,22 @@ TEST_CASE("Program: a frame that cannot be written stops the sequence with one e
 
 TEST_CASE("Program: an image with no lit pixel gets a warning saying why it may be, a lit one none") {
   fs::path dir = scratch("unlit");
-  // A flat cage seen from its back by the default camera: every face culled
-  const std::string cage = "'" PBGI_ASSETS_DIR "/obj/back_facing_quad.obj'";
-  Run r = run(cage + " -o back.png --width 32 --height 32 --samples 200", dir);
-  CHECK(r.exit_code == 0);
-  CHECK(r.err.find("the image has no lit pixel") != std::string::npos);
-  r = run("-o lit.png --width 32 --height 32 --samples 200", dir);
+  // A flat quad seen from its back by the default cameras, single-sided: every face culled
+  const std::string quad = "'" PBGI_ASSETS_DIR "/obj/back_facing_quad.obj'";
+  for (const char* as : {"cage", "polygons"}) {
+    CAPTURE(as);
+    Run r = run(quad + " --obj-as " + as + " --single-sided -o back.png --width 32 --height 32 --samples 200", dir);
+    CHECK(r.exit_code == 0);
+    CHECK(r.err.find("the image has no lit pixel") != std::string::npos);
+    CHECK(r.err.find("OBJ files are double-sided unless --single-sided") != std::string::npos);
+    // Double-sided, as OBJ is by default: its back is seen and lit
+    r = run(quad + " --obj-as " + as + " -o both.png --width 32 --height 32 --samples 200", dir);
+    CHECK(r.exit_code == 0);
+    CHECK(r.err.find("no lit pixel") == std::string::npos);
+    CHECK(pbgi::test::lit_pixels(pbgi::read_png8((dir / "both.png").string())) > 0);
+  }
+  Run r = run("-o lit.png --width 32 --height 32 --samples 200", dir);
   CHECK(r.exit_code == 0);
   CHECK(r.err.find("no lit pixel") == std::string::npos);
-  CHECK(run(cage + " -o quiet.png --width 32 --height 32 --samples 200 --quiet", dir).err.empty());
+  CHECK(run(quad + " --single-sided -o quiet.png --width 32 --height 32 --samples 200 --quiet", dir).err.empty());
 }

@@ -124,6 +124,7 @@ shading::SolvedScene solve_pawn(bool on_cage, unsigned threads) {
   CageSceneOptions options;
   options.uniform_rate = 1;
   options.gi_on_cage = on_cage;
+  options.single_sided = true;  // (a closed surface: its inside's samples would only add to the counts)
   const CageShot shot = cage_shot(kOsdAssets + "/shapes/catmark_pawn.obj", 1.0f, 128, options, ignore_warning);
   shading::RenderSettings settings;
   // Every tessellated vertex (4 per cage quad, 2 352) is a sample when GI is not on the cage;
@@ -172,6 +173,7 @@ TEST_CASE("Cage samples: the pawn solved on its cage: sample count, threads, and
 TEST_CASE("Cage samples: a translucent cage's subsurface colour is the dipole gather on its face samples, carried by the stencils") {
   CageSceneOptions options;
   options.uniform_rate = 2;
+  options.single_sided = true;  // the translucent material's medium is inside: one side
   CageShot shot = cage_shot(kOsdAssets + "/shapes/catmark_pawn.obj", 1.0f, 128, options, ignore_warning);
   // A mean free path of a tenth of the pawn's height, so light spreads over many cage faces.
   const scenes::Bounds bounds = cage_bounds(shape_cage("catmark_pawn"));

@@ -14,6 +14,7 @@
 #include "core/memory_budget.h"
 #include "core/thread_pool.h"
 #include "scenes/gltf_asset.h"
+#include "scenes/obj_scene.h"
 #include "scenes/subdivision/gltf_subdivision.h"
 #include "scenes/subdivision/obj_cage.h"
 #include "scenes/texture.h"
@@ -29,14 +30,18 @@ void warn(const std::string& message) { given_warnings.push_back(message); }
 
 // The input as a file of this process (in /dev/shm when it exists, a memory file system), for
 // the loaders, which take a path. Relative URIs resolve next to it, where there is nothing else.
-std::string write_input(const std::uint8_t* data, std::size_t size) {
+const std::string& input_folder() {
   static const std::string dir = [] {
     const std::string d = (access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") + std::string("/pbgi-fuzz-") +
                           std::to_string(getpid());
     std::filesystem::create_directories(d);
     return d;
   }();
-  const std::string path = dir + "/input.gltf";
+  return dir;
+}
+
+std::string write_input(const std::uint8_t* data, std::size_t size, const std::string& name = "input.gltf") {
+  const std::string path = input_folder() + "/" + name;
   std::ofstream(path, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
@@ -54,7 +59,16 @@ void gltf(const std::uint8_t* data, std::size_t size) {
 
 void obj(const std::uint8_t* data, std::size_t size) {
   given_warnings.clear();
-  scenes::subdivision::parse_obj_cage(std::string(reinterpret_cast<const char*>(data), size), "input.obj", warn);
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  // As a cage; then as polygons, the input's folder holding the same bytes as input.mtl, so that
+  // an input naming `mtllib input.mtl` is its own material library.
+  try {
+    scenes::subdivision::parse_obj_cage(text, "input.obj", warn);
+  } catch (const InputError& e) {
+    check_one_line(e);
+  }
+  write_input(data, size, "input.mtl");
+  scenes::parse_obj_scene(text, "input.obj", input_folder(), {}, warn);
 }
 
 void texture(const std::uint8_t* data, std::size_t size) {
@@ -108,17 +122,21 @@ void pipeline(const std::uint8_t* data, std::size_t size) {
   shading::render(scene, camera, settings, pool);
 }
 
+void check_one_line(const InputError& e) {
+  const std::string message = e.what();
+  if (message.empty() || message.find('\n') != std::string::npos) {
+    std::fprintf(stderr, "fuzz: an InputError that is not one line: \"%s\"\n", message.c_str());
+    std::abort();
+  }
+}
+
 void run(Input input, const std::uint8_t* data, std::size_t size) {
   if (memory::budget() != kBudget) memory::set_budget(kBudget);
   memory::set_held(0);
   try {
     input(data, size);
   } catch (const InputError& e) {
-    const std::string message = e.what();
-    if (message.empty() || message.find('\n') != std::string::npos) {
-      std::fprintf(stderr, "fuzz: an InputError that is not one line: \"%s\"\n", message.c_str());
-      std::abort();
-    }
+    check_one_line(e);
   }
 }
 

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
+
 namespace pbgi::fuzz {
 
 // Far below libFuzzer's -rss_limit_mb=2048 even with ASan's shadow memory and quarantine, so an
@@ -22,7 +24,9 @@ inline constexpr std::uint64_t kBudget = 256ull << 20;
 // (a) A glTF or GLB file (told apart by its first bytes, as the program does) read into a
 //     GltfAsset and posed into a Scene with the default selection.
 void gltf(const std::uint8_t* data, std::size_t size);
-// (b) An OBJ subdivision cage with OpenSubdiv's tag lines, parsed and validated.
+// (b) An OBJ file as both of the program's readers take it: a subdivision cage with OpenSubdiv's
+//     tag lines, parsed and validated; then a polygon scene (scenes/obj_scene.h) whose folder
+//     holds the same bytes as input.mtl, so `mtllib input.mtl` reads the input as its MTL too.
 void obj(const std::uint8_t* data, std::size_t size);
 // (c) A texture image decoded by scenes/texture.h (stb_image), then sampled, box-filtered and
 //     averaged, so that every decoded texel is read.
@@ -39,6 +43,9 @@ using Input = void (*)(const std::uint8_t* data, std::size_t size);
 
 // The warnings the last input gave (each input clears them first), for the regression test.
 const std::vector<std::string>& warnings();
+
+// Aborts with a message when `e`'s message is empty or more than one line.
+void check_one_line(const InputError& e);
 
 // Sets the budget and runs `input`: returns normally when it returns or throws an InputError
 // whose message is one non-empty line; aborts with a message on an InputError of several lines.

@@ -36,7 +36,7 @@ seed_files() {
       # ones would set libFuzzer's maximum input length, and every run, that high.
       limit=$([ "$1" = gltf ] && echo 300k || echo 64k)
       find "$root/tests/assets" "$root/scenes" \( -name '*.gltf' -o -name '*.glb' \) -size -"$limit" ;;
-    obj) find "$root/tests/assets/opensubdiv" "$root/tests/assets/bad" -name '*.obj' ;;
+    obj) find "$root/tests/assets/opensubdiv" "$root/tests/assets/obj" "$root/tests/assets/bad" "$root/fuzz/corpus/obj" -name '*.obj' -o -name '*.mtl' ;;
     texture) find "$root/tests/assets" \( -name '*.png' -o -name '*.jpg' -o -name '*.jpeg' \) -size -300k ;;
     options) find "$root/fuzz/corpus/options" -type f ;;
   esac

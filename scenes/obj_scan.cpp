@@ -19,7 +19,9 @@ void check_face_item(const ObjLine& line, const std::string& item, const ObjValu
   for (std::size_t slash; (slash = item.find('/', from)) != std::string::npos; from = slash + 1)
     parts.push_back(item.substr(from, slash - from));
   parts.push_back(item.substr(from));
-  if (parts.size() > 3) line.fail("malformed face item '" + item + "' (v, v/vt, v//vn or v/vt/vn)");
+  // (v/ and v/vt/ are not OBJ, and tinyobjloader would read them differently)
+  if (parts.size() > 3 || (parts.size() == 2 && parts[1].empty()))
+    line.fail("malformed face item '" + item + "' (v, v/vt, v//vn or v/vt/vn)");
   obj_index(line, parts[0], static_cast<int>(values.positions.size()), "vertex index", "vertices");
   if (parts.size() > 1 && !parts[1].empty())
     obj_index(line, parts[1], static_cast<int>(values.texcoords.size()), "texture coordinate index", "texture coordinates");

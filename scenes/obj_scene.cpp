@@ -137,8 +137,17 @@ Scene parse_obj_scene(const std::string& text, const std::string& name, const st
   } catch (const InputError& e) {
     throw from_obj(e);
   }
-  if (!ok || attrib.vertices.size() != 3 * values.positions.size())
-    throw InputError(name + ": tinyobjloader: " + (tiny_err.empty() ? "cannot read the file" : tiny_err.substr(0, tiny_err.find('\n'))));
+  if (!ok) throw InputError(name + ": tinyobjloader: " + (tiny_err.empty() ? "cannot read the file" : tiny_err.substr(0, tiny_err.find('\n'))));
+  // Both readers must have met the same lines (they split words alike but for rare white space
+  // such as a form feed): the indices tinyobjloader resolved then point into pbgi's arrays.
+  const std::size_t counts[3][2] = {{attrib.vertices.size() / 3, values.positions.size()},
+                                    {attrib.texcoords.size() / 2, values.texcoords.size()},
+                                    {attrib.normals.size() / 3, values.normals.size()}};
+  const char* kinds[3] = {"vertices", "texture coordinates", "normals"};
+  for (int k = 0; k < 3; ++k)
+    if (counts[k][0] != counts[k][1])
+      throw InputError(name + ": tinyobjloader reads " + std::to_string(counts[k][0]) + " " + kinds[k] + ", pbgi's check " +
+                       std::to_string(counts[k][1]) + " (unusual white space in a line?)");
 
   // Materials: the .mtl files' in order, then the default one.
   Scene scene;
@@ -186,7 +195,12 @@ Scene parse_obj_scene(const std::string& text, const std::string& name, const st
       face.smoothing = shape.mesh.smoothing_group_ids[f];
       for (std::uint32_t i = 0; i < face.count; ++i, ++at) {
         const tinyobj::index_t& index = shape.mesh.indices[at];
-        faces.corners.push_back({index.vertex_index, index.texcoord_index, index.normal_index});
+        const ObjCorner corner{index.vertex_index, index.texcoord_index, index.normal_index};
+        if (corner.v < 0 || corner.v >= static_cast<int>(values.positions.size()) || corner.vt < -1 ||
+            corner.vt >= static_cast<int>(values.texcoords.size()) || corner.vn < -1 ||
+            corner.vn >= static_cast<int>(values.normals.size()))
+          throw InputError(name + ": tinyobjloader resolves a face index pbgi's check does not (unusual white space in a line?)");
+        faces.corners.push_back(corner);
       }
       group.faces.push_back(face);
     }

@@ -43,7 +43,7 @@ std::vector<Case> read_manifest() {
     std::string input = text.substr(from, bar - from), options;
     const std::size_t space = input.find(' ');
     if (input.rfind("args: ", 0) != 0 && space != std::string::npos) {
-      options = " " + input.substr(space + 1);
+      options = input.substr(space);  // (with its leading space)
       input.resize(space);
     }
     cases.push_back({line, input, options, text.substr(bar + 3), warning});

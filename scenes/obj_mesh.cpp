@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <tuple>
 #include <unordered_map>
 
 #include "scenes/polygon_triangulation.h"
@@ -43,6 +42,21 @@ struct VertexKeyHash {
   }
 };
 
+// A smoothing group and two vertex indices: an edge, or a vertex (b = 0).
+struct VertexPair {
+  unsigned group;
+  int a, b;
+  bool operator==(const VertexPair&) const = default;
+};
+struct VertexPairHash {
+  std::size_t operator()(const VertexPair& k) const {
+    std::size_t h = static_cast<std::size_t>(k.group) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::size_t>(static_cast<unsigned>(k.a)) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+    h ^= static_cast<std::size_t>(static_cast<unsigned>(k.b)) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+
 // A Primitive being built, its vertices shared by key.
 struct Builder {
   Primitive primitive;
@@ -55,25 +69,28 @@ struct Builder {
 // connected patch takes its first face's winding; a patch that cannot be made consistent (a
 // Moebius strip) keeps the first sign each face is given.
 std::vector<int> orientations(const ObjFaces& faces, const std::vector<const ObjFace*>& all) {
+  // An edge's first side, met in file order; each later side is linked to it as it is met, so
+  // the links (and the signs) follow the file's order, not the hash table's.
   struct Side {
     std::uint32_t face;
     bool forward;  // runs from the lower vertex index to the higher
   };
-  std::map<std::tuple<unsigned, int, int>, std::vector<Side>> edges;
+  std::unordered_map<VertexPair, Side, VertexPairHash> first_side;
+  std::vector<std::vector<std::pair<std::uint32_t, bool>>> next(all.size());  // (neighbour, same winding)
   for (std::uint32_t f = 0; f < all.size(); ++f) {
     const ObjFace& face = *all[f];
     if (face.smoothing == 0) continue;
     for (std::uint32_t i = 0; i < face.count; ++i) {
       const int a = faces.corners[face.first + i].v, b = faces.corners[face.first + (i + 1) % face.count].v;
-      if (a != b) edges[{face.smoothing, std::min(a, b), std::max(a, b)}].push_back({f, a < b});
+      if (a == b) continue;
+      const Side side{f, a < b};
+      auto [it, first] = first_side.try_emplace({face.smoothing, std::min(a, b), std::max(a, b)}, side);
+      if (first) continue;
+      const bool same = it->second.forward != side.forward;
+      next[it->second.face].push_back({f, same});
+      next[f].push_back({it->second.face, same});
     }
   }
-  std::vector<std::vector<std::pair<std::uint32_t, bool>>> next(all.size());  // (neighbour, same winding)
-  for (const auto& [edge, sides] : edges)
-    for (std::size_t k = 1; k < sides.size(); ++k) {
-      next[sides[0].face].push_back({sides[k].face, sides[0].forward != sides[k].forward});
-      next[sides[k].face].push_back({sides[0].face, sides[0].forward != sides[k].forward});
-    }
   std::vector<int> sign(all.size(), 0);
   std::vector<std::uint32_t> queue;
   for (std::uint32_t root = 0; root < all.size(); ++root) {
@@ -99,12 +116,12 @@ std::vector<Primitive> obj_primitives(const ObjValues& values, const ObjFaces& f
   // Each smoothing group's normal around each vertex: its faces' Newell normals (twice their
   // area times their unit normal), each turned to its patch's winding, summed in file order.
   const std::vector<int> sign = orientations(faces, all);
-  std::map<std::pair<unsigned, int>, dvec3> smooth;
+  std::unordered_map<VertexPair, dvec3, VertexPairHash> smooth;  // (group, vertex, 0) -> sum
   for (std::size_t f = 0; f < all.size(); ++f) {
     const ObjFace& face = *all[f];
     if (face.smoothing == 0) continue;
     const dvec3 n = newell_normal(values, faces, face) * static_cast<double>(sign[f]);
-    for (std::uint32_t i = 0; i < face.count; ++i) smooth[{face.smoothing, faces.corners[face.first + i].v}] += n;
+    for (std::uint32_t i = 0; i < face.count; ++i) smooth[{face.smoothing, faces.corners[face.first + i].v, 0}] += n;
   }
 
   std::vector<Primitive> out;
@@ -146,7 +163,7 @@ std::vector<Primitive> obj_primitives(const ObjValues& values, const ObjFaces& f
         if (given != vec3(0.0f)) {
           key.kind = 0, key.normal = c.vn, normal = given;
         } else if (face.smoothing != 0) {
-          const vec3 mean = unit_or_zero(smooth.at({face.smoothing, c.v}));
+          const vec3 mean = unit_or_zero(smooth.at({face.smoothing, c.v, 0}));
           if (mean != vec3(0.0f)) {
             const bool turned = glm::dot(mean, front) < 0;
             key.kind = turned ? 2 : 1, key.normal = face.smoothing, normal = turned ? -mean : mean;

@@ -12,6 +12,7 @@ add_library(pbgi_subdivision
   gltf_subdivision.cpp
   limit_tessellation.cpp
   obj_cage.cpp
+  obj_kind.cpp
   subdivision_surface.cpp)
 target_link_libraries(pbgi_subdivision PUBLIC pbgi_scenes pbgi_system::opensubdiv)
 pbgi_install_module(pbgi_subdivision subdivision HEADERS)

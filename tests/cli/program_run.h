@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/image.h"
+
 namespace pbgi::test {
 
 namespace fs = std::filesystem;
@@ -63,6 +65,13 @@ inline void check_one_error_line(const Run& r, const fs::path& dir, int files) {
   CHECK(lines(r.err) == 1);
   CHECK(r.err.rfind("pbgi: error: ", 0) == 0);
   CHECK(files_in(dir) == files);
+}
+
+// Pixels with any channel above 0.
+inline int lit_pixels(const Image8& image) {
+  int n = 0;
+  for (std::size_t p = 0; p + 2 < image.rgb.size(); p += 3) n += image.rgb[p] > 0 || image.rgb[p + 1] > 0 || image.rgb[p + 2] > 0;
+  return n;
 }
 
 }  // namespace pbgi::test

@@ -1,5 +1,7 @@
 #include "scenes/subdivision/obj_cage.h"
 
+#include <algorithm>
+#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,7 +18,19 @@ using Line = ObjLine;
 
 // "v", "v/vt", "v//vn", "v/vt/vn" -> the 0-based vertex index (negative: relative to the end).
 int face_vertex(const Line& line, std::size_t i, int vertex_count) {
-  return obj_index(line, line.words[i].substr(0, line.words[i].find('/')), vertex_count, "vertex index", "vertices");
+  const std::string& word = line.words[i];
+  // The cage reads only the vertex; a texture or normal index beside it must still be one
+  // (empty, or an integer), at most two of them.
+  std::size_t slashes = 0;
+  for (std::size_t at = word.find('/'); at != std::string::npos; at = word.find('/', at + 1)) {
+    const std::size_t next = std::min(word.find('/', at + 1), word.size());
+    const std::string part = word.substr(at + 1, next - at - 1);
+    int ignored = 0;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), ignored);
+    if (++slashes > 2 || (!part.empty() && (ec != std::errc() || end != part.data() + part.size())))
+      line.fail("malformed face vertex '" + word + "' (expected v, v/vt, v//vn or v/vt/vn)");
+  }
+  return obj_index(line, word.substr(0, word.find('/')), vertex_count, "vertex index", "vertices");
 }
 
 // A tag line's arguments, checked against its I/F/S counts.

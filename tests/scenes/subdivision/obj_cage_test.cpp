@@ -109,6 +109,12 @@ TEST_CASE("OBJ cage: a missing file or a folder is an error naming it") {
   CHECK(error_of([] { read_obj_cage_file(PBGI_ASSETS_DIR "/bad", ignore_warning); }) == PBGI_ASSETS_DIR "/bad: is a folder, not a scene file");
 }
 
+TEST_CASE("OBJ cage: a face vertex whose texture or normal index is not a number is an error") {
+  CHECK(error_of([] { parse_obj_cage("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1/x 2 3\n", "c.obj", ignore_warning); }) ==
+        "c.obj:4: malformed face vertex '1/x' (expected v, v/vt, v//vn or v/vt/vn)");
+  CHECK_NOTHROW(parse_obj_cage("v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1/1/1 2//2 3/3\n", "c.obj", ignore_warning));
+}
+
 TEST_CASE("OBJ cage: every OpenSubdiv shape in tests/assets reads") {
   for (const std::string& shape : pbgi::scenes::subdivision::test::kShapes) {
     CAPTURE(shape);

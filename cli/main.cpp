@@ -10,6 +10,7 @@
 #include <span>
 
 #include "cli/batch.h"
+#include "cli/compare_command.h"
 #include "cli/frame_writer.h"
 #include "cli/options.h"
 #include "cli/sequence.h"
@@ -339,6 +340,8 @@ int run_batch(const pbgi::cli::Options& options, int argc, char** argv) {
 }
 
 int run(int argc, char** argv) {
+  // `pbgi compare A B ...`: a subcommand with its own options and exit statuses.
+  if (argc >= 2 && std::string(argv[1]) == "compare") return pbgi::cli::run_compare(argc - 1, argv + 1);
   const pbgi::cli::Options options = pbgi::cli::parse_options(argc, argv);
   if (options.help) {
     std::fputs(pbgi::cli::usage_text().c_str(), stdout);

@@ -4,26 +4,13 @@
 #include <cstdlib>
 #include <limits>
 
+#include "cli/parse_number.h"
 #include "cli/sequence.h"
 #include "core/error.h"
 #include "core/memory_budget.h"
 
 namespace pbgi::cli {
 namespace {
-
-template <typename T>
-T parse_number(const std::string& option, const std::string& text, T lo, T hi) {
-  T value{};
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  bool ok = ec == std::errc() && ptr == end && !text.empty() && value >= lo && value <= hi;
-  if (!ok) {
-    std::string kind = std::numeric_limits<T>::is_integer ? "an integer" : "a number";
-    throw InputError(option + " " + (text.empty() ? "''" : text) + ": must be " + kind + " from " +
-                     std::to_string(lo) + " to " + std::to_string(hi));
-  }
-  return value;
-}
 
 View parse_view(const std::string& option, const std::string& text) {
   if (text == "shaded") return View::Shaded;
@@ -47,6 +34,7 @@ int parse_coherence(const std::string& option, const std::string& text) {
 
 std::string usage_text() {
   return "usage: pbgi [SCENE.gltf|SCENE.glb|CAGE.obj] [options]\n"
+         "       pbgi compare A B [options]  (how far image A is from image B: pbgi compare --help)\n"
          "Renders a glTF 2.0 scene or an OBJ subdivision cage with point-based global illumination\n"
          "(Bunnell 2010) on the CPU.\n"
          "With no SCENE, renders the built-in Cornell box.\n"

@@ -5,8 +5,10 @@
 add_library(pbgi_core
   allocator.cpp
   detmath.cpp
+  error_ramp.cpp
   fp_environment.cpp
   image.cpp
+  image_compare.cpp
   memory_budget.cpp
   thread_pool.cpp)
 target_include_directories(pbgi_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -69,4 +69,18 @@ Image8 to_srgb8(const Image& image) {
   return out;
 }
 
+float decode_srgb8(std::uint8_t code) {
+  const double c = code / 255.0;
+  return static_cast<float>(c <= 0.04045 ? c / 12.92 : detmath::pow((c + 0.055) / 1.055, 2.4));
+}
+
+Image from_srgb8(const Image8& image) {
+  std::array<float, 256> table;
+  for (int k = 0; k < 256; ++k) table[k] = decode_srgb8(static_cast<std::uint8_t>(k));
+  Image out(image.width, image.height);
+  for (std::size_t i = 0; i < out.pixels.size(); ++i)
+    out.pixels[i] = vec3(table[image.rgb[3 * i]], table[image.rgb[3 * i + 1]], table[image.rgb[3 * i + 2]]);
+  return out;
+}
+
 }  // namespace pbgi

@@ -38,5 +38,9 @@ std::uint8_t encode_srgb8(float linear);
 // faster. to_srgb8 encodes with it.
 std::uint8_t encode_srgb8_table(float linear);
 Image8 to_srgb8(const Image& image);
+// The inverse transfer function: an 8-bit sRGB code as linear [0, 1] (detmath's pow), and an
+// 8-bit image as linear RGB (to compare a PNG with a linear image).
+float decode_srgb8(std::uint8_t code);
+Image from_srgb8(const Image8& image);
 
 }  // namespace pbgi

@@ -123,4 +123,11 @@ Image read_float_image(const std::string& path) {
   return out;
 }
 
+Image read_linear_image(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".exr") return read_float_image(path);
+  if (ext == ".png") return from_srgb8(read_png8(path));
+  throw InputError(path + ": cannot read '" + ext + "' images here (use .exr, linear, or .png, sRGB)");
+}
+
 }  // namespace pbgi

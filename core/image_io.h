@@ -24,5 +24,8 @@ void write_png8(const std::string& path, const Image8& image);
 Image8 read_png8(const std::string& path);
 // Reads an EXR or any float image as linear RGB. Throws InputError on failure.
 Image read_float_image(const std::string& path);
+// Reads a .exr (linear) or a .png (decoded from sRGB to linear) as linear RGB, to compare
+// images; any other extension is an InputError.
+Image read_linear_image(const std::string& path);
 
 }  // namespace pbgi

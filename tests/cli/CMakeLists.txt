@@ -1,4 +1,4 @@
-pbgi_add_test(NAME cli_tests SOURCES options_test.cpp program_test.cpp batch_test.cpp bad_input_test.cpp
+pbgi_add_test(NAME cli_tests SOURCES options_test.cpp program_test.cpp batch_test.cpp bad_input_test.cpp compare_test.cpp
               LIBS pbgi_cli pbgi_image_io)
 # program_test runs the real `pbgi` binary.
 add_dependencies(cli_tests pbgi)

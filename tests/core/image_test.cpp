@@ -27,6 +27,22 @@ TEST_CASE("Image: sRGB encoding follows IEC 61966-2-1 and clamps") {
   }
 }
 
+TEST_CASE("Image: sRGB decoding is the standard's inverse, and from_srgb8 decodes every channel") {
+  for (int i = 0; i < 256; ++i) {
+    const double c = i / 255.0;
+    const double linear = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    CHECK(decode_srgb8(static_cast<std::uint8_t>(i)) == doctest::Approx(linear).epsilon(1e-6));
+    CHECK(encode_srgb8(decode_srgb8(static_cast<std::uint8_t>(i))) == i);
+  }
+  const Image8 im{2, 1, {0, 128, 255, 10, 20, 30}};
+  const Image linear = from_srgb8(im);
+  REQUIRE(linear.pixels.size() == 2u);
+  CHECK(linear.at(0, 0).y == decode_srgb8(128));
+  CHECK(linear.at(0, 0).z == 1.0f);
+  CHECK(linear.at(1, 0).x == decode_srgb8(10));
+  CHECK(linear.at(1, 0).z == decode_srgb8(30));
+}
+
 TEST_CASE("Image: the sRGB tables give encode_srgb8's value for every float from 0 to 1") {
   // Every float from 2^-9 to 1.0f (the pow branch starts at 0.0031308, and the tables' exactness
   // rests on encode_srgb8 never decreasing there); every 7th below, down to where both give 0.

@@ -5,7 +5,7 @@
 # Usage: bench/cycles_compare.sh [PBGI] [OUT_DIR]
 #   PBGI: the program [build/cli/pbgi]; OUT_DIR keeps the images [a temporary folder, removed]
 #   SIZE (env): image side in pixels [256]
-#   SPP (env): Cycles samples per pixel [1024]; PT_SPP (env): pbgi's [SPP]
+#   SPP (env): Cycles samples per pixel [512]; PT_SPP (env): pbgi's [SPP]
 #   THREADS (env): threads for both renderers [2]
 #
 # Steps:
@@ -15,16 +15,18 @@
 #  2. Cycles renders scenes/cornell/cornell_box.gltf (the file the default scene is compiled
 #     from) twice, seeds 1 and 2, with every material pure Lambertian (bench/cycles_render.py).
 #     The two renders' relative L2 is the noise: one image's is that over sqrt 2.
-#  3. pbgi renders the same scene with `--reference pathtrace`, and, for the record, with PBGI.
-#  4. `pbgi compare` prints each against Cycles seed 1, outside the light (--mask-emitters), with
-#     the relative L2 that noise alone would give.
+#  3. pbgi renders the same scene with `--reference pathtrace` at PT_SPP and 4 x PT_SPP, and,
+#     for the record, with PBGI.
+#  4. `pbgi compare` prints each against Cycles seed 1, outside the light (--mask-emitters). The
+#     path tracer's two sample counts split its distance from Cycles into its own noise and what
+#     is left over: a bias between the two renderers, 0 when they agree.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$here/.."
 pbgi="${1:-$root/build/cli/pbgi}"
 size="${SIZE:-256}"
-spp="${SPP:-1024}"
+spp="${SPP:-512}"
 pt_spp="${PT_SPP:-$spp}"
 threads="${THREADS:-2}"
 scene="$root/scenes/cornell/cornell_box.gltf"
@@ -73,10 +75,13 @@ if ! "$pbgi" --help | grep -q -- "--reference"; then
   echo "cycles_compare.sh: $pbgi has no --reference option: only Cycles against Cycles and PBGI below" >&2
 fi
 if [[ "$reference" == yes ]]; then
-  start="$(now)"
-  "$pbgi" --reference pathtrace --spp "$pt_spp" --width "$size" --height "$size" --threads "$threads" --quiet \
-    -o "$out/pathtrace.exr"
-  took[pathtrace]="$(seconds "$start")"
+  # At PT_SPP and at 4 x PT_SPP: noise falls by half, a bias would stay (step 4).
+  for n in "$pt_spp" "$((4 * pt_spp))"; do
+    start="$(now)"
+    "$pbgi" --reference pathtrace --spp "$n" --width "$size" --height "$size" --threads "$threads" --quiet \
+      -o "$out/pathtrace_$n.exr"
+    took[pathtrace$n]="$(seconds "$start")"
+  done
 fi
 start="$(now)"
 "$pbgi" --width "$size" --height "$size" --threads "$threads" --quiet -o "$out/pbgi.exr"
@@ -95,17 +100,36 @@ one="$(python3 -c "import math; print(f'{$seeds_l2 / math.sqrt(2):.4f}')")"
 
 echo
 echo "Cornell box ${size}x${size}, outside the light ($pixels pixels), against Cycles seed 1 ($spp spp, 64 bounces)"
-printf '%-34s %10s %12s %14s %9s\n' "image" "mean ratio" "relative L2" "matched rel L2" "time (s)"
-row() { printf '%-34s %10.4f %12.4f %14.4f %9s\n' "$1" "$2" "$3" "$4" "$5"; }
+printf '%-40s %10s %12s %14s %9s\n' "image" "mean ratio" "relative L2" "matched rel L2" "time (s)"
+row() { printf '%-40s %10.4f %12.4f %14.4f %9s\n' "$1" "$2" "$3" "$4" "$5"; }
 row "Cycles seed 2 ($spp spp)" "$seeds_mean" "$seeds_l2" "$seeds_matched" "${took[cycles2]}"
 if [[ "$reference" == yes ]]; then
-  read -r m l ml _ < <(figures "$out/pathtrace.exr" "$out/cycles_seed1.exr")
-  row "pbgi --reference pathtrace ($pt_spp spp)" "$m" "$l" "$ml" "${took[pathtrace]}"
+  read -r m l ml _ < <(figures "$out/pathtrace_$pt_spp.exr" "$out/cycles_seed1.exr")
+  row "pbgi --reference pathtrace ($pt_spp spp)" "$m" "$l" "$ml" "${took[pathtrace$pt_spp]}"
+  l_n="$l"
+  read -r m l ml _ < <(figures "$out/pathtrace_$((4 * pt_spp)).exr" "$out/cycles_seed1.exr")
+  row "pbgi --reference pathtrace ($((4 * pt_spp)) spp)" "$m" "$l" "$ml" "${took[pathtrace$((4 * pt_spp))]}"
+  l_4n="$l"
 fi
 read -r m l ml _ < <(figures "$out/pbgi.exr" "$out/cycles_seed1.exr")
 row "pbgi (PBGI, default options)" "$m" "$l" "$ml" "${took[pbgi]}"
 echo
-echo "Cycles seed 1 took ${took[cycles1]} s. Noise: one $spp-spp Cycles image $one relative L2;"
-echo "noise alone would put the path-traced reference at about $expected relative L2 from Cycles, and its mean ratio"
-echo "within a few times |1 - $seeds_mean| of 1."
+echo "Cycles seed 1 took ${took[cycles1]} s. Noise: one $spp-spp Cycles image $one relative L2 (the seeds' over sqrt 2)."
+if [[ "$reference" == yes ]]; then
+  # Squared relative L2 against Cycles: c^2 + p^2 / k + b^2 at k x PT_SPP, with c the Cycles noise
+  # (from the seeds), p the path tracer's noise at PT_SPP and b a bias. Two sample counts give p and b.
+  python3 - "$one" "$l_n" "$l_4n" "$pt_spp" <<'PY'
+import math, sys
+c, l1, l4, n = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
+p2 = 4.0 / 3.0 * (l1 * l1 - l4 * l4)
+b2 = l4 * l4 - c * c - p2 / 4.0
+p = math.sqrt(max(p2, 0.0))
+print(f"Path tracer: its own noise at {n} spp {p:.4f} relative L2; noise alone predicts "
+      f"{math.sqrt(c * c + p2 / 4):.4f} from Cycles at {4 * n} spp, measured {l4:.4f};")
+print(f"what the noise leaves over, a bias between the renderers: {math.sqrt(max(b2, 0.0)):.4f} relative L2"
+      + (" (within the noise: 0)" if b2 <= 0 else "") + ".")
+PY
+else
+  echo "Noise alone would put an unbiased renderer with Cycles' noise at $expected relative L2 from Cycles."
+fi
 if [[ -n "${2:-}" ]]; then echo "images in $out"; fi

@@ -15,9 +15,10 @@ Why each setting (see docs/validation.md):
 - No clamping (Cycles clamps indirect light at 10 by default, a bias), no adaptive sampling, no
   denoising, no light tree, a black world; bounces up to 64, with Cycles' Russian roulette
   (unbiased).
-- A box filter 0.01 pixel wide (Cycles' narrowest): every ray through the pixel's centre, where
-  pbgi's rasterizer and path tracer sample it. A pixel-wide filter would anti-alias the edges, and
-  an edge pixel's average differs from its centre's value by far more than the noise.
+- A Gaussian filter 0.01 pixel wide (Cycles' narrowest): every ray within 0.005 pixel of the
+  pixel's centre, where pbgi's rasterizer and path tracer sample it. A pixel-wide filter would
+  anti-alias the edges, and an edge pixel's average differs from its centre's value by far more
+  than the noise. (Cycles' box filter ignores its width: it always spans one pixel.)
 - The camera's vertical field of view is set from the glTF yfov (the importer fits the sensor
   to the larger side; a square image makes the two agree, but this states it).
 """
@@ -162,7 +163,7 @@ def main():
     cycles.caustics_reflective = False
     cycles.caustics_refractive = False
     cycles.blur_glossy = 0.0
-    cycles.pixel_filter_type = "BOX"
+    cycles.pixel_filter_type = "GAUSSIAN"
     cycles.filter_width = o["filter_width"]
     if hasattr(cycles, "use_light_tree"):
         cycles.use_light_tree = False

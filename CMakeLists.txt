@@ -1,15 +1,18 @@
 # pbgi: point-based global illumination (Bunnell 2010) on a deterministic CPU tile rasterizer.
 #
-# Targets and their one-way dependencies (see README "Modules"):
+# Targets and their one-way dependencies (see README "Code map"):
 #   pbgi_core    <- everything (math aliases, deterministic math, thread pool, images, errors)
 #   pbgi_scenes  <- core            (glTF loading, the embedded Cornell box)
 #   pbgi_subdivision <- scenes      (OpenSubdiv cages: OBJ input, refinement, limit tessellation)
 #   pbgi_raster  <- core            (tile rasterizer: coverage, depth, barycentrics)
 #   pbgi_gi      <- core, scenes    (sample placement, PBGI solver)
 #   pbgi_shading <- core, raster, gi, scenes (the talk's shader, the frame renderer)
-#   pbgi         <- shading         (command-line program, cli/)
+#   pbgi_reference <- core, scenes, gi, shading (the path-traced ground truth, Embree 3)
+#   pbgi         <- shading, reference (command-line program, cli/)
+# `cmake --install` installs every library but the program's as the CMake package pbgi, with
+# pbgi::pbgi for the whole renderer (cmake/install.cmake, docs/library.md).
 cmake_minimum_required(VERSION 3.25)
-project(pbgi LANGUAGES C CXX)
+project(pbgi VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -49,6 +52,7 @@ endif()
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(TinyGLTF REQUIRED)
+include(cmake/opensubdiv.cmake)
 if(NOT PBGI_RENDERER_ONLY)
   find_package(PkgConfig REQUIRED)
   # Debian's OpenImageIOConfig.cmake lists /usr/include/opencv4 and fails without OpenCV: use pkg-config.
@@ -56,6 +60,8 @@ if(NOT PBGI_RENDERER_ONLY)
 endif()
 
 enable_testing()
+include(GNUInstallDirs)
+include(cmake/install.cmake)
 
 add_subdirectory(third_party/meshoptimizer)  # built here with our flags: see its CMakeLists.txt
 add_subdirectory(core)
@@ -64,12 +70,14 @@ add_subdirectory(scenes/subdivision)
 add_subdirectory(raster)
 add_subdirectory(gi)
 add_subdirectory(shading)
+pbgi_install_package()
 if(PBGI_RENDERER_ONLY)
   add_subdirectory(tests/determinism)
 else()
   # The third-party files the tests and benchmarks read, in the repository (tests/assets/README.md).
   add_library(pbgi_test_assets INTERFACE)
   target_compile_definitions(pbgi_test_assets INTERFACE PBGI_ASSETS_DIR="${PROJECT_SOURCE_DIR}/tests/assets")
+  add_subdirectory(reference)
   add_subdirectory(cli)
   add_subdirectory(bench)
   add_subdirectory(tests)

@@ -6,5 +6,5 @@ target_link_libraries(pbgi_cli PUBLIC pbgi_core)
 add_library(pbgi_compare compare_options.cpp compare_command.cpp)
 target_link_libraries(pbgi_compare PUBLIC pbgi_core PRIVATE pbgi_image_io)
 
-add_executable(pbgi main.cpp)
-target_link_libraries(pbgi PRIVATE pbgi_cli pbgi_compare pbgi_shading pbgi_subdivision pbgi_image_io)
+add_executable(pbgi main.cpp reference_frame.cpp)
+target_link_libraries(pbgi PRIVATE pbgi_cli pbgi_compare pbgi_shading pbgi_subdivision pbgi_image_io pbgi_reference)

@@ -13,6 +13,7 @@
 #include "cli/compare_command.h"
 #include "cli/frame_writer.h"
 #include "cli/options.h"
+#include "cli/reference_frame.h"
 #include "cli/sequence.h"
 #include "core/allocator.h"
 #include "core/error.h"
@@ -21,6 +22,7 @@
 #include "core/memory_budget.h"
 #include "core/thread_pool.h"
 #include "gi/proxy_placement.h"
+#include "reference/visibility_transfer.h"
 #include "scenes/area_light.h"
 #include "scenes/default_scene.h"
 #include "scenes/gltf_asset.h"
@@ -57,7 +59,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The stages of a frame the renderer does not time (README "--stats-json").
+// The stages of a frame the renderer does not time (docs/command-line.md, "Statistics").
 struct FrameTimes {
   double load_seconds = 0;          // reading the scene file: the first frame of a run only
   double pose_seconds = 0;          // posing the scene at the frame's time
@@ -185,6 +187,9 @@ void run(const pbgi::cli::Options& options) {
   settings.solve.max_iterations = options.max_iterations;
   settings.solve.tolerance = options.tolerance;
   settings.solve.damping = options.damping;
+  settings.solve.row_sum_bound = options.row_sum_bound == "always" ? pbgi::gi::RowSumBound::Always
+                                 : options.row_sum_bound == "never" ? pbgi::gi::RowSumBound::Never
+                                                                    : pbgi::gi::RowSumBound::WhereDiverging;
   using Solver = pbgi::shading::RenderSettings::Solver;
   settings.solver = options.solver == "brute" ? Solver::brute_force
                     : options.solver == "hierarchy" ? Solver::hierarchy : Solver::automatic;
@@ -236,6 +241,8 @@ void run(const pbgi::cli::Options& options) {
   pbgi::cli::FrameWriter writer;
   pbgi::shading::RenderStats last_stats;
   std::string last_source;
+  std::string reference_summary;  // --reference pathtrace: the still's summary line
+  std::uint64_t visibility_rays = 0;  // --transfer visibility: the last frame's rays
   for (int frame = first; frame <= last; ++frame) {
     FrameTimes times = frame == first ? first_times : FrameTimes{};
     selection.time = options.sequence ? static_cast<float>(frame) / options.fps : options.time;
@@ -271,7 +278,23 @@ void run(const pbgi::cli::Options& options) {
       coherence.emplace();
       coherence->iterations_per_frame = options.coherence;
     }
-    pbgi::shading::RenderResult result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
+    pbgi::shading::RenderResult result;
+    if (options.path_trace) {
+      // --reference pathtrace: the same posed scene and camera, path-traced
+      pbgi::cli::ReferenceFrame reference = pbgi::cli::render_reference(options, scene, camera, pool, !options.quiet && !options.sequence);
+      result.image = std::move(reference.image);
+      result.stats.used_default_light = reference.stats.used_default_light;
+      result.stats.triangles = scene.triangle_count();
+      reference_summary = pbgi::cli::reference_summary(options, scene.source, reference, pool.size());
+    } else {
+      // --transfer visibility: rays through this frame's posed scene
+      std::shared_ptr<const pbgi::reference::VisibilityTransfer> visibility;
+      if (options.visibility_transfer) visibility = std::make_shared<pbgi::reference::VisibilityTransfer>(scene);
+      settings.transfer = visibility;
+      result = render_frame(options, scene, camera, settings, pool, coherence ? &*coherence : nullptr);
+      settings.transfer.reset();
+      if (visibility) visibility_rays = visibility->rays();
+    }
     if (frame == first && result.stats.used_default_light && !options.quiet)
       warn(scene.source + ": the scene has no light and no emissive material: lit by the default light (a directional light from above and behind the viewer, see gi/light_samples.h)");
     if (frame == first && !options.quiet && !scene.primitives.empty() &&
@@ -297,13 +320,19 @@ void run(const pbgi::cli::Options& options) {
   writer.finish();
   progress.finish();
   if (stats) std::fclose(stats);
-  if (!options.sequence && !options.quiet) {
+  if (!options.sequence && !options.quiet && options.path_trace) {
+    std::fputs(reference_summary.c_str(), stderr);
+  } else if (!options.sequence && !options.quiet) {
     const auto& s = last_stats;
+    const std::string transfer =
+        options.visibility_transfer ? " transfer=visibility visibility_rays=" + std::to_string(visibility_rays) : "";
     std::fprintf(stderr,
                  "pbgi: %s -> %s %dx%d threads=%u samples=%zu triangles=%zu iterations=%d residual=%.2e "
-                 "bounded=%zu solve=%.3fs raster=%.3fs\n",
+                 "bounded=%zu%s%s solve=%.3fs raster=%.3fs\n",
                  last_source.c_str(), options.output.c_str(), options.width, options.height, pool.size(), s.samples,
-                 s.triangles, s.iterations, s.residual, s.bounded_rows, s.solve_seconds, s.raster_seconds);
+                 s.triangles, s.iterations, s.residual, s.bounded_rows,
+                 s.discarded_iterations > 0 ? (" (after " + std::to_string(s.discarded_iterations) + " unbounded)").c_str() : "",
+                 transfer.c_str(), s.solve_seconds, s.raster_seconds);
   }
 }
 

@@ -57,12 +57,19 @@ std::string usage_text() {
          "  --max-iterations N    cap on iterations when converging [200]\n"
          "  --tolerance X         convergence: largest relative change per iteration [1e-4]\n"
          "  --damping W           Jacobi damping: new = W * gathered + (1 - W) * old, 0 < W <= 1 [1]\n"
+         "  --row-sum-bound B     bound the solve's absolute row sums (convergence where disks\n"
+         "                        nearly touch; darkens what it bounds): always, never, or\n"
+         "                        diverging: only if the solve diverges without it [diverging]\n"
          "  --solver S            for the solve and every gather: hierarchy, the cluster-tree solver;\n"
          "                        brute: every receiver gathers from every sample, the reference\n"
          "                        (exact); auto: per stage, brute below 8192^2 receiver-sample\n"
          "                        pairs, else hierarchy [auto]\n"
          "  --hierarchy-error A   largest angle (radians) a cluster may subtend and stand for its\n"
          "                        samples; smaller is slower and closer to brute force [0.45]\n"
+         "  --transfer pbgi|visibility  how the samples exchange light: pbgi, negative light instead\n"
+         "                        of visibility (the talk); visibility: the same disks and solve with a\n"
+         "                        ray cast between every pair of samples (brute force, Embree), to\n"
+         "                        measure what negative light costs (docs/reference.md) [pbgi]\n"
          "  --exposure X          multiply the image by X before encoding [1]\n"
          "  --view shaded|samples|irradiance  what the image shows: the shaded scene; every sample as\n"
          "                        a disk coloured by the irradiance it received; or the scene in white\n"
@@ -89,6 +96,10 @@ std::string usage_text() {
          "  --no-per-pixel        interpolate vertex GI on materials flagged extras.pbgi_per_pixel\n"
          "  --area-light          add an emitting square above the camera facing the scene\n"
          "                        (scenes/area_light.h), e.g. to light an asset that has no light\n"
+         "  --reference pathtrace  render a path-traced ground truth of the same posed scene, camera\n"
+         "                        and image instead of PBGI: Lambertian surfaces of the PBGI albedo,\n"
+         "                        exact visibility, any number of bounces (docs/reference.md)\n"
+         "  --spp N               path samples per pixel of --reference, 1..1048576 [64]\n"
          "  --max-memory SIZE     the memory budget, e.g. 512M, 4G, 1.5G or bytes: an input that would\n"
          "                        need more stops with one error before the work [half of physical memory]\n"
          "  --batch FILE          render one job per line of FILE, each line the arguments of one\n"
@@ -136,7 +147,11 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--max-iterations") o.max_iterations = parse_number<int>(arg, value(), 1, 100000);
     else if (arg == "--tolerance") o.tolerance = parse_number<float>(arg, value(), 1e-9f, 1.0f);
     else if (arg == "--damping") o.damping = parse_number<float>(arg, value(), 0.01f, 1.0f);
-    else if (arg == "--solver") {
+    else if (arg == "--row-sum-bound") {
+      o.row_sum_bound = value();
+      if (o.row_sum_bound != "always" && o.row_sum_bound != "never" && o.row_sum_bound != "diverging")
+        throw InputError(arg + " " + o.row_sum_bound + ": must be always, never or diverging");
+    } else if (arg == "--solver") {
       o.solver = value();
       if (o.solver != "auto" && o.solver != "hierarchy" && o.solver != "brute")
         throw InputError(arg + " " + o.solver + ": must be auto, hierarchy or brute");
@@ -161,6 +176,17 @@ Options parse_options(int argc, const char* const* argv) {
     else if (arg == "--proxy-ratio") o.proxy_ratio = parse_number<float>(arg, value(), 0.0001f, 1.0f);
     else if (arg == "--no-per-pixel") o.per_pixel = false;
     else if (arg == "--area-light") o.area_light = true;
+    else if (arg == "--transfer") {
+      const std::string kind = value();
+      if (kind != "pbgi" && kind != "visibility") throw InputError(arg + " " + (kind.empty() ? "''" : kind) + ": must be pbgi or visibility");
+      o.visibility_transfer = kind == "visibility";
+    }
+    else if (arg == "--reference") {
+      const std::string kind = value();
+      if (kind != "pathtrace") throw InputError(arg + " " + (kind.empty() ? "''" : kind) + ": must be pathtrace");
+      o.path_trace = true;
+    }
+    else if (arg == "--spp") o.spp = parse_number<int>(arg, value(), 1, kMaxSpp);
     else if (arg == "--max-memory") o.max_memory = memory::parse_size(arg, value());
     else if (arg == "--batch") o.batch = value();
     else if (!arg.empty() && arg[0] == '-') throw InputError(arg + ": unknown option (see --help)");
@@ -179,6 +205,14 @@ Options parse_options(int argc, const char* const* argv) {
     throw InputError("--keyframe-interval: restarts --coherence's solve, so it needs --coherence");
   if (o.coherence >= 0 && o.iterations > 0)
     throw InputError("--iterations: cannot be combined with --coherence (--coherence N runs N iterations per frame)");
+  if (o.spp > 0 && !o.path_trace) throw InputError("--spp: sets the path tracer's samples, so it needs --reference pathtrace");
+  if (o.path_trace && o.view == View::Samples)
+    throw InputError("--view samples: shows the PBGI samples, which --reference pathtrace does not place");
+  if (o.path_trace && !o.iteration_images.empty())
+    throw InputError("--iteration-images: shows the PBGI solve, which --reference pathtrace does not run");
+  if (o.path_trace && o.visibility_transfer)
+    throw InputError("--transfer visibility: chooses the PBGI solve's transfer, which --reference pathtrace does not run");
+  if (o.path_trace && o.coherence >= 0) throw InputError("--coherence: carries the PBGI solve, which --reference pathtrace does not run");
   if (!o.sequence && o.output.find('%') != std::string::npos)
     throw InputError(o.output + ": a numbered output pattern needs --frames");
   if (static_cast<long long>(o.width) * o.height > kMaxImagePixels)

@@ -1,3 +1,5 @@
+// Public API (docs/library.md): RenderSettings, solve_scene, shade_scene, render.
+//
 // One frame from a scene: place samples, solve PBGI, rasterize in tiles, shade every pixel.
 //
 // The pipeline, and who owns each step:
@@ -31,6 +33,7 @@
 #include "gi/proxy_placement.h"
 #include "gi/sample_placement.h"
 #include "gi/solver.h"
+#include "gi/transfer.h"
 #include "raster/rasterizer.h"
 #include "scenes/scene.h"
 
@@ -42,7 +45,7 @@ struct FrameCoherence;
 // transfer per (receiver, source) pair per pass; the hierarchy about receivers times the logarithm
 // of the sources, plus its tree. Brute force is exact, and below kHierarchyFromPairs pairs per pass
 // it is affordable: the solve of the default scene's 4 054 samples takes 8.6 ms an iteration, the
-// hierarchy 2.4 ms with its 0.56 % RMS error (README "The hierarchical solver"), which would change
+// hierarchy 2.4 ms with its 0.56 % RMS error (docs/hierarchy.md), which would change
 // every golden image; from it on the hierarchy, 13x faster per iteration at 10 000 samples and 150x
 // at 100 000 (bench/hierarchy_bench). So the solve of n samples takes the hierarchy from n = 8 192
 // on, and the final gather at r render vertices from r x n pairs, as does per-pixel GI at its
@@ -75,9 +78,13 @@ struct RenderSettings {
   float proxy_ratio = 0.0f;
   // Keeps proxies and up-sampling data between frames (may be null: rebuilt every frame).
   std::shared_ptr<gi::ProxyCache> proxy_cache;
+  // Replaces the PBGI transfer (negative light) in the solve and in every gather, e.g. with
+  // reference/visibility_transfer.h's ray-cast visibility (--transfer visibility); `solver`
+  // then does not apply. Null: the PBGI transfer.
+  std::shared_ptr<const gi::Transfer> transfer;
   // Per-pixel GI (slide 19) for materials with extras.pbgi_per_pixel; false (--no-per-pixel)
   // interpolates vertex values everywhere. Costs a second rasterization and one brute-force
-  // gather over every sample per such pixel (README "Per-pixel GI").
+  // gather over every sample per such pixel (docs/proxies-and-per-pixel-gi.md).
   bool per_pixel = true;
 };
 
@@ -90,6 +97,7 @@ struct RenderStats {
   int iterations = 0;
   float residual = 0;
   std::size_t bounded_rows = 0;  // samples whose bounce the row-sum bound scales (gi/solver.h)
+  int discarded_iterations = 0;  // of an unbounded attempt that diverged (gi/solver.h "Divergence")
   bool used_default_light = false;  // the scene emits no light: gi::default_light() lit it
   bool warm_start = false;          // the solve started from the last frame's (FrameCoherence)
   std::size_t reused_primitives = 0;  // primitives copied from the last frame's placement

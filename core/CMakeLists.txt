@@ -5,8 +5,10 @@
 add_library(pbgi_core
   allocator.cpp
   detmath.cpp
+  error_ramp.cpp
   fp_environment.cpp
   image.cpp
+  image_compare.cpp
   memory_budget.cpp
   thread_pool.cpp)
 # Headers are included from the repository's root ("core/math.h"); installed, from include/pbgi.

@@ -18,7 +18,7 @@
 #   --images DIR: where the side-by-side PNGs go [a new temporary folder, printed at the end];
 #   --tile W: each of the four panels resized to W pixels wide [SIDE: no resize];
 #   THREADS (env) is passed to --threads [2]; ERROR_SCALE (env) to --error-scale [1].
-# docs/error.md's figures and images: bench/error_bench.sh build/cli/pbgi 256 256 --images docs/error --tile 192
+# docs/error.md's figures and images: bench/error_bench.sh build/cli/pbgi 256 256 --images docs/error --tile 128
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

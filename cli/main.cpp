@@ -18,6 +18,7 @@
 #include "core/allocator.h"
 #include "core/error.h"
 #include "core/fp_environment.h"
+#include "core/input_file.h"
 #include "core/image_io.h"
 #include "core/memory_budget.h"
 #include "core/thread_pool.h"
@@ -150,7 +151,7 @@ pbgi::scenes::subdivision::CageShot cage_shot(const pbgi::cli::Options& options,
 void read_obj(const pbgi::cli::Options& options, float aspect, pbgi::ThreadPool& pool,
               std::optional<pbgi::scenes::subdivision::CageShot>& cage, std::optional<pbgi::scenes::Scene>& polygons) {
   namespace sd = pbgi::scenes::subdivision;
-  const std::string text = pbgi::scenes::read_text_file(options.scene);
+  const std::string text = pbgi::read_text_file(options.scene);
   std::optional<sd::ObjKind> forced;
   sd::ObjKind kind;
   if (sd::parse_obj_kind(options.obj_as, kind)) forced = kind;

@@ -9,6 +9,7 @@ add_library(pbgi_core
   fp_environment.cpp
   image.cpp
   image_compare.cpp
+  input_file.cpp
   memory_budget.cpp
   thread_pool.cpp)
 # Headers are included from the repository's root ("core/math.h"); installed, from include/pbgi.

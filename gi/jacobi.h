@@ -78,10 +78,12 @@ SolveResult jacobi_solve(std::size_t n, std::size_t blocks, const SolveOptions& 
     if (on_iteration) on_iteration(iteration, current);
     const bool converged = options.fixed_iterations <= 0 && result.stats.residual < options.tolerance;
     if (converged) break;
-    changes.push_back(total.max_change);
-    if (stop_if_diverging && diverging(changes, result.stats.residual, options, iterations - iteration)) {
-      result.stats.discarded_iterations = iteration;
-      break;
+    if (stop_if_diverging) {
+      changes.push_back(total.max_change);
+      if (diverging(changes, result.stats.residual, options, iterations - iteration)) {
+        result.stats.discarded_iterations = iteration;
+        break;
+      }
     }
   }
   result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

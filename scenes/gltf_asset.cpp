@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/memory_budget.h"
 #include "scenes/gltf_accessor.h"
 #include "scenes/pbgi_extras.h"
@@ -667,10 +668,7 @@ std::uint64_t asset_bytes(const GltfAsset& asset) {
 }
 
 GltfAsset load_gltf_asset_file(const std::string& path, const WarningFn& warn) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a scene file");
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": not a regular file");
+  require_input_file(path);
   std::ifstream in(path, std::ios::binary);
   char magic[4] = {0, 0, 0, 0};
   in.read(magic, 4);

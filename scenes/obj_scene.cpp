@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/memory_budget.h"
 #include "scenes/mtl_material.h"
 #include "scenes/obj_mesh.h"
@@ -103,18 +104,6 @@ void add_textures(Scene& scene, Material& material, const tinyobj::material_t& i
 }
 
 }  // namespace
-
-std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return text.str();
-}
 
 Scene parse_obj_scene(const std::string& text, const std::string& name, const std::string& folder,
                       const ObjSceneOptions& options, const WarningFn& warn) {

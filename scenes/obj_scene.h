@@ -43,7 +43,4 @@ Scene load_obj_scene(const std::string& path, const ObjSceneOptions& options, co
 Scene parse_obj_scene(const std::string& text, const std::string& name, const std::string& folder,
                       const ObjSceneOptions& options, const WarningFn& warn);
 
-// The whole of a file, or InputError "path: cannot read the file".
-std::string read_text_file(const std::string& path);
-
 }  // namespace pbgi::scenes

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/input_file.h"
 #include "core/thread_pool.h"
 #include "scenes/area_light.h"
 #include "scenes/default_scene.h"
@@ -79,7 +80,7 @@ inline Image render_golden_scene(const GoldenScene& g, unsigned threads) {
   // OBJ polygon scene, framed by the default camera (scenes/subdivision/obj_kind.h decides).
   if (scenes::subdivision::is_obj_path(g.scene)) {
     const scenes::subdivision::ObjKind kind =
-        scenes::subdivision::choose_obj_kind(g.scene, scenes::read_text_file(g.scene), std::nullopt, false).kind;
+        scenes::subdivision::choose_obj_kind(g.scene, read_text_file(g.scene), std::nullopt, false).kind;
     if (kind == scenes::subdivision::ObjKind::Cage) {
       const scenes::subdivision::CageShot shot = scenes::subdivision::cage_shot(g.scene, aspect, g.height, {}, quiet, &pool);
       return shading::render(shot.scene, shot.camera, settings, pool).image;

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "scenes/obj_line.h"
 #include "scenes/subdivision/cage_validation.h"
 
@@ -153,15 +153,7 @@ Cage parse_obj_cage(const std::string& text, const std::string& name, const Warn
 }
 
 Cage read_obj_cage_file(const std::string& path, const WarningFn& warn, std::optional<Scheme> scheme) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return parse_obj_cage(text.str(), path, warn, scheme);
+  return parse_obj_cage(read_text_file(path), path, warn, scheme);
 }
 
 }  // namespace pbgi::scenes::subdivision
